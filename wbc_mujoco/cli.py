@@ -1,0 +1,140 @@
+"""``wbc-mujoco``: the command line. It only wires the modules together.
+
+Exit status: 0 success, 2 bad input (one-line message on stderr), 3 the simulation
+diverged (reported with its time), 1 stale model files under ``models --check``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import sys
+import time
+from collections.abc import Sequence
+from pathlib import Path
+
+from wbc_mujoco.errors import ParameterError, WbcError
+from wbc_mujoco.io import write_json
+from wbc_mujoco.models import stale_models, write_models
+from wbc_mujoco.params import INTEGRATORS
+from wbc_mujoco.runner import Progress
+from wbc_mujoco.scenario import Scenario, load_scenario
+from wbc_mujoco.simulate import simulate_spacecraft
+from wbc_mujoco.summary import format_table, summarize
+
+EXIT_OK = 0
+EXIT_STALE = 1
+EXIT_BAD_INPUT = 2
+EXIT_DIVERGED = 3
+PROGRESS_BAR_WIDTH = 30
+
+
+class _ArgumentParser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # one line, exit 2, as for every other bad input
+        self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message}\n")
+
+
+def _progress_bar(label: str) -> Progress:
+    def show(fraction: float) -> None:
+        filled = int(PROGRESS_BAR_WIDTH * fraction)
+        sys.stderr.write(f"\r{label} [{'#' * filled}{'.' * (PROGRESS_BAR_WIDTH - filled)}] {100 * fraction:5.1f}%")
+        if fraction >= 1.0:
+            sys.stderr.write("\n")
+        sys.stderr.flush()
+
+    return show
+
+
+def _with_overrides(scenario: Scenario, args: argparse.Namespace) -> Scenario:
+    sim_changes = {k: v for k, v in (("timestep_s", args.timestep), ("integrator", args.integrator)) if v is not None}
+    try:
+        sim = dataclasses.replace(scenario.simulation, **sim_changes) if sim_changes else scenario.simulation
+    except ParameterError as err:
+        flag = {"timestep_s": "--timestep", "integrator": "--integrator"}.get(err.field, err.field)
+        raise ParameterError(flag, err.value, err.allowed) from None
+    horizon = scenario.horizon_s if args.horizon is None else args.horizon
+    if args.horizon is not None and not horizon > 0:
+        raise ParameterError("--horizon", horizon, "must be a finite number > 0")
+    return dataclasses.replace(scenario, simulation=sim, horizon_s=horizon)
+
+
+def _run(args: argparse.Namespace) -> int:
+    scenario = _with_overrides(load_scenario(args.scenario), args)
+    show = args.progress if args.progress is not None else sys.stderr.isatty()
+    progress = _progress_bar(scenario.id) if show else None
+    start = time.perf_counter()
+    traj = simulate_spacecraft(
+        scenario.spacecraft,
+        scenario.make_controller(),
+        scenario.reference,
+        scenario.horizon_s,
+        scenario.simulation,
+        progress=progress,
+        meta={"scenario": scenario.id},
+    )
+    summary = summarize(scenario, traj, time.perf_counter() - start)
+    if args.json:
+        write_json(args.json, summary)
+    print(format_table(summary))
+    if traj.diverged:
+        print(
+            f"error: {scenario.id}: simulation diverged at t = {traj.diverged_at_s:.4f} s: {traj.divergence_reason}",
+            file=sys.stderr,
+        )
+        return EXIT_DIVERGED
+    return EXIT_OK
+
+
+def _models(args: argparse.Namespace) -> int:
+    if args.check:
+        stale = stale_models(args.scenarios, args.models)
+        for path in stale:
+            print(f"stale: {path} (run: wbc-mujoco models)", file=sys.stderr)
+        if not stale:
+            print(f"models up to date in {args.models}")
+        return EXIT_STALE if stale else EXIT_OK
+    for path in write_models(args.scenarios, args.models):
+        print(f"wrote {path}")
+    return EXIT_OK
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _ArgumentParser(prog="wbc-mujoco", description="Wave-based control of flexible spacecraft in MuJoCo.")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_ArgumentParser)
+
+    run = sub.add_parser("run", help="run one scenario headless and print its metrics")
+    run.add_argument("scenario", type=Path, help="scenario file, e.g. scenarios/fig09_xy_translation.toml")
+    run.add_argument("--json", type=Path, metavar="PATH", help="write the JSON summary here (atomically)")
+    run.add_argument("--timestep", type=float, metavar="S", help="override simulation.timestep_s")
+    run.add_argument("--integrator", choices=INTEGRATORS, help="override simulation.integrator")
+    run.add_argument("--horizon", type=float, metavar="S", help="override horizon_s")
+    run.add_argument(
+        "--progress",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="progress bar on stderr (default: when stderr is a terminal)",
+    )
+    run.set_defaults(func=_run)
+
+    models = sub.add_parser("models", help="regenerate models/*.xml from the scenarios (or --check them)")
+    models.add_argument("--check", action="store_true", help="exit 1 if a committed model file is stale")
+    models.add_argument("--scenarios", type=Path, default=Path("scenarios"), help="scenario directory")
+    models.add_argument("--models", type=Path, default=Path("models"), help="model directory")
+    models.set_defaults(func=_models)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.func(args))
+    except WbcError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print("\ninterrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

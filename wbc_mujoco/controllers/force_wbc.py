@@ -1,0 +1,167 @@
+"""Force wave-based control (the paper's Eqs. 9-15), one loop per bus axis.
+
+For each axis q (x, y, theta in 2-D; x for a chain), every control period:
+
+    c_q  = r_q / 2 + b_q                                       (Eq. 12)
+    f_cq = k0q (c_q - q0)                                      (Eqs. 9, 13)
+    b_q  = 1/2 (q0 - (1/Zcq) int f_cq dt + (1/Z0q) int f_0q dt)  (Eqs. 11, 14)
+
+The loops read only bus sensors. The integrals are the controller's own state:
+
+* int f_c dt sums the force the actuator *reports* having applied over each past control
+  period (zero-order hold, so the sum is the exact integral of the applied force and it
+  follows saturation, as the paper remarks in Sec. 2.3);
+* int f_0 dt is the trapezoidal integral of the sensed interface load.
+
+With ``use_interface = False`` the f_0 term is dropped (Eq. 10).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Final, Literal
+
+import numpy as np
+
+from wbc_mujoco.errors import ParameterError
+from wbc_mujoco.params import (
+    TABLE1_KD_N_PER_M,
+    TABLE1_KX_N_PER_M,
+    TABLE1_KY_N_PER_M,
+    TABLE1_MASS_KG,
+    BusParams,
+    check_positive,
+)
+from wbc_mujoco.references import Reference
+from wbc_mujoco.sensors import Observation
+
+MomentAxis = Literal["system_com", "bus_centre"]
+MOMENT_AXES: Final[tuple[MomentAxis, ...]] = ("system_com", "bus_centre")
+
+DEFAULT_K0_N_PER_M: Final = 1000.0
+DEFAULT_KT_NM_PER_RAD: Final = 500.0
+ZC_FACTOR: Final = 0.5  # Sec. 3.1: Zc = 0.5 sqrt(k0 m0)
+Z0_FACTOR: Final = 1.0  # Sec. 3.1: Z0 = 1.0 sqrt(k m)
+
+
+@dataclass(frozen=True)
+class ForceWbcGains:
+    """Gains of the parallel loops, one entry per axis.
+
+    Attributes:
+        k0: notional spring stiffness per axis (N/m; N m/rad for theta).
+        zc: actuator-side impedance Zc per axis (N s/m; N m s/rad).
+        z0: flexible-side impedance Z0 per axis (same units).
+        use_interface: include the interface-load term of Eq. 11 (False: Eq. 10).
+        moment_axis: point about which M0 is taken for the theta loop.
+    """
+
+    k0: tuple[float, ...]
+    zc: tuple[float, ...]
+    z0: tuple[float, ...]
+    use_interface: bool = True
+    moment_axis: MomentAxis = "system_com"
+
+    def __post_init__(self) -> None:
+        for name in ("k0", "zc", "z0"):
+            values = tuple(float(v) for v in getattr(self, name))
+            object.__setattr__(self, name, values)
+            if len(values) != len(self.k0):
+                raise ParameterError(name, list(values), f"needs one value per axis ({len(self.k0)})")
+            for i, v in enumerate(values):
+                check_positive(f"{name}[{i}]", v)
+        if self.moment_axis not in MOMENT_AXES:
+            raise ParameterError("moment_axis", self.moment_axis, f"must be one of {', '.join(MOMENT_AXES)}")
+
+    @classmethod
+    def planar(
+        cls,
+        bus: BusParams,
+        k0x_n_per_m: float = DEFAULT_K0_N_PER_M,
+        k0y_n_per_m: float = DEFAULT_K0_N_PER_M,
+        kt_nm_per_rad: float = DEFAULT_KT_NM_PER_RAD,
+        design_kx_n_per_m: float = TABLE1_KX_N_PER_M,
+        design_ky_n_per_m: float = TABLE1_KY_N_PER_M,
+        design_kd_n_per_m: float = TABLE1_KD_N_PER_M,
+        design_mass_kg: float = TABLE1_MASS_KG,
+        **kwargs: object,
+    ) -> ForceWbcGains:
+        """The impedances of Sec. 3.1 for a bus and a design lattice (Table 1 by default).
+
+        Zcx = 0.5 sqrt(k0x m0), Z0x = sqrt(kx m), Zcy = 0.5 sqrt(k0y m0), Z0y = sqrt(ky m),
+        Zct = 0.5 sqrt(kt I0), Z0t = sqrt(kd m).
+        """
+        for name, value in (
+            ("design_kx_n_per_m", design_kx_n_per_m),
+            ("design_ky_n_per_m", design_ky_n_per_m),
+            ("design_kd_n_per_m", design_kd_n_per_m),
+            ("design_mass_kg", design_mass_kg),
+        ):
+            check_positive(name, value)
+        k0 = (k0x_n_per_m, k0y_n_per_m, kt_nm_per_rad)
+        for i, v in enumerate(k0):
+            check_positive(("k0x_n_per_m", "k0y_n_per_m", "kt_nm_per_rad")[i], v)
+        zc = (
+            ZC_FACTOR * math.sqrt(k0x_n_per_m * bus.mass_kg),
+            ZC_FACTOR * math.sqrt(k0y_n_per_m * bus.mass_kg),
+            ZC_FACTOR * math.sqrt(kt_nm_per_rad * bus.inertia),
+        )
+        z0 = (
+            Z0_FACTOR * math.sqrt(design_kx_n_per_m * design_mass_kg),
+            Z0_FACTOR * math.sqrt(design_ky_n_per_m * design_mass_kg),
+            Z0_FACTOR * math.sqrt(design_kd_n_per_m * design_mass_kg),
+        )
+        return cls(k0=k0, zc=zc, z0=z0, **kwargs)  # type: ignore[arg-type]
+
+
+class ForceWbc:
+    """The force-WBC controller; batch-first, it never touches MuJoCo.
+
+    Call it once per control period with the time and the observation; it returns the
+    (B, n) actuator command and updates its integrals.
+    """
+
+    def __init__(self, gains: ForceWbcGains, reference: Reference) -> None:
+        if len(reference.axes) != len(gains.k0):
+            raise ParameterError("reference", len(reference.axes), f"needs one signal per axis ({len(gains.k0)})")
+        self.gains = gains
+        self.reference = reference
+        self._k0 = np.array(gains.k0)
+        self._inv_zc = 1.0 / np.array(gains.zc)
+        self._inv_z0 = 1.0 / np.array(gains.z0) if gains.use_interface else np.zeros(len(gains.z0))
+        self._bus_axis = gains.moment_axis == "bus_centre"
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget all history; the next call is t = 0 of a new run."""
+        self.int_fc: np.ndarray | None = None  # (B, n) int f_c dt
+        self.int_f0: np.ndarray | None = None  # (B, n) int f_0 dt
+        self.wave_b: np.ndarray | None = None  # (B, n) returning wave of the last call
+        self._f0_prev: np.ndarray | None = None
+        self._t_prev = 0.0
+
+    def interface_load(self, obs: Observation) -> np.ndarray:
+        """(B, n) the f_0 each loop uses (M0 about the configured axis)."""
+        if self._bus_axis and obs.interface_moment_bus is not None:
+            load = obs.interface.copy()
+            load[:, -1] = obs.interface_moment_bus
+            return load
+        return obs.interface
+
+    def __call__(self, t: float, obs: Observation) -> np.ndarray:
+        f0 = self.interface_load(obs)
+        if self.int_fc is None or self.int_f0 is None or self._f0_prev is None:
+            self.int_fc = np.zeros_like(f0)
+            self.int_f0 = np.zeros_like(f0)
+        else:
+            dt = t - self._t_prev
+            self.int_fc += obs.applied * dt
+            self.int_f0 += 0.5 * dt * (f0 + self._f0_prev)
+        self._f0_prev = f0.copy()
+        self._t_prev = t
+        q0 = obs.position
+        b = 0.5 * (q0 - self.int_fc * self._inv_zc + self.int_f0 * self._inv_z0)
+        c = 0.5 * self.reference(t) + b
+        self.wave_b = b
+        return self._k0 * (c - q0)

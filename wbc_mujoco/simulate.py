@@ -1,0 +1,119 @@
+"""Set a model up for a run and collect its ground truth: the glue between the builder,
+the plant, the sensor reader and the loop, for spacecraft and 1-D chains."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from wbc_mujoco import naming as nm
+from wbc_mujoco.build import build_spacecraft, compile_model
+from wbc_mujoco.controllers import Controller
+from wbc_mujoco.errors import ParameterError
+from wbc_mujoco.params import SimulationParams, SpacecraftParams
+from wbc_mujoco.plant import SinglePlant
+from wbc_mujoco.references import Reference
+from wbc_mujoco.runner import Channel, Progress, run_loop
+from wbc_mujoco.sensors import SpacecraftSensors
+from wbc_mujoco.trajectory import Trajectory
+
+_INTEGRATORS = {
+    "RK4": mujoco.mjtIntegrator.mjINT_RK4,
+    "Euler": mujoco.mjtIntegrator.mjINT_EULER,
+    "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT,
+    "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
+}
+
+
+def configure(model: mujoco.MjModel, sim: SimulationParams) -> mujoco.MjModel:
+    """Apply the step size and integrator of sim to a compiled model (in place)."""
+    model.opt.timestep = sim.timestep_s
+    model.opt.integrator = _INTEGRATORS[sim.integrator]
+    return model
+
+
+def n_periods_for(horizon_s: float, sim: SimulationParams) -> int:
+    """Whole control periods in the horizon (the horizon must be a multiple of one)."""
+    if not math.isfinite(horizon_s) or horizon_s <= 0:
+        raise ParameterError("horizon_s", horizon_s, "must be a finite number > 0")
+    n = round(horizon_s / sim.control_period_s)
+    if n < 1 or abs(n * sim.control_period_s - horizon_s) > 1e-9 * max(1.0, horizon_s):
+        raise ParameterError(
+            "horizon_s", horizon_s, f"must be a whole number of control periods ({sim.control_period_s:g} s)"
+        )
+    return n
+
+
+def mass_names(params: SpacecraftParams) -> list[str]:
+    """Every point-mass body, side by side, column by column, top row first."""
+    return [
+        nm.mass_body(a.side, j, row) for a in params.appendages for j in range(1, a.segments + 1) for row in nm.ROWS
+    ]
+
+
+def tip_indices(params: SpacecraftParams, masses: list[str]) -> dict[str, list[int]]:
+    """Indices into masses of the two masses of each panel's outermost column."""
+    return {
+        f"tip_{a.side}": [masses.index(nm.mass_body(a.side, a.segments, row)) for row in nm.ROWS]
+        for a in params.appendages
+    }
+
+
+def spacecraft_truth(model: mujoco.MjModel, plant: SinglePlant, masses: list[str]) -> dict[str, Channel]:
+    """Ground-truth channels of a spacecraft run: what MuJoCo knows and the bus does not."""
+    mass_ids = np.array([model.body(name).id for name in masses])
+    bus_dofs = np.array([model.joint(j).dofadr[0] for j in nm.BUS_JOINTS])
+    bus_qpos = np.array([model.joint(j).qposadr[0] for j in nm.BUS_JOINTS])
+    xpos = plant.bind("xpos")
+    passive = plant.bind("qfrc_passive")
+    qpos = plant.qpos
+    energy = plant.bind("energy")
+    return {
+        "mass_xy": lambda: xpos[:, mass_ids, :2],
+        "bus_qpos": lambda: qpos[:, bus_qpos],
+        "bus_spring_force": lambda: passive[:, bus_dofs],
+        "energy_j": lambda: energy.sum(axis=1),
+    }
+
+
+def simulate_spacecraft(
+    params: SpacecraftParams,
+    controller: Controller,
+    reference: Reference,
+    horizon_s: float,
+    sim: SimulationParams | None = None,
+    progress: Progress | None = None,
+    meta: dict[str, Any] | None = None,
+) -> Trajectory:
+    """Build the spacecraft, run the closed loop from rest, return its trajectory."""
+    sim = sim or SimulationParams()
+    n_periods = n_periods_for(horizon_s, sim)
+    model = configure(compile_model(build_spacecraft(params)), sim)
+    plant = SinglePlant(model)
+    sensors = SpacecraftSensors(model)
+    names = mass_names(params)
+    record = run_loop(
+        plant,
+        sensors.read,
+        controller,
+        n_periods,
+        sim.control_period_steps,
+        sim.control_period_s,
+        truth=spacecraft_truth(model, plant, names),
+        divergence_limit=sim.divergence_limit,
+        progress=progress,
+    )
+    info = {
+        "kind": "spacecraft",
+        "model": params.name,
+        "timestep_s": sim.timestep_s,
+        "integrator": sim.integrator,
+        "control_period_steps": sim.control_period_steps,
+        "mass_names": names,
+        "tips": tip_indices(params, names),
+        **(meta or {}),
+    }
+    return record.sim(0, reference, info)
