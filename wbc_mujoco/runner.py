@@ -77,7 +77,7 @@ def _fatal_warnings(plant: Plant) -> np.ndarray:
     batch = getattr(plant, "batch", None)
     if batch is not None:
         counts = batch.warning
-        return (counts[:, list(_FATAL_WARNINGS), 1] > 0).any(axis=1)
+        return (counts[:, [int(w) for w in _FATAL_WARNINGS], 1] > 0).any(axis=1)
     data = plant.data  # type: ignore[attr-defined]
     return np.array([any(data.warning[w].number > 0 for w in _FATAL_WARNINGS)])
 

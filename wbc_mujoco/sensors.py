@@ -167,10 +167,10 @@ class ChainSensors:
         self._com = sensor_slice(model, nm.SENSOR_SYSTEM_COM).start
         self._length = sensor_slice(model, nm.chain_sensor_spring_length(1)).start
         self._rate = sensor_slice(model, nm.loadcell_rate(nm.chain_spring(1))).start
-        tendon = model.tendon(nm.chain_spring(1))
-        self.stiffness = float(tendon.stiffness[0])
-        self.damping = float(tendon.damping[0])
-        self.rest_length = float(model.tendon_lengthspring[tendon.id, 0])
+        tendon = model.tendon(nm.chain_spring(1)).id
+        self.stiffness = float(model.tendon_stiffness[tendon])
+        self.damping = float(model.tendon_damping[tendon])
+        self.rest_length = float(model.tendon_lengthspring[tendon, 0])
 
     def read(self, sensordata: np.ndarray) -> Observation:
         """Typed observation; the interface force is positive when spring 1 is compressed

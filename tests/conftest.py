@@ -1,0 +1,36 @@
+"""Shared fixtures. Long physics runs are made once per session and shared."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+os.environ.setdefault("MUJOCO_GL", "disable")
+
+import pytest  # noqa: E402
+
+from wbc_mujoco.scenario import Scenario, load_scenario  # noqa: E402
+from wbc_mujoco.simulate import simulate_spacecraft  # noqa: E402
+from wbc_mujoco.trajectory import Trajectory  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+SCENARIOS = ROOT / "scenarios"
+MODELS = ROOT / "models"
+FIG09 = SCENARIOS / "fig09_xy_translation.toml"
+
+
+def run(scenario: Scenario) -> Trajectory:
+    return simulate_spacecraft(
+        scenario.spacecraft, scenario.make_controller(), scenario.reference, scenario.horizon_s, scenario.simulation
+    )
+
+
+@pytest.fixture(scope="session")
+def fig09() -> Scenario:
+    return load_scenario(FIG09)
+
+
+@pytest.fixture(scope="session")
+def fig09_run(fig09: Scenario) -> Trajectory:
+    """The full 40 s Fig. 9 manoeuvre (about 6 s of wall time on 2 cores)."""
+    return run(fig09)

@@ -1,0 +1,55 @@
+"""The stepping paths: split stepping is mj_step; the batch path is the single path."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import mujoco
+import numpy as np
+import pytest
+
+from wbc_mujoco.build import build_spacecraft, compile_model
+from wbc_mujoco.params import SpacecraftParams
+from wbc_mujoco.plant import BatchPlant, SinglePlant
+from wbc_mujoco.runner import run_loop
+from wbc_mujoco.scenario import Scenario
+from wbc_mujoco.sensors import SpacecraftSensors
+
+INTEGRATORS = {
+    "RK4": mujoco.mjtIntegrator.mjINT_RK4,
+    "Euler": mujoco.mjtIntegrator.mjINT_EULER,
+    "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
+}
+
+
+@pytest.mark.parametrize("integrator", INTEGRATORS)
+def test_split_step_is_bitwise_mj_step(integrator: str) -> None:
+    """sense() + advance() = mj_step, bit for bit, for a changing command."""
+    model = compile_model(build_spacecraft(SpacecraftParams()))
+    model.opt.integrator = INTEGRATORS[integrator]
+    reference = mujoco.MjData(model)
+    plant = SinglePlant(model)
+    rng = np.random.default_rng(1)
+    for _ in range(300):
+        u = rng.normal(size=3) * 20
+        reference.ctrl[:] = u
+        mujoco.mj_step(model, reference)
+        plant.sense()
+        plant.ctrl[0] = u
+        plant.advance(1)
+    np.testing.assert_array_equal(plant.data.qpos, reference.qpos)
+    np.testing.assert_array_equal(plant.data.qvel, reference.qvel)
+
+
+def test_batch_plant_reproduces_the_single_plant(fig09: Scenario) -> None:
+    """Two simulations in a mujoco.batch.Batch give the single-MjData closed loop bit for bit."""
+    scenario = dataclasses.replace(fig09, horizon_s=1.5)
+    model = compile_model(build_spacecraft(scenario.spacecraft))
+    sensors = SpacecraftSensors(model)
+    n = round(scenario.horizon_s / scenario.simulation.timestep_s)
+    single = run_loop(SinglePlant(model), sensors.read, scenario.make_controller(), n, 1, 1e-3)
+    batch = run_loop(BatchPlant(model, nsim=2, nthread=1), sensors.read, scenario.make_controller(), n, 1, 1e-3)
+    for i in range(2):
+        np.testing.assert_array_equal(batch.position[:, i], single.position[:, 0])
+        np.testing.assert_array_equal(batch.interface[:, i], single.interface[:, 0])
+        np.testing.assert_array_equal(batch.command[:, i], single.command[:, 0])
