@@ -75,6 +75,10 @@ def _run(args: argparse.Namespace) -> int:
     summary = summarize(scenario, traj, time.perf_counter() - start)
     if args.json:
         write_json(args.json, summary)
+    if args.rrd:
+        from wbc_mujoco.rerun_log import write_recording  # imported only when asked: rerun is heavy
+
+        write_recording(traj, scenario.spacecraft, args.rrd)
     print(format_table(summary))
     if traj.diverged:
         print(
@@ -105,6 +109,7 @@ def build_parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="run one scenario headless and print its metrics")
     run.add_argument("scenario", type=Path, help="scenario file, e.g. scenarios/fig09_xy_translation.toml")
     run.add_argument("--json", type=Path, metavar="PATH", help="write the JSON summary here (atomically)")
+    run.add_argument("--rrd", type=Path, metavar="PATH", help="write a Rerun recording (.rrd) here (atomically)")
     run.add_argument("--timestep", type=float, metavar="S", help="override simulation.timestep_s")
     run.add_argument("--integrator", choices=INTEGRATORS, help="override simulation.integrator")
     run.add_argument("--horizon", type=float, metavar="S", help="override horizon_s")

@@ -1,0 +1,42 @@
+# Everything a fresh machine with Python >= 3.11 and make needs. The virtual environment
+# lives in .venv and is (re)built when pyproject.toml changes.
+PYTHON ?= python3
+VENV   ?= .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+export MUJOCO_GL ?= disable
+
+.PHONY: run test lint format models bench convergence clean
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e ".[dev]"
+	touch $(STAMP)
+
+run: $(STAMP)  ## set up, then run the paper's Fig. 9 manoeuvre headless
+	$(BIN)/wbc-mujoco run scenarios/fig09_xy_translation.toml --json out/fig09_xy_translation.json
+
+test: $(STAMP)  ## set up, then lint and run the test suite
+	$(BIN)/ruff check wbc_mujoco tests benchmarks
+	$(BIN)/python -m pytest
+
+lint: $(STAMP)
+	$(BIN)/ruff check wbc_mujoco tests benchmarks
+	$(BIN)/ruff format --check wbc_mujoco tests benchmarks
+
+format: $(STAMP)
+	$(BIN)/ruff format wbc_mujoco tests benchmarks
+	$(BIN)/ruff check --fix wbc_mujoco tests benchmarks
+
+models: $(STAMP)  ## regenerate models/*.xml from the scenario parameters
+	$(BIN)/wbc-mujoco models
+
+bench: $(STAMP)  ## closed-loop step cost vs bare mj_step
+	$(BIN)/python benchmarks/step_cost.py
+
+convergence: $(STAMP)  ## Fig. 9 metrics at 1, 0.5 and 0.25 ms
+	$(BIN)/python benchmarks/convergence.py
+
+clean:
+	rm -rf $(VENV) out .pytest_cache .ruff_cache *.egg-info

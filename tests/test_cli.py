@@ -1,0 +1,104 @@
+"""The command line as a user meets it: exit codes, one-line errors, JSON layout."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from conftest import FIG09, ROOT
+
+ENV = {**os.environ, "MUJOCO_GL": "disable"}
+
+
+def cli(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "wbc_mujoco.cli", *args], capture_output=True, text=True, cwd=cwd, env=ENV, timeout=300
+    )
+
+
+def _scenario(tmp_path: Path, **replace: str) -> Path:
+    text = FIG09.read_text()
+    for old, new in replace.items():
+        assert old in text
+        text = text.replace(old, new)
+    path = tmp_path / "case.toml"
+    path.write_text(text)
+    return path
+
+
+def test_run_writes_the_documented_json(tmp_path: Path) -> None:
+    out = tmp_path / "deep" / "summary.json"
+    result = cli("run", str(FIG09), "--horizon", "3", "--json", str(out))
+    assert result.returncode == 0, result.stderr
+    assert "tip_left" in result.stdout and "settling" in result.stdout
+    summary = json.loads(out.read_text())
+    assert summary["scenario"] == "fig09_xy_translation" and summary["stable"] is True
+    m = summary["metrics"]
+    for point in ("bus", "tip_left", "tip_right"):
+        assert set(m[point]) == {"final_error_m", "settling_time_s", "overshoot_pct", "residual_m"}
+    assert set(m["attitude"]) == {
+        "final_error_rad",
+        "peak_deviation_rad",
+        "residual_rad",
+        "settling_time_s",
+        "overshoot_pct",
+    }
+    for key in ("force_peak_n", "force_impulse_ns", "torque_peak_nm", "torque_impulse_nms", "energy_final_j"):
+        assert isinstance(m[key], float)
+    assert summary["run"]["simulated_s"] == 3.0
+    assert [p.name for p in out.parent.iterdir()] == ["summary.json"]  # no temporary files left
+
+
+@pytest.mark.parametrize(
+    ("args", "fragment"),
+    [
+        (("run", "missing.toml"), "missing.toml: no such scenario file"),
+        (("run", str(FIG09), "--timestep", "-1"), "--timestep = -1.0: must be a finite number > 0"),
+        (("run", str(FIG09), "--horizon", "0.0005"), "horizon_s = 0.0005: must be a whole number of control periods"),
+        (("run", str(FIG09), "--integrator", "leapfrog"), "invalid choice: 'leapfrog'"),
+        (("fly",), "invalid choice: 'fly'"),
+    ],
+)
+def test_bad_input_exits_2_with_one_line(args: tuple[str, ...], fragment: str) -> None:
+    result = cli(*args)
+    assert result.returncode == 2
+    assert fragment in result.stderr
+    assert "Traceback" not in result.stderr and len(result.stderr.strip().splitlines()) == 1
+
+
+def test_bad_field_in_a_file_names_file_and_field(tmp_path: Path) -> None:
+    path = _scenario(tmp_path, **{"mass_kg = 50.0": "mass_kg = -50.0"})
+    result = cli("run", str(path))
+    assert result.returncode == 2
+    assert result.stderr.strip() == f"error: {path}: spacecraft.bus.mass_kg = -50.0: must be a finite number > 0"
+
+
+def test_divergence_is_reported_with_its_time(tmp_path: Path) -> None:
+    """RK4 is unstable for omega dt > 2.83; at dt = 10 ms the 475 rad/s lattice mode blows up."""
+    path = _scenario(tmp_path, **{"timestep_s = 0.001": "timestep_s = 0.01"})
+    out = tmp_path / "s.json"
+    result = cli("run", str(path), "--json", str(out))
+    assert result.returncode == 3
+    assert "simulation diverged at t = " in result.stderr and "Traceback" not in result.stderr
+    summary = json.loads(out.read_text())
+    assert summary["stable"] is False and 0 < summary["run"]["diverged_at_s"] < 40.0
+
+
+def test_models_check_passes_on_the_committed_files() -> None:
+    result = cli("models", "--check")
+    assert result.returncode == 0, result.stderr
+
+
+def test_models_check_fails_on_a_stale_file(tmp_path: Path) -> None:
+    (tmp_path / "scenarios").mkdir()
+    (tmp_path / "models").mkdir()
+    (tmp_path / "scenarios" / "a.toml").write_text(FIG09.read_text())
+    (tmp_path / "models" / "table1.xml").write_text("<mujoco/>")
+    result = cli("models", "--check", cwd=tmp_path)
+    assert result.returncode == 1 and "stale: models/table1.xml" in result.stderr
+    assert cli("models", cwd=tmp_path).returncode == 0
+    assert cli("models", "--check", cwd=tmp_path).returncode == 0

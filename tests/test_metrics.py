@@ -1,0 +1,57 @@
+"""Metric definitions on signals whose answers are known in closed form."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from wbc_mujoco.metrics import point_metrics, residual, rigid_target, settling_time
+
+DT = 1e-4
+
+
+def test_first_order_approach_settles_at_tau_ln_50() -> None:
+    """p = 1 - exp(-t/tau): |p - 1| <= 2 % from t = tau ln 50 on; no overshoot."""
+    tau = 0.7
+    t = np.arange(0, 10, DT)
+    p = 1 - np.exp(-t / tau)
+    m = point_metrics(t, p, np.array([1.0]))
+    assert m.settling_time_s == pytest.approx(tau * math.log(50), abs=2 * DT)
+    assert m.overshoot_pct == 0.0
+    assert m.final_error == pytest.approx(math.exp(-10 / tau), rel=1e-3)
+
+
+def test_second_order_overshoot_formula() -> None:
+    """Underdamped step response: overshoot = exp(-zeta pi / sqrt(1 - zeta^2))."""
+    zeta, wn = 0.3, 4.0
+    wd = wn * math.sqrt(1 - zeta**2)
+    t = np.arange(0, 20, DT)
+    p = 1 - np.exp(-zeta * wn * t) * (np.cos(wd * t) + zeta / math.sqrt(1 - zeta**2) * np.sin(wd * t))
+    m = point_metrics(t, np.column_stack([p, 2 * p]), np.array([1.0, 2.0]))  # a 2-D point along (1, 2)
+    assert m.overshoot_pct == pytest.approx(100 * math.exp(-zeta * math.pi / math.sqrt(1 - zeta**2)), rel=1e-4)
+
+
+def test_never_settling_and_no_motion() -> None:
+    t = np.arange(0, 5, 0.01)
+    assert point_metrics(t, np.sin(t), np.array([1.0])).settling_time_s is None
+    still = point_metrics(t, np.zeros_like(t), np.array([0.0]))
+    assert still.settling_time_s is None and still.overshoot_pct is None
+
+
+def test_settling_time_is_after_the_last_excursion() -> None:
+    t = np.arange(10.0)
+    err = np.array([5, 4, 0.1, 0.1, 3, 0.1, 0.1, 0.1, 0.1, 0.1])
+    assert settling_time(t, err, 1.0) == 5.0
+
+
+def test_residual_of_a_sinusoid_is_its_amplitude() -> None:
+    t = np.arange(0, 20, DT)
+    assert residual(t, 3.0 + 0.01 * np.sin(2 * np.pi * 3 * t)) == pytest.approx(0.01, rel=1e-6)
+
+
+def test_rigid_target_rotates_about_the_initial_bus_centre() -> None:
+    p0 = np.array([[1.25, 0.0], [0.0, 0.5]])
+    target = rigid_target(p0, np.array([0.0, 0.0]), np.array([0.0, 0.5, math.pi / 2]))
+    np.testing.assert_allclose(target, [[0.0, 1.75], [-0.5, 0.5]], atol=1e-15)
