@@ -29,13 +29,15 @@ from wbc_mujoco.sensors import SpacecraftSensors  # noqa: E402
 from wbc_mujoco.simulate import mass_names, spacecraft_truth  # noqa: E402
 
 
-def median_us_per_step(fn: Callable[[int], None], steps: int, repeats: int) -> float:
-    samples = []
+def interleaved_medians(cases: list[tuple[str, Callable[[int], None], int]], repeats: int) -> dict[str, float]:
+    """Median us/step of each case; the cases take turns so that machine noise hits all alike."""
+    samples: dict[str, list[float]] = {name: [] for name, _, _ in cases}
     for _ in range(repeats):
-        start = time.perf_counter()
-        fn(steps)
-        samples.append((time.perf_counter() - start) / steps * 1e6)
-    return statistics.median(samples)
+        for name, fn, steps in cases:
+            start = time.perf_counter()
+            fn(steps)
+            samples[name].append((time.perf_counter() - start) / steps * 1e6)
+    return {name: statistics.median(v) for name, v in samples.items()}
 
 
 def main() -> None:
@@ -108,16 +110,13 @@ def main() -> None:
         f"{platform.processor() or platform.machine()}, {os.cpu_count()} CPUs; "
         f"median of {args.repeats} x {args.steps} steps"
     )
-    results = {name: median_us_per_step(fn, n, args.repeats) for name, fn, n in cases}
+    batch_name = f"closed loop, Batch of {args.batch} sims (per sim-step)"
+    batch_steps = max(args.steps * 4 // args.batch, 50)
+    results = interleaved_medians([*cases, (batch_name, closed_loop_batch, batch_steps)], args.repeats)
+    results[batch_name] /= args.batch
     base = results[cases[0][0]]
     for name, us in results.items():
         print(f"  {name:<58} {us:8.1f} us/step   {us / base:5.2f} x bare")
-    batch_steps = max(args.steps // 8, 100)
-    us = median_us_per_step(closed_loop_batch, batch_steps, max(3, args.repeats // 2)) / args.batch
-    print(
-        f"  {'closed loop, Batch of ' + str(args.batch) + ' sims (per sim-step)':<58} {us:8.1f} us/step   "
-        f"{us / base:5.2f} x bare"
-    )
 
 
 if __name__ == "__main__":

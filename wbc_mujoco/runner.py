@@ -150,11 +150,13 @@ def run_loop(
         for name, channel in truth.items():
             truth_arrays[name][k] = channel()
 
-        nonfinite, out_of_range = _divergence(obs, divergence_limit)
         checked = k % WARNING_CHECK_PERIODS == 0 or k == n_periods
-        fatal = _fatal_warnings(plant) if checked else np.zeros_like(nonfinite)
-        bad = (nonfinite | out_of_range | fatal) & (diverged_index < 0)
-        if bad.any():
+        # fast path: |q| < limit is False for NaN too, so two reductions clear a healthy step
+        healthy = (np.abs(obs.position) < divergence_limit).all() and np.isfinite(obs.interface).all()
+        if not healthy or checked:
+            nonfinite, out_of_range = _divergence(obs, divergence_limit)
+            fatal = _fatal_warnings(plant) if checked else np.zeros_like(nonfinite)
+            bad = (nonfinite | out_of_range | fatal) & (diverged_index < 0)
             for i in np.flatnonzero(bad):
                 diverged_index[i] = k
                 reasons[i] = (
