@@ -100,6 +100,7 @@ def run_loop(
     truth: dict[str, Channel] | None = None,
     divergence_limit: float = 1e3,
     progress: Progress | None = None,
+    command_out: np.ndarray | None = None,
 ) -> LoopRecord:
     """Run the closed loop for n_periods control periods.
 
@@ -113,6 +114,8 @@ def run_loop(
         truth: ground-truth channels to record each period, name -> () -> (B, ...).
         divergence_limit: bound on |bus coordinate| (m, rad) beyond which a sim diverged.
         progress: called with the completed fraction, about PROGRESS_UPDATES times.
+        command_out: a live (B, n) view the command is written to (default ``plant.ctrl``;
+            e.g. a mocap coordinate for a kinematic actuator).
 
     Returns:
         The record; it ends early when every simulation has diverged.
@@ -131,12 +134,12 @@ def run_loop(
 
     position, applied, interface = alloc(obs.position), alloc(obs.applied), alloc(obs.interface)
     moment_bus = alloc(obs.interface_moment_bus) if obs.interface_moment_bus is not None else None
-    command = np.full((n_periods, *obs.applied.shape), np.nan)
     truth_arrays = {name: alloc(channel()) for name, channel in truth.items()}
     diverged_index = np.full(nsim, -1)
     reasons = [""] * nsim
     every = max(1, n_periods // PROGRESS_UPDATES)
-    ctrl = plant.ctrl
+    ctrl = plant.ctrl if command_out is None else command_out
+    command = np.full((n_periods, *ctrl.shape), np.nan)
 
     last = n_periods
     for k in range(n_samples):

@@ -10,14 +10,15 @@ import mujoco
 import numpy as np
 
 from wbc_mujoco import naming as nm
-from wbc_mujoco.build import build_spacecraft, compile_model
+from wbc_mujoco.build import build_chain, build_spacecraft, compile_model
 from wbc_mujoco.controllers import Controller
 from wbc_mujoco.errors import ParameterError
-from wbc_mujoco.params import SimulationParams, SpacecraftParams
+from wbc_mujoco.params import ChainParams, SimulationParams, SpacecraftParams
 from wbc_mujoco.plant import SinglePlant
 from wbc_mujoco.references import Reference
 from wbc_mujoco.runner import Channel, Progress, run_loop
-from wbc_mujoco.sensors import SpacecraftSensors
+from wbc_mujoco.scenario import Scenario
+from wbc_mujoco.sensors import ChainSensors, SpacecraftSensors
 from wbc_mujoco.trajectory import Trajectory
 
 _INTEGRATORS = {
@@ -117,3 +118,95 @@ def simulate_spacecraft(
         **(meta or {}),
     }
     return record.sim(0, reference, info)
+
+
+def chain_model(params: ChainParams, ideal_actuator: bool, sim: SimulationParams) -> mujoco.MjModel:
+    return configure(compile_model(build_chain(params, ideal_actuator=ideal_actuator)), sim)
+
+
+def chain_command_view(plant: SinglePlant, ideal_actuator: bool) -> np.ndarray:
+    """Where a chain controller's (B, 1) command goes: the motor, or the mocap actuator's x."""
+    return plant.mocap_pos[:, 0, 0:1] if ideal_actuator else plant.ctrl
+
+
+def chain_truth(model: mujoco.MjModel, plant: SinglePlant, n_masses: int) -> dict[str, Channel]:
+    ids = np.array([model.body(nm.chain_mass(i)).id for i in range(1, n_masses + 1)])
+    actuator = model.body(nm.CHAIN_ACTUATOR_BODY).id
+    xpos = plant.bind("xpos")
+    energy = plant.bind("energy")
+    return {
+        "actuator_x": lambda: xpos[:, actuator, 0],
+        "mass_x": lambda: xpos[:, ids, 0],
+        "energy_j": lambda: energy.sum(axis=1),
+    }
+
+
+def simulate_chain(
+    params: ChainParams,
+    controller: Controller,
+    reference: Reference,
+    horizon_s: float,
+    sim: SimulationParams | None = None,
+    ideal_actuator: bool = False,
+    progress: Progress | None = None,
+    meta: dict[str, Any] | None = None,
+) -> Trajectory:
+    """Build a 1-D chain, run the closed loop from rest, return its trajectory.
+
+    With ``ideal_actuator`` the command is the actuator position (a mocap body placed
+    there); otherwise it is the force on the actuator mass.
+    """
+    sim = sim or SimulationParams()
+    n_periods = n_periods_for(horizon_s, sim)
+    model = chain_model(params, ideal_actuator, sim)
+    plant = SinglePlant(model)
+    sensors = ChainSensors(model)
+    record = run_loop(
+        plant,
+        sensors.read,
+        controller,
+        n_periods,
+        sim.control_period_steps,
+        sim.control_period_s,
+        truth=chain_truth(model, plant, len(params.masses_kg)),
+        divergence_limit=sim.divergence_limit,
+        progress=progress,
+        command_out=chain_command_view(plant, ideal_actuator),
+    )
+    info = {
+        "kind": "chain",
+        "model": params.name,
+        "timestep_s": sim.timestep_s,
+        "integrator": sim.integrator,
+        "control_period_steps": sim.control_period_steps,
+        "ideal_actuator": ideal_actuator,
+        "rest_x": [i * params.gap_m for i in range(1, len(params.masses_kg) + 1)],
+        **(meta or {}),
+    }
+    return record.sim(0, reference, info)
+
+
+def run_scenario(scenario: Scenario, progress: Progress | None = None) -> Trajectory:
+    """Run a loaded ``Scenario`` (spacecraft or chain) from rest."""
+    meta = {"scenario": scenario.id}
+    if scenario.spacecraft is not None:
+        return simulate_spacecraft(
+            scenario.spacecraft,
+            scenario.make_controller(),
+            scenario.reference,
+            scenario.horizon_s,
+            scenario.simulation,
+            progress=progress,
+            meta=meta,
+        )
+    assert scenario.chain is not None
+    return simulate_chain(
+        scenario.chain,
+        scenario.make_controller(),
+        scenario.reference,
+        scenario.horizon_s,
+        scenario.simulation,
+        ideal_actuator=scenario.actuator == "ideal",
+        progress=progress,
+        meta=meta,
+    )

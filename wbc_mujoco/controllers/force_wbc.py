@@ -24,6 +24,7 @@ from typing import Final, Literal
 
 import numpy as np
 
+from wbc_mujoco.controllers.linear import Layout, LinearForm
 from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.params import (
     TABLE1_KD_N_PER_M,
@@ -55,6 +56,9 @@ class ForceWbcGains:
         z0: flexible-side impedance Z0 per axis (same units).
         use_interface: include the interface-load term of Eq. 11 (False: Eq. 10).
         moment_axis: point about which M0 is taken for the theta loop.
+        thrust_moment_in_torque_integral: not in the paper. The theta loop integrates the
+            whole external moment about the system mass centre, M_c + (p_bus - p_com) x f_c
+            (all sensed at the bus), instead of M_c alone (Eq. 14c as written).
     """
 
     k0: tuple[float, ...]
@@ -62,6 +66,7 @@ class ForceWbcGains:
     z0: tuple[float, ...]
     use_interface: bool = True
     moment_axis: MomentAxis = "system_com"
+    thrust_moment_in_torque_integral: bool = False
 
     def __post_init__(self) -> None:
         for name in ("k0", "zc", "z0"):
@@ -131,6 +136,7 @@ class ForceWbc:
         self._inv_zc = 1.0 / np.array(gains.zc)
         self._inv_z0 = 1.0 / np.array(gains.z0) if gains.use_interface else np.zeros(len(gains.z0))
         self._bus_axis = gains.moment_axis == "bus_centre"
+        self._thrust_moment = gains.thrust_moment_in_torque_integral
         self.reset()
 
     def reset(self) -> None:
@@ -149,6 +155,15 @@ class ForceWbc:
             return load
         return obs.interface
 
+    def torque_load(self, obs: Observation) -> np.ndarray:
+        """(B, n) the applied load each loop integrates (see thrust_moment_in_torque_integral)."""
+        if not self._thrust_moment:
+            return obs.applied
+        arm = obs.position[:, :2] - obs.system_com
+        load = obs.applied.copy()
+        load[:, 2] += arm[:, 0] * obs.applied[:, 1] - arm[:, 1] * obs.applied[:, 0]
+        return load
+
     def __call__(self, t: float, obs: Observation) -> np.ndarray:
         f0 = self.interface_load(obs)
         if self.int_fc is None or self.int_f0 is None or self._f0_prev is None:
@@ -156,7 +171,7 @@ class ForceWbc:
             self.int_f0 = np.zeros_like(f0)
         else:
             dt = t - self._t_prev
-            self.int_fc += obs.applied * dt
+            self.int_fc += self.torque_load(obs) * dt
             self.int_f0 += 0.5 * dt * (f0 + self._f0_prev)
         self._f0_prev = f0.copy()
         self._t_prev = t
@@ -165,3 +180,37 @@ class ForceWbc:
         c = 0.5 * self.reference(t) + b
         self.wave_b = b
         return self._k0 * (c - q0)
+
+    def linear_form(self, period_s: float, layout: Layout, at: Observation | None = None) -> LinearForm:
+        """The discrete loop as a state-space system; state (Ic, I0, f0_prev) per axis.
+
+        ``at`` is the observation at the operating point (needed only for the thrust-moment
+        variant, whose lever arm is taken there; the product with the force is 2nd order).
+        """
+        n = len(self.gains.k0)
+        A, B = np.zeros((3 * n, 3 * n)), np.zeros((3 * n, layout.size))
+        C, D = np.zeros((n, 3 * n)), np.zeros((n, layout.size))
+        for i in range(n):
+            ic, i0, fp = i, n + i, 2 * n + i
+            f0 = (
+                layout.interface_moment_bus
+                if (self._bus_axis and layout.moment_bus and i == n - 1)
+                else layout.interface(i)
+            )
+            A[ic, ic] = 1.0
+            B[ic, layout.applied(i)] = period_s  # Ic_k = Ic_(k-1) + dt * applied_k
+            if self._thrust_moment and i == 2:
+                if at is None:
+                    raise ValueError("the thrust-moment variant needs the operating point (at=...)")
+                arm = at.position[0, :2] - at.system_com[0]
+                B[ic, layout.applied(1)] += period_s * arm[0]
+                B[ic, layout.applied(0)] -= period_s * arm[1]
+            A[i0, i0] = 1.0
+            A[i0, fp] = 0.5 * period_s  # I0_k = I0_(k-1) + dt/2 (f0_k + f0_(k-1))
+            B[i0, f0] = 0.5 * period_s
+            B[fp, f0] = 1.0
+            k0 = self._k0[i]
+            C[i, ic] = -0.5 * k0 * self._inv_zc[i]  # f = k0 (r/2 + b - q0), b = (q0 - Ic/Zc + I0/Z0)/2
+            C[i, i0] = 0.5 * k0 * self._inv_z0[i]
+            D[i, layout.position(i)] = -0.5 * k0
+        return LinearForm(A, B, C, D)

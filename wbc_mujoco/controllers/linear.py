@@ -1,0 +1,64 @@
+"""Linear state-space form of a discrete controller, for the closed-loop stability analysis.
+
+At control step k a controller with state xi reads the measurement vector y_k and does
+
+    xi_k = A xi_(k-1) + B y_k
+    u_k  = C xi_k + D y_k         (+ reference terms, which do not affect stability)
+
+The measurement vector is the observation flattened in a fixed order (see ``Layout``):
+position (n), applied (n), interface (n) and, for the spacecraft, the interface moment
+about the bus centre (1).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from wbc_mujoco.sensors import Observation
+
+
+@dataclass(frozen=True)
+class Layout:
+    """Index map of the measurement vector for n controlled axes."""
+
+    n: int
+    moment_bus: bool = False
+
+    @property
+    def size(self) -> int:
+        return 3 * self.n + (1 if self.moment_bus else 0)
+
+    def position(self, i: int) -> int:
+        return i
+
+    def applied(self, i: int) -> int:
+        return self.n + i
+
+    def interface(self, i: int) -> int:
+        return 2 * self.n + i
+
+    @property
+    def interface_moment_bus(self) -> int:
+        if not self.moment_bus:
+            raise ValueError("this layout has no bus-centre moment")
+        return 3 * self.n
+
+    def vector(self, obs: Observation) -> np.ndarray:
+        """(B, size) measurement vectors of an observation."""
+        parts = [obs.position, obs.applied, obs.interface]
+        if self.moment_bus:
+            assert obs.interface_moment_bus is not None
+            parts.append(obs.interface_moment_bus[:, None])
+        return np.concatenate(parts, axis=1)
+
+
+@dataclass(frozen=True)
+class LinearForm:
+    """xi_k = A xi_(k-1) + B y_k, u_k = C xi_k + D y_k."""
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
