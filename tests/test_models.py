@@ -7,7 +7,7 @@ from pathlib import Path
 
 from conftest import MODELS, SCENARIOS
 
-from wbc_mujoco.models import spacecraft_in, stale_models, write_models
+from wbc_mujoco.models import models_in, stale_models, write_models
 
 
 def test_committed_models_are_fresh() -> None:
@@ -15,7 +15,7 @@ def test_committed_models_are_fresh() -> None:
 
 
 def test_every_spacecraft_of_the_scenarios_has_a_model_file() -> None:
-    for name in spacecraft_in(SCENARIOS):
+    for name in models_in(SCENARIOS):
         assert (MODELS / f"{name}.xml").is_file()
 
 

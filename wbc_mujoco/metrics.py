@@ -9,6 +9,8 @@ Definitions (for a point p with start p0 and target p*, over samples t_0..T):
   (None if it does not hold at T, or if Delta = 0).
 * overshoot % = 100 max(0, max_t ((p - p0) . (p* - p0)) / Delta^2 - 1).
 * residual: max over [T - 5 s, T] of |p - mean p| (the whole run if shorter).
+* rise time (chains): from 10 % to 90 % of the way to the target along p* - p0.
+* tracking (spacecraft): RMS and max of |bus - r(t)| while the reference moves.
 """
 
 from __future__ import annotations
@@ -80,6 +82,31 @@ def point_metrics(time_s: np.ndarray, p: np.ndarray, target: np.ndarray) -> Poin
     )
 
 
+def rise_time(
+    time_s: np.ndarray, p: np.ndarray, target: np.ndarray, low: float = 0.1, high: float = 0.9
+) -> float | None:
+    """Time from the first crossing of low to the first crossing of high (fractions of the way)."""
+    p = _as_points(p)
+    target = np.atleast_1d(np.asarray(target, dtype=float))
+    span = target - p[0]
+    delta2 = float(span @ span)
+    if delta2 == 0:
+        return None
+    progress = ((p - p[0]) @ span) / delta2
+    above_low, above_high = np.flatnonzero(progress >= low), np.flatnonzero(progress >= high)
+    if above_low.size == 0 or above_high.size == 0:
+        return None
+    return float(time_s[above_high[0]] - time_s[above_low[0]])
+
+
+def tracking_error(time_s: np.ndarray, p: np.ndarray, reference: np.ndarray) -> dict[str, float]:
+    """RMS and max of |p - r| from the start until the reference stops moving."""
+    moving = np.flatnonzero(np.any(reference != reference[-1], axis=1))
+    stop = int(moving[-1]) + 1 if moving.size else 0
+    error = np.linalg.norm(p[: stop + 1] - reference[: stop + 1], axis=1)
+    return {"rms_m": float(np.sqrt(np.mean(error**2))), "max_m": float(error.max()), "until_s": float(time_s[stop])}
+
+
 def rigid_target(p0: np.ndarray, bus0: np.ndarray, final_ref: np.ndarray) -> np.ndarray:
     """Where points p0 (..., 2) go if the spacecraft moves rigidly by (x, y, theta).
 
@@ -138,4 +165,38 @@ def spacecraft_metrics(traj: Trajectory) -> dict[str, Any]:
     out["attitude"] = attitude_metrics(traj)
     out.update(_effort(traj))
     out["energy_final_j"] = float(traj.truth["energy_j"][-1])
+    out["tracking"] = tracking_error(t, bus, traj.reference[:, :2])
     return out
+
+
+def chain_metrics(traj: Trajectory) -> dict[str, Any]:
+    """Metrics of a 1-D chain run: the actuator and every mass, the f0 impulse, effort."""
+    t = traj.time_s
+    r_final = float(traj.reference[-1, 0])
+    rest = [0.0, *traj.meta["rest_x"]]
+    paths = {
+        "actuator": traj.truth["actuator_x"],
+        **{f"m{i + 1}": traj.truth["mass_x"][:, i] for i in range(traj.truth["mass_x"].shape[1])},
+    }
+    out: dict[str, Any] = {}
+    for (name, p), x_rest in zip(paths.items(), rest, strict=True):
+        target = np.array([x_rest + r_final])
+        entry: dict[str, float | None] = point_metrics(t, p, target).as_dict("m")
+        entry["rise_time_s"] = rise_time(t, p, target)
+        out[name] = entry
+    f0 = traj.interface[:, 0]
+    out["f0_impulse_ns"] = float(np.sum(0.5 * (f0[1:] + f0[:-1])) * traj.period_s)
+    if traj.meta.get("ideal_actuator"):
+        out["force_peak_n"] = out["force_impulse_ns"] = None
+    else:
+        force = np.abs(traj.command[:, 0])
+        out["force_peak_n"] = float(force.max(initial=0.0))
+        out["force_impulse_ns"] = float(force.sum() * traj.period_s)
+    out["energy_final_j"] = float(traj.truth["energy_j"][-1])
+    out["energy_peak_j"] = float(traj.truth["energy_j"].max())
+    return out
+
+
+def run_metrics(traj: Trajectory) -> dict[str, Any]:
+    """The metrics for the kind of plant the trajectory comes from."""
+    return chain_metrics(traj) if traj.meta.get("kind") == "chain" else spacecraft_metrics(traj)

@@ -1,9 +1,9 @@
 """Scenario files (TOML) -> validated, frozen descriptions of a run.
 
-A scenario names the spacecraft, the controller, the reference and the simulation
-settings; every field the paper leaves open is a field here. Unknown keys are errors, and
-every error is one line: ``FILE: FIELD = VALUE: what is allowed``. See ``scenarios/`` for
-examples and the README for the schema.
+A scenario names the plant (a planar spacecraft or a 1-D chain), the controller, the
+reference and the simulation settings; every field the paper leaves open is a field here.
+Unknown keys are errors, and every error is one line: ``FILE: FIELD = VALUE: what is
+allowed``. See ``scenarios/`` for examples and the README for the schema.
 """
 
 from __future__ import annotations
@@ -13,50 +13,82 @@ import tomllib
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any, Final, TypeVar
 
-from wbc_mujoco.controllers.force_wbc import ForceWbc, ForceWbcGains
+from wbc_mujoco.controller_specs import CHAIN_CONTROLLERS, SPACECRAFT_CONTROLLERS, ControllerSpec
+from wbc_mujoco.controllers import Controller
 from wbc_mujoco.errors import ParameterError, ScenarioError
-from wbc_mujoco.params import AppendageParams, BusParams, SimulationParams, SpacecraftParams, check_positive
+from wbc_mujoco.params import (
+    AppendageParams,
+    BusParams,
+    ChainParams,
+    SimulationParams,
+    SpacecraftParams,
+    check_non_negative,
+    check_positive,
+)
 from wbc_mujoco.references import Constant, PiecewiseLinear, Ramp, Reference, Signal, path_through_waypoints
 
 T = TypeVar("T")
-PLANAR_AXES = ("x", "y", "theta")
-CONTROLLER_TYPES = ("force_wbc",)
+PLANAR_AXES: Final = ("x", "y", "theta")
+KINDS: Final = ("spacecraft", "chain")
+ACTUATORS: Final = ("force", "ideal")
+OUTCOMES: Final = ("settles", "bus_settles", "vibrates", "unstable")
+DEFAULT_TARGET_TOLERANCE_M: Final = 5e-3
 
 
 @dataclass(frozen=True)
-class ForceWbcSpec:
-    """The [controller] table of a force-WBC scenario (defaults: the core issue's)."""
+class Expectation:
+    """What the scenario's own test asserts (the ``[expect]`` table).
 
-    k0x_n_per_m: float = 1000.0
-    k0y_n_per_m: float = 1000.0
-    kt_nm_per_rad: float = 500.0
-    moment_axis: str = "system_com"
-    use_interface: bool = True
-    design_kx_n_per_m: float = 7000.0
-    design_ky_n_per_m: float = 8000.0
-    design_kd_n_per_m: float = 10000.0
-    design_mass_kg: float = 0.2
-    zc_override: tuple[float | None, float | None, float | None] = (None, None, None)
-    z0_override: tuple[float | None, float | None, float | None] = (None, None, None)
+    Attributes:
+        outcome: ``settles``: every point ends within target_tolerance_m of its target
+            and settles. ``bus_settles``: the bus does, and the structure comes to rest as
+            a rigid body, rotated by a final attitude error. ``vibrates``: no mode grows, but a
+            residual vibration outlasts the run, at the frequency and decay rate of a lightly
+            damped mode of the analysis.
+            ``unstable``: the closed loop has a growing mode, and the simulation's energy
+            grows at the analysed rate.
+        target_tolerance_m: final-error bound for the points that must reach the target (m).
+    """
 
-    def gains(self, bus: BusParams) -> ForceWbcGains:
-        base = ForceWbcGains.planar(
-            bus,
-            self.k0x_n_per_m,
-            self.k0y_n_per_m,
-            self.kt_nm_per_rad,
-            self.design_kx_n_per_m,
-            self.design_ky_n_per_m,
-            self.design_kd_n_per_m,
-            self.design_mass_kg,
-            use_interface=self.use_interface,
-            moment_axis=self.moment_axis,
-        )
-        zc = tuple(o if o is not None else z for o, z in zip(self.zc_override, base.zc, strict=True))
-        z0 = tuple(o if o is not None else z for o, z in zip(self.z0_override, base.z0, strict=True))
-        return dataclasses.replace(base, zc=zc, z0=z0)
+    outcome: str = "settles"
+    target_tolerance_m: float = DEFAULT_TARGET_TOLERANCE_M
+
+    def __post_init__(self) -> None:
+        if self.outcome not in OUTCOMES:
+            raise ParameterError("outcome", self.outcome, f"must be one of {', '.join(OUTCOMES)}")
+        check_positive("target_tolerance_m", self.target_tolerance_m)
+
+
+@dataclass(frozen=True)
+class PaperClaim:
+    """What the paper says of this case (the ``[paper]`` table), for the report.
+
+    Attributes:
+        figure: e.g. "Fig. 9".
+        claim: the paper's words.
+        stable: the paper says the closed loop is stable (True) or unstable (False).
+        settles: the paper says the system settles at its target.
+        settling_time_max_s: the paper's bound on the settling time of the furthest points.
+        attitude_error_max_rad: the paper's bound on the final attitude error.
+    """
+
+    figure: str = ""
+    claim: str = ""
+    stable: bool | None = None
+    settles: bool | None = None
+    settling_time_max_s: float | None = None
+    attitude_error_max_rad: float | None = None
+
+    def __post_init__(self) -> None:
+        for name in ("stable", "settles"):
+            value = getattr(self, name)
+            if value is not None and not isinstance(value, bool):
+                raise ParameterError(name, value, "must be true or false")
+        for name in ("settling_time_max_s", "attitude_error_max_rad"):
+            if getattr(self, name) is not None:
+                check_non_negative(name, getattr(self, name))
 
 
 @dataclass(frozen=True)
@@ -66,26 +98,42 @@ class Scenario:
     Attributes:
         id: scenario identifier (the file stem unless the file says otherwise).
         title: one line for reports.
+        kind: ``spacecraft`` or ``chain``.
         horizon_s: simulated time.
         simulation: physics and loop settings.
-        spacecraft: the spacecraft.
-        controller: the controller settings.
-        reference: x, y, theta references.
+        controller: the controller spec.
+        reference: (x, y, theta) for a spacecraft, (x,) for a chain.
+        spacecraft: the spacecraft (kind spacecraft).
+        chain: the chain (kind chain).
+        actuator: ``force`` (a mass driven by a force) or ``ideal`` (kinematic), chains only.
+        expect: what the scenario's test asserts.
+        paper: the paper's claim for the report.
         source: the file it came from, if any.
     """
 
     id: str
     title: str
+    kind: str
     horizon_s: float
     simulation: SimulationParams
-    spacecraft: SpacecraftParams
-    controller: ForceWbcSpec
+    controller: ControllerSpec
     reference: Reference
+    spacecraft: SpacecraftParams | None = None
+    chain: ChainParams | None = None
+    actuator: str = "force"
+    expect: Expectation = field(default_factory=Expectation)
+    paper: PaperClaim = field(default_factory=PaperClaim)
     source: Path | None = None
-    paper: dict[str, Any] = field(default_factory=dict)
 
-    def make_controller(self) -> ForceWbc:
-        return ForceWbc(self.controller.gains(self.spacecraft.bus), self.reference)
+    @property
+    def plant_params(self) -> BusParams | ChainParams:
+        if self.spacecraft is not None:
+            return self.spacecraft.bus
+        assert self.chain is not None
+        return self.chain
+
+    def make_controller(self) -> Controller:
+        return self.controller.make(self.plant_params, self.reference)
 
 
 def _fields(cls: type) -> list[str]:
@@ -138,31 +186,20 @@ def _spacecraft(table: dict[str, Any]) -> SpacecraftParams:
         raise err.within("spacecraft") from None
 
 
-_IMPEDANCE_KEYS = {f"zc{a}": a for a in ("x", "y", "t")} | {f"z0{a}": a for a in ("x", "y", "t")}
+def _chain(table: dict[str, Any]) -> tuple[ChainParams, str]:
+    body = {k: v for k, v in table.items() if k != "actuator"}
+    actuator = table.get("actuator", "force")
+    if actuator not in ACTUATORS:
+        raise ParameterError("chain.actuator", actuator, f"must be one of {', '.join(ACTUATORS)}")
+    return _construct(ChainParams, body, "chain", _fields(ChainParams)), actuator
 
 
-def _controller(table: dict[str, Any]) -> ForceWbcSpec:
+def _controller(table: dict[str, Any], registry: dict[str, type]) -> ControllerSpec:
     kind = table.get("type", "force_wbc")
-    if kind not in CONTROLLER_TYPES:
-        raise ParameterError("controller.type", kind, f"must be one of {', '.join(CONTROLLER_TYPES)}")
-    plain = {k: v for k, v in table.items() if k != "type" and k not in _IMPEDANCE_KEYS}
-    allowed = [f for f in _fields(ForceWbcSpec) if not f.endswith("_override")]
-    _check_keys(plain, allowed + list(_IMPEDANCE_KEYS), "controller")
-    zc: list[float | None] = [None, None, None]
-    z0: list[float | None] = [None, None, None]
-    for key, axis in _IMPEDANCE_KEYS.items():
-        if key in table:
-            check_positive(f"controller.{key}", table[key])
-            (zc if key.startswith("zc") else z0)["xyt".index(axis)] = table[key]
-    spec = _construct(
-        ForceWbcSpec,
-        {**plain, "zc_override": tuple(zc), "z0_override": tuple(z0)},
-        "controller",
-        allowed + ["zc_override", "z0_override"],
-    )
-    if not isinstance(spec.use_interface, bool):
-        raise ParameterError("controller.use_interface", spec.use_interface, "must be true or false")
-    return spec
+    if kind not in registry:
+        raise ParameterError("controller.type", kind, f"must be one of {', '.join(registry)}")
+    cls = registry[kind]
+    return _construct(cls, {k: v for k, v in table.items() if k != "type"}, "controller", _fields(cls))
 
 
 def _signal(table: dict[str, Any], where: str) -> Signal:
@@ -173,13 +210,12 @@ def _signal(table: dict[str, Any], where: str) -> Signal:
     if kind == "constant":
         return _construct(Constant, body, where, _fields(Constant))
     if kind == "piecewise_linear":
-        _check_keys(body, ["times_s", "values"], where)
         return _construct(PiecewiseLinear, body, where, _fields(PiecewiseLinear))
     raise ParameterError(f"{where}.type", kind, "must be one of ramp, constant, piecewise_linear")
 
 
-def _reference(table: dict[str, Any]) -> Reference:
-    allowed = [*PLANAR_AXES, "path"]
+def _reference(table: dict[str, Any], axes: tuple[str, ...]) -> Reference:
+    allowed = [*axes, "path"] if "y" in axes else list(axes)
     _check_keys(table, allowed, "reference")
     signals: dict[str, Signal] = {}
     if "path" in table:
@@ -196,37 +232,74 @@ def _reference(table: dict[str, Any]) -> Reference:
             )
         except ParameterError as err:
             raise err.within("reference.path") from None
-    for axis in PLANAR_AXES:
+    for axis in axes:
         if axis in table:
             sub = table[axis]
             if not isinstance(sub, dict):
                 raise ParameterError(f"reference.{axis}", sub, "must be a table")
             signals[axis] = _signal(sub, f"reference.{axis}")
-    return Reference(tuple(signals.get(a, Constant(0.0)) for a in PLANAR_AXES))
+    return Reference(tuple(signals.get(a, Constant(0.0)) for a in axes))
 
 
-TOP_LEVEL = ["id", "title", "horizon_s", "simulation", "spacecraft", "controller", "reference", "paper"]
+TOP_LEVEL: Final = [
+    "id",
+    "title",
+    "kind",
+    "horizon_s",
+    "simulation",
+    "spacecraft",
+    "chain",
+    "controller",
+    "reference",
+    "expect",
+    "paper",
+]
 
 
 def parse_scenario(doc: dict[str, Any], scenario_id: str, source: Path | None = None) -> Scenario:
     """A scenario from a parsed TOML document; raises ParameterError on bad fields."""
     _check_keys(doc, TOP_LEVEL, "")
+    kind = doc.get("kind", "spacecraft")
+    if kind not in KINDS:
+        raise ParameterError("kind", kind, f"must be one of {', '.join(KINDS)}")
     horizon = doc.get("horizon_s")
     check_positive("horizon_s", horizon)  # type: ignore[arg-type]
     sim = _construct(SimulationParams, _table(doc, "simulation", ""), "simulation", _fields(SimulationParams))
     ident = doc.get("id", scenario_id)
     if not isinstance(ident, str) or not ident:
         raise ParameterError("id", ident, "must be a non-empty string")
+    common: dict[str, Any] = {
+        "id": ident,
+        "title": str(doc.get("title", ident)),
+        "kind": kind,
+        "horizon_s": float(horizon),  # type: ignore[arg-type]
+        "simulation": sim,
+        "expect": _construct(Expectation, _table(doc, "expect", ""), "expect", _fields(Expectation)),
+        "paper": _construct(PaperClaim, _table(doc, "paper", ""), "paper", _fields(PaperClaim)),
+        "source": source,
+    }
+    if kind == "spacecraft":
+        if "chain" in doc:
+            raise ParameterError("chain", "...", 'only for kind = "chain"')
+        return Scenario(
+            **common,
+            spacecraft=_spacecraft(_table(doc, "spacecraft", "")),
+            controller=_controller(_table(doc, "controller", ""), SPACECRAFT_CONTROLLERS),
+            reference=_reference(_table(doc, "reference", ""), PLANAR_AXES),
+        )
+    if "spacecraft" in doc:
+        raise ParameterError("spacecraft", "...", 'only for kind = "spacecraft"')
+    chain, actuator = _chain(_table(doc, "chain", ""))
+    controller = _controller(_table(doc, "controller", ""), CHAIN_CONTROLLERS)
+    needs_ideal = type(controller).__name__ == "IdealWbcSpec"
+    if needs_ideal != (actuator == "ideal"):
+        raise ParameterError("chain.actuator", actuator, 'must be "ideal" exactly when controller.type = "ideal_wbc"')
     return Scenario(
-        id=ident,
-        title=str(doc.get("title", ident)),
-        horizon_s=float(horizon),  # type: ignore[arg-type]
-        simulation=sim,
-        spacecraft=_spacecraft(_table(doc, "spacecraft", "")),
-        controller=_controller(_table(doc, "controller", "")),
-        reference=_reference(_table(doc, "reference", "")),
-        source=source,
-        paper=_table(doc, "paper", ""),
+        **common,
+        chain=chain,
+        actuator=actuator,
+        controller=controller,
+        reference=_reference(_table(doc, "reference", ""), ("x",)),
     )
 
 
