@@ -37,6 +37,8 @@ def test_run_writes_the_documented_json(tmp_path: Path) -> None:
     assert "tip_left" in result.stdout and "settling" in result.stdout
     summary = json.loads(out.read_text())
     assert summary["scenario"] == "fig09_xy_translation" and summary["stable"] is True
+    assert summary["max_growth_rate_per_s"] < 0 and summary["stability"]["invariants_removed"] >= 1
+    assert summary["run"]["diverged"] is False
     m = summary["metrics"]
     for point in ("bus", "tip_left", "tip_right"):
         assert set(m[point]) == {"final_error_m", "settling_time_s", "overshoot_pct", "residual_m"}
@@ -102,3 +104,17 @@ def test_models_check_fails_on_a_stale_file(tmp_path: Path) -> None:
     assert result.returncode == 1 and "stale: models/table1.xml" in result.stderr
     assert cli("models", cwd=tmp_path).returncode == 0
     assert cli("models", "--check", cwd=tmp_path).returncode == 0
+
+
+def test_chain_run_and_stability_commands(tmp_path: Path) -> None:
+    chain = ROOT / "scenarios" / "fig03_pid_subcontroller_m0_50.toml"
+    out = tmp_path / "s.json"
+    result = cli("run", str(chain), "--json", str(out))
+    assert result.returncode == 3  # it diverges, as the analysis says it must
+    summary = json.loads(out.read_text())
+    assert summary["stable"] is False and summary["max_growth_rate_per_s"] > 0
+    assert set(summary["metrics"]["m2"]) >= {"final_error_m", "settling_time_s", "rise_time_s"}
+    result = cli("stability", str(chain))
+    assert result.returncode == 0 and "UNSTABLE" in result.stdout
+    result = cli("run", str(chain), "--rrd", str(tmp_path / "x.rrd"))
+    assert result.returncode == 2 and "--rrd" in result.stderr and "Traceback" not in result.stderr

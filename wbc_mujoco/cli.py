@@ -19,8 +19,9 @@ from wbc_mujoco.models import stale_models, write_models
 from wbc_mujoco.params import INTEGRATORS
 from wbc_mujoco.runner import Progress
 from wbc_mujoco.scenario import Scenario, load_scenario
-from wbc_mujoco.simulate import simulate_spacecraft
-from wbc_mujoco.summary import format_table, summarize
+from wbc_mujoco.simulate import run_scenario
+from wbc_mujoco.stability import analyse
+from wbc_mujoco.summary import format_stability, format_table, summarize
 
 EXIT_OK = 0
 EXIT_STALE = 1
@@ -63,19 +64,14 @@ def _run(args: argparse.Namespace) -> int:
     show = args.progress if args.progress is not None else sys.stderr.isatty()
     progress = _progress_bar(scenario.id) if show else None
     start = time.perf_counter()
-    traj = simulate_spacecraft(
-        scenario.spacecraft,
-        scenario.make_controller(),
-        scenario.reference,
-        scenario.horizon_s,
-        scenario.simulation,
-        progress=progress,
-        meta={"scenario": scenario.id},
-    )
-    summary = summarize(scenario, traj, time.perf_counter() - start)
+    traj = run_scenario(scenario, progress=progress)
+    wall = time.perf_counter() - start
+    summary = summarize(scenario, traj, analyse(scenario), wall)
     if args.json:
         write_json(args.json, summary)
     if args.rrd:
+        if scenario.spacecraft is None:
+            raise ParameterError("--rrd", str(args.rrd), "recordings are made for spacecraft scenarios only")
         from wbc_mujoco.rerun_log import write_recording  # imported only when asked: rerun is heavy
 
         write_recording(traj, scenario.spacecraft, args.rrd)
@@ -86,6 +82,31 @@ def _run(args: argparse.Namespace) -> int:
             file=sys.stderr,
         )
         return EXIT_DIVERGED
+    return EXIT_OK
+
+
+def _stability(args: argparse.Namespace) -> int:
+    scenario = load_scenario(args.scenario)
+    result = analyse(scenario).as_dict()
+    if args.json:
+        write_json(args.json, {"scenario": scenario.id, **result})
+    print(f"{scenario.id}: {scenario.title}")
+    print("\n".join(format_stability(result)))
+    print(f"  least-damped modes (control period {result['period_s'] * 1e3:g} ms):")
+    for mode in result["least_damped"]:
+        zeta = "-" if mode["damping_ratio"] is None else f"{mode['damping_ratio']:.3g}"
+        print(
+            f"    {mode['frequency_hz']:9.4f} Hz   growth {mode['growth_rate_per_s']:+.5g} 1/s   damping ratio {zeta}"
+        )
+    return EXIT_OK
+
+
+def _report(args: argparse.Namespace) -> int:
+    from wbc_mujoco.report import write_report
+
+    show = args.progress if args.progress is not None else sys.stderr.isatty()
+    path = write_report(args.scenarios, args.out, progress=_progress_bar("report") if show else None)
+    print(f"wrote {path}")
     return EXIT_OK
 
 
@@ -120,6 +141,22 @@ def build_parser() -> argparse.ArgumentParser:
         help="progress bar on stderr (default: when stderr is a terminal)",
     )
     run.set_defaults(func=_run)
+
+    stability = sub.add_parser("stability", help="eigen-analysis of a scenario's closed loop at its target")
+    stability.add_argument("scenario", type=Path)
+    stability.add_argument("--json", type=Path, metavar="PATH", help="write the analysis here (atomically)")
+    stability.set_defaults(func=_stability)
+
+    report = sub.add_parser("report", help="run every scenario and write a Markdown report")
+    report.add_argument("--scenarios", type=Path, default=Path("scenarios"), help="scenario directory")
+    report.add_argument("--out", type=Path, default=Path("out/report.md"), help="report file (Markdown)")
+    report.add_argument(
+        "--progress",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="progress bar on stderr (default: when stderr is a terminal)",
+    )
+    report.set_defaults(func=_report)
 
     models = sub.add_parser("models", help="regenerate models/*.xml from the scenarios (or --check them)")
     models.add_argument("--check", action="store_true", help="exit 1 if a committed model file is stale")
