@@ -4,6 +4,7 @@ the plant, the sensor reader and the loop, for spacecraft and 1-D chains."""
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Any
 
 import mujoco
@@ -18,7 +19,7 @@ from wbc_mujoco.plant import SinglePlant
 from wbc_mujoco.references import Reference
 from wbc_mujoco.runner import Channel, Progress, run_loop
 from wbc_mujoco.scenario import Scenario
-from wbc_mujoco.sensors import ChainSensors, SpacecraftSensors
+from wbc_mujoco.sensors import ChainSensors, Observation, SpacecraftSensors
 from wbc_mujoco.trajectory import Trajectory
 
 _INTEGRATORS = {
@@ -80,6 +81,41 @@ def spacecraft_truth(model: mujoco.MjModel, plant: SinglePlant, masses: list[str
     }
 
 
+def _run_single(
+    model: mujoco.MjModel,
+    read: Callable[[np.ndarray], Observation],
+    controller: Controller,
+    reference: Reference,
+    horizon_s: float,
+    sim: SimulationParams,
+    truth: Callable[[SinglePlant], dict[str, Channel]],
+    info: dict[str, Any],
+    progress: Progress | None,
+    command: Callable[[SinglePlant], np.ndarray] | None = None,
+) -> Trajectory:
+    """One closed-loop run of a configured model from rest."""
+    n_periods = n_periods_for(horizon_s, sim)
+    plant = SinglePlant(model)
+    record = run_loop(
+        plant,
+        read,
+        controller,
+        n_periods,
+        sim.control_period_steps,
+        sim.control_period_s,
+        truth=truth(plant),
+        divergence_limit=sim.divergence_limit,
+        progress=progress,
+        command_out=None if command is None else command(plant),
+    )
+    provenance = {
+        "timestep_s": sim.timestep_s,
+        "integrator": sim.integrator,
+        "control_period_steps": sim.control_period_steps,
+    }
+    return record.sim(0, reference, {**provenance, **info})
+
+
 def simulate_spacecraft(
     params: SpacecraftParams,
     controller: Controller,
@@ -91,33 +127,26 @@ def simulate_spacecraft(
 ) -> Trajectory:
     """Build the spacecraft, run the closed loop from rest, return its trajectory."""
     sim = sim or SimulationParams()
-    n_periods = n_periods_for(horizon_s, sim)
     model = configure(compile_model(build_spacecraft(params)), sim)
-    plant = SinglePlant(model)
-    sensors = SpacecraftSensors(model)
     names = mass_names(params)
-    record = run_loop(
-        plant,
-        sensors.read,
-        controller,
-        n_periods,
-        sim.control_period_steps,
-        sim.control_period_s,
-        truth=spacecraft_truth(model, plant, names),
-        divergence_limit=sim.divergence_limit,
-        progress=progress,
-    )
     info = {
         "kind": "spacecraft",
         "model": params.name,
-        "timestep_s": sim.timestep_s,
-        "integrator": sim.integrator,
-        "control_period_steps": sim.control_period_steps,
         "mass_names": names,
         "tips": tip_indices(params, names),
         **(meta or {}),
     }
-    return record.sim(0, reference, info)
+    return _run_single(
+        model,
+        SpacecraftSensors(model).read,
+        controller,
+        reference,
+        horizon_s,
+        sim,
+        lambda plant: spacecraft_truth(model, plant, names),
+        info,
+        progress,
+    )
 
 
 def chain_model(params: ChainParams, ideal_actuator: bool, sim: SimulationParams) -> mujoco.MjModel:
@@ -157,33 +186,26 @@ def simulate_chain(
     there); otherwise it is the force on the actuator mass.
     """
     sim = sim or SimulationParams()
-    n_periods = n_periods_for(horizon_s, sim)
     model = chain_model(params, ideal_actuator, sim)
-    plant = SinglePlant(model)
-    sensors = ChainSensors(model)
-    record = run_loop(
-        plant,
-        sensors.read,
-        controller,
-        n_periods,
-        sim.control_period_steps,
-        sim.control_period_s,
-        truth=chain_truth(model, plant, len(params.masses_kg)),
-        divergence_limit=sim.divergence_limit,
-        progress=progress,
-        command_out=chain_command_view(plant, ideal_actuator),
-    )
     info = {
         "kind": "chain",
         "model": params.name,
-        "timestep_s": sim.timestep_s,
-        "integrator": sim.integrator,
-        "control_period_steps": sim.control_period_steps,
         "ideal_actuator": ideal_actuator,
         "rest_x": [i * params.gap_m for i in range(1, len(params.masses_kg) + 1)],
         **(meta or {}),
     }
-    return record.sim(0, reference, info)
+    return _run_single(
+        model,
+        ChainSensors(model).read,
+        controller,
+        reference,
+        horizon_s,
+        sim,
+        lambda plant: chain_truth(model, plant, len(params.masses_kg)),
+        info,
+        progress,
+        command=lambda plant: chain_command_view(plant, ideal_actuator),
+    )
 
 
 def run_scenario(scenario: Scenario, progress: Progress | None = None) -> Trajectory:

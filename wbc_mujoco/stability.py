@@ -32,12 +32,12 @@ import mujoco
 import numpy as np
 
 from wbc_mujoco import naming as nm
-from wbc_mujoco.build import build_chain, build_spacecraft, compile_model
+from wbc_mujoco.build import build_spacecraft, compile_model
 from wbc_mujoco.controllers.linear import Layout
 from wbc_mujoco.metrics import rigid_target
 from wbc_mujoco.scenario import Scenario
 from wbc_mujoco.sensors import ChainSensors, Observation, SpacecraftSensors
-from wbc_mujoco.simulate import configure
+from wbc_mujoco.simulate import chain_model, configure
 
 FD_STEP: Final = 1e-6  # central differences: truncation ~1e-12, round-off ~1e-10 (relative)
 INVARIANT_TOL: Final = 1e-7  # |z - 1| below this is an exact invariant (FD error is ~1e-10)
@@ -238,7 +238,7 @@ def scenario_plant(scenario: Scenario) -> LinearisedPlant:
         layout = Layout(3, moment_bus=True)
     else:
         assert scenario.chain is not None
-        model = configure(compile_model(build_chain(scenario.chain, ideal_actuator=kinematic)), sim)
+        model = chain_model(scenario.chain, kinematic, sim)
         read = ChainSensors(model).read
         layout = Layout(1)
     # at rest on target: no force held, or the kinematic actuator held at the reference
