@@ -100,32 +100,6 @@ class SpacecraftSensors:
         resultant[1::2, 2] = self.attach_local[:, 0]
         self._resultant = resultant
 
-    def tensions(self, sensordata: np.ndarray) -> np.ndarray:
-        """(B, n_root) tension of each root spring [N], positive when stretched."""
-        length = sensordata[:, self._length]
-        rate = sensordata[:, self._rate]
-        return self.stiffness * (length - self.rest_length) + self.damping * rate
-
-    def loads(self, sensordata: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Force the bus applies to the appendage through each root spring, and where.
-
-        Returns:
-            forces: (B, n_root, 2) world-frame force of each root spring on its far end [N].
-            points: (B, n_root, 2) world position of each attachment point [m].
-        """
-        theta = sensordata[:, self._theta]
-        cos, sin = np.cos(theta)[:, None], np.sin(theta)[:, None]
-        vec = sensordata[:, self._vector]  # (B, n, 2), attachment (= bus) frame
-        unit = vec / np.linalg.norm(vec, axis=-1, keepdims=True)
-        unit_world = np.stack(
-            [cos * unit[..., 0] - sin * unit[..., 1], sin * unit[..., 0] + cos * unit[..., 1]], axis=-1
-        )
-        forces = -self.tensions(sensordata)[..., None] * unit_world
-        ax, ay = self.attach_local[:, 0], self.attach_local[:, 1]
-        bus = sensordata[:, self._bus_pos][:, None, :2]
-        points = bus + np.stack([cos * ax - sin * ay, sin * ax + cos * ay], axis=-1)
-        return forces, points
-
     def read(self, sensordata: np.ndarray) -> Observation:
         """Typed observation from a (B, nsensordata) array.
 

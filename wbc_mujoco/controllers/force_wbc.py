@@ -143,7 +143,6 @@ class ForceWbc:
         """Forget all history; the next call is t = 0 of a new run."""
         self.int_fc: np.ndarray | None = None  # (B, n) int f_c dt
         self.int_f0: np.ndarray | None = None  # (B, n) int f_0 dt
-        self.wave_b: np.ndarray | None = None  # (B, n) returning wave of the last call
         self._f0_prev: np.ndarray | None = None
         self._t_prev = 0.0
 
@@ -178,7 +177,6 @@ class ForceWbc:
         q0 = obs.position
         b = 0.5 * (q0 - self.int_fc * self._inv_zc + self.int_f0 * self._inv_z0)
         c = 0.5 * self.reference(t) + b
-        self.wave_b = b
         return self._k0 * (c - q0)
 
     def linear_form(self, period_s: float, layout: Layout, at: Observation | None = None) -> LinearForm:
