@@ -118,3 +118,14 @@ def test_chain_run_and_stability_commands(tmp_path: Path) -> None:
     assert result.returncode == 0 and "UNSTABLE" in result.stdout
     result = cli("run", str(chain), "--rrd", str(tmp_path / "x.rrd"))
     assert result.returncode == 2 and "--rrd" in result.stderr and "Traceback" not in result.stderr
+
+
+def test_report_and_models_refuse_an_empty_scenario_directory(tmp_path: Path) -> None:
+    for args in (
+        ("report", "--scenarios", str(tmp_path / "none"), "--out", str(tmp_path / "r.md")),
+        ("models", "--scenarios", str(tmp_path), "--models", str(tmp_path / "m")),
+    ):
+        result = cli(*args)
+        assert result.returncode == 2 and "Traceback" not in result.stderr
+        assert len(result.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "r.md").exists()

@@ -327,5 +327,15 @@ def load_scenario(path: str | Path) -> Scenario:
 
 
 def scenario_files(directory: str | Path) -> list[Path]:
-    """Every scenario file in a directory, sorted by name."""
-    return sorted(Path(directory).glob("*.toml"))
+    """Every scenario file in a directory, sorted by name.
+
+    Raises:
+        ScenarioError: if the directory does not exist or holds no ``*.toml`` file.
+    """
+    directory = Path(directory)
+    if not directory.is_dir():
+        raise ScenarioError(f"{directory}: no such scenario directory")
+    files = sorted(directory.glob("*.toml"))
+    if not files:
+        raise ScenarioError(f"{directory}: no scenario files (*.toml) in this directory")
+    return files
