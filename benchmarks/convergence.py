@@ -48,7 +48,7 @@ def main() -> None:
     for dt in args.steps:
         sc = dataclasses.replace(base, simulation=dataclasses.replace(base.simulation, timestep_s=dt))
         start = time.perf_counter()
-        rows[dt] = flatten(run_metrics(run_scenario(sc)))
+        rows[dt] = flatten(run_metrics(run_scenario(sc, allow_divergence=True)))
         print(f"dt = {dt * 1e3:g} ms: {time.perf_counter() - start:.1f} s wall", flush=True)
     print(f"\n{base.id}: metric at each step (change from the previous column)")
     print(f"{'metric':<28}" + "".join(f"{f'{dt * 1e3:g} ms':>26}" for dt in args.steps))

@@ -60,7 +60,7 @@ def test_run_writes_the_documented_json(tmp_path: Path) -> None:
     [
         (("run", "missing.toml"), "missing.toml: no such scenario file"),
         (("run", str(FIG09), "--timestep", "-1"), "--timestep = -1.0: must be a finite number > 0"),
-        (("run", str(FIG09), "--horizon", "0.0005"), "horizon_s = 0.0005: must be a whole number of control periods"),
+        (("run", str(FIG09), "--horizon", "0.0005"), "--horizon = 0.0005: must be a whole number of control periods"),
         (("run", str(FIG09), "--integrator", "leapfrog"), "invalid choice: 'leapfrog'"),
         (("fly",), "invalid choice: 'fly'"),
     ],
@@ -88,6 +88,7 @@ def test_divergence_is_reported_with_its_time(tmp_path: Path) -> None:
     assert "simulation diverged at t = " in result.stderr and "Traceback" not in result.stderr
     summary = json.loads(out.read_text())
     assert summary["stable"] is False and 0 < summary["run"]["diverged_at_s"] < 40.0
+    assert summary["metrics"] is None  # numbers from a run cut short would mislead
 
 
 def test_models_check_passes_on_the_committed_files() -> None:
@@ -113,7 +114,7 @@ def test_chain_run_and_stability_commands(tmp_path: Path) -> None:
     assert result.returncode == 3  # it diverges, as the analysis says it must
     summary = json.loads(out.read_text())
     assert summary["stable"] is False and summary["max_growth_rate_per_s"] > 0
-    assert set(summary["metrics"]["m2"]) >= {"final_error_m", "settling_time_s", "rise_time_s"}
+    assert summary["metrics"] is None and summary["run"]["divergence_quantity"] == "bus x"
     result = cli("stability", str(chain))
     assert result.returncode == 0 and "UNSTABLE" in result.stdout
     result = cli("run", str(chain), "--rrd", str(tmp_path / "x.rrd"))

@@ -84,12 +84,15 @@ def _write(tmp_path: Path, text: str) -> Path:
 @pytest.mark.parametrize(
     ("text", "message"),
     [
-        ("horizon_s = 10\n[controller]\nk0x = 5\n", r"case.toml: controller.k0x = 5: unknown field; allowed: "),
+        (
+            "horizon_s = 10\n[controller]\nk0x = 5\n",
+            r"case.toml: controller.k0x = 5: unknown field; did you mean 'k0x_n_per_m'\? allowed: ",
+        ),
         ("horizon_s = -3\n", r"case.toml: horizon_s = -3: must be a finite number > 0"),
         ("horizon_s = 10\n[spacecraft.bus]\nmass_kg = 0\n", r"spacecraft.bus.mass_kg = 0: must be a finite number > 0"),
         (
             "horizon_s = 10\n[[spacecraft.appendages]]\nside = 'left'\nsegments = -2\n",
-            r"spacecraft.appendages\[0\].segments = -2: must be an integer from 1 to 100",
+            r"spacecraft.appendages.left.segments = -2: must be an integer from 1 to 100",
         ),
         ("horizon_s = 10\n[reference.x]\ntype = 'sine'\n", r"reference.x.type = 'sine': must be one of ramp"),
         (

@@ -58,7 +58,7 @@ def _marks(path: Path) -> list[pytest.MarkDecorator]:
 @pytest.mark.parametrize("path", [pytest.param(p, id=p.stem, marks=_marks(p)) for p in FILES])
 def test_scenario_outcome(path: Path) -> None:
     scenario = load_scenario(path)
-    traj = run_scenario(scenario)
+    traj = run_scenario(scenario, allow_divergence=True)
     stability = analyse(scenario)
     metrics = run_metrics(traj)
     outcome, tol = scenario.expect.outcome, scenario.expect.target_tolerance_m

@@ -178,7 +178,7 @@ def test_eq8_actuator_ends_at_the_reference_and_the_force_integral_returns_to_ze
     impulses = []
     for dt in (1e-3, 2e-3):
         sc = dataclasses.replace(_fine(base, dt), horizon_s=30.0)
-        m = chain_metrics(run_scenario(sc))
+        m = chain_metrics(run_scenario(sc, allow_divergence=True))
         bound = 0.5 * dt * k1 * r
         assert abs(m["f0_impulse_ns"]) <= bound
         assert m["actuator"]["final_error_m"] == pytest.approx(abs(m["f0_impulse_ns"]) / math.sqrt(k1), rel=1e-3)

@@ -1,24 +1,27 @@
 """``wbc-mujoco``: the command line. It only wires the modules together.
 
-Exit status: 0 success, 2 bad input (one-line message on stderr), 3 the simulation
-diverged (reported with its time), 1 stale model files under ``models --check``.
+Exit status: 0 success, 1 stale model files under ``models --check``, 2 bad input (one
+line per problem on stderr; an output path that cannot be written counts too), 3 the
+simulation diverged (reported with its time and the quantity that failed), 130
+interrupted (Ctrl-C). ``--debug`` shows the traceback instead of the one-line message.
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
+import os
 import sys
 import time
 from collections.abc import Sequence
 from pathlib import Path
 
-from wbc_mujoco.errors import ParameterError, WbcError
+from wbc_mujoco.errors import ParameterError, SimulationDiverged, WbcError
 from wbc_mujoco.io import write_json
 from wbc_mujoco.models import stale_models, write_models
 from wbc_mujoco.params import INTEGRATORS
 from wbc_mujoco.runner import Progress
-from wbc_mujoco.scenario import Scenario, load_scenario
+from wbc_mujoco.scenario import Scenario, check_horizon, load_scenario
 from wbc_mujoco.simulate import run_scenario
 from wbc_mujoco.stability import analyse
 from wbc_mujoco.summary import format_stability, format_table, summarize
@@ -27,6 +30,7 @@ EXIT_OK = 0
 EXIT_STALE = 1
 EXIT_BAD_INPUT = 2
 EXIT_DIVERGED = 3
+EXIT_INTERRUPTED = 130
 PROGRESS_BAR_WIDTH = 30
 
 
@@ -54,34 +58,55 @@ def _with_overrides(scenario: Scenario, args: argparse.Namespace) -> Scenario:
         flag = {"timestep_s": "--timestep", "integrator": "--integrator"}.get(err.field, err.field)
         raise ParameterError(flag, err.value, err.allowed) from None
     horizon = scenario.horizon_s if args.horizon is None else args.horizon
-    if args.horizon is not None and not horizon > 0:
-        raise ParameterError("--horizon", horizon, "must be a finite number > 0")
+    try:
+        check_horizon(horizon, sim, scenario.reference)
+    except ParameterError as err:
+        raise ParameterError("--horizon" if args.horizon is not None else "horizon_s", err.value, err.allowed) from None
     return dataclasses.replace(scenario, simulation=sim, horizon_s=horizon)
+
+
+def check_output_path(flag: str, path: Path | None, suffix: str | None = None) -> None:
+    """Refuse, before any work, an output path that cannot be a file (one-line error)."""
+    if path is None:
+        return
+    if path.is_dir():
+        raise ParameterError(flag, str(path), "is a directory; give a file path")
+    if suffix is not None and path.suffix != suffix:
+        raise ParameterError(flag, str(path), f"must end in {suffix}")
+    parent = next((p for p in path.parents if p.exists()), None)
+    if parent is not None and not parent.is_dir():
+        raise ParameterError(flag, str(path), f"{parent} is a file, not a directory")
 
 
 def _run(args: argparse.Namespace) -> int:
     scenario = _with_overrides(load_scenario(args.scenario), args)
+    check_output_path("--json", args.json)
+    check_output_path("--rrd", args.rrd, ".rrd")
+    if args.rrd and scenario.spacecraft is None:
+        raise ParameterError("--rrd", str(args.rrd), "recordings are made for spacecraft scenarios only")
     show = args.progress if args.progress is not None else sys.stderr.isatty()
     progress = _progress_bar(scenario.id) if show else None
     start = time.perf_counter()
-    traj = run_scenario(scenario, progress=progress)
+    diverged: SimulationDiverged | None = None
+    try:
+        traj = run_scenario(scenario, progress=progress)
+    except SimulationDiverged as err:
+        diverged, traj = err, err.trajectory  # type: ignore[assignment]
     wall = time.perf_counter() - start
     summary = summarize(scenario, traj, analyse(scenario), wall)
+    for name, count in traj.warnings.items():
+        print(f"warning: {scenario.id}: MuJoCo raised {name} {count} time(s)", file=sys.stderr)
     if args.json:
-        write_json(args.json, summary)
+        write_json(args.json, summary)  # a diverged run's summary says so and holds no metrics
+    print(format_table(summary))
+    if diverged is not None:
+        print(f"error: {scenario.id}: {diverged} [{diverged.quantity}]", file=sys.stderr)
+        return EXIT_DIVERGED
     if args.rrd:
-        if scenario.spacecraft is None:
-            raise ParameterError("--rrd", str(args.rrd), "recordings are made for spacecraft scenarios only")
         from wbc_mujoco.rerun_log import write_recording  # imported only when asked: rerun is heavy
 
+        assert scenario.spacecraft is not None
         write_recording(traj, scenario.spacecraft, args.rrd)
-    print(format_table(summary))
-    if traj.diverged:
-        print(
-            f"error: {scenario.id}: simulation diverged at t = {traj.diverged_at_s:.4f} s: {traj.divergence_reason}",
-            file=sys.stderr,
-        )
-        return EXIT_DIVERGED
     return EXIT_OK
 
 
@@ -125,6 +150,7 @@ def _models(args: argparse.Namespace) -> int:
 
 def build_parser() -> argparse.ArgumentParser:
     parser = _ArgumentParser(prog="wbc-mujoco", description="Wave-based control of flexible spacecraft in MuJoCo.")
+    parser.add_argument("--debug", action="store_true", help="show tracebacks instead of one-line errors")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_ArgumentParser)
 
     run = sub.add_parser("run", help="run one scenario headless and print its metrics")
@@ -163,6 +189,8 @@ def build_parser() -> argparse.ArgumentParser:
     models.add_argument("--scenarios", type=Path, default=Path("scenarios"), help="scenario directory")
     models.add_argument("--models", type=Path, default=Path("models"), help="model directory")
     models.set_defaults(func=_models)
+    for command in (run, stability, report, models):  # accepted after the command too
+        command.add_argument("--debug", action="store_true", default=argparse.SUPPRESS, help=argparse.SUPPRESS)
     return parser
 
 
@@ -170,12 +198,32 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return int(args.func(args))
-    except WbcError as err:
-        print(f"error: {err}", file=sys.stderr)
-        return EXIT_BAD_INPUT
     except KeyboardInterrupt:
-        print("\ninterrupted", file=sys.stderr)
-        return 130
+        if args.debug:
+            raise
+        # outputs are written by rename, so nothing half-written is left behind
+        print("\ninterrupted (Ctrl-C): stopped; no partial output written", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except SimulationDiverged as err:
+        if args.debug:
+            raise
+        print(f"error: {err} [{err.quantity}]", file=sys.stderr)
+        return EXIT_DIVERGED
+    except WbcError as err:
+        if args.debug:
+            raise
+        for line in str(err).splitlines() or [type(err).__name__]:
+            print(f"error: {line}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except BrokenPipeError:  # stdout closed early (e.g. piped into head): nothing to report
+        sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - keeps Python's exit-time flush quiet
+        return EXIT_OK
+    except OSError as err:  # an output that cannot be written: a full disk, no permission
+        if args.debug:
+            raise
+        where = f"{err.filename}: " if err.filename else ""
+        print(f"error: cannot write output: {where}{err.strerror or err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
 
 
 if __name__ == "__main__":

@@ -15,19 +15,14 @@ from typing import Protocol
 from wbc_mujoco.controllers import Controller
 from wbc_mujoco.controllers.classic_wbc import IdealWbc, PidGains, PidWbc
 from wbc_mujoco.controllers.force_wbc import MOMENT_AXES, ZC_FACTOR, ForceWbc, ForceWbcGains
-from wbc_mujoco.errors import ParameterError
-from wbc_mujoco.params import BusParams, ChainParams, check_positive
+from wbc_mujoco.errors import Problems
+from wbc_mujoco.params import BusParams, ChainParams, check_bool, check_choice, check_non_negative, check_positive
 from wbc_mujoco.references import Reference
 
 
 def _optional_positive(name: str, value: float | None) -> None:
     if value is not None:
         check_positive(name, value)
-
-
-def _check_bool(name: str, value: object) -> None:
-    if not isinstance(value, bool):
-        raise ParameterError(name, value, "must be true or false")
 
 
 class ControllerSpec(Protocol):
@@ -60,12 +55,23 @@ class PlanarForceWbcSpec:
     z0t: float | None = None
 
     def __post_init__(self) -> None:
+        p = Problems()
         for name in ("zcx", "zcy", "zct", "z0x", "z0y", "z0t"):
-            _optional_positive(name, getattr(self, name))
-        _check_bool("use_interface", self.use_interface)
-        _check_bool("thrust_moment_in_torque_integral", self.thrust_moment_in_torque_integral)
-        if self.moment_axis not in MOMENT_AXES:
-            raise ParameterError("moment_axis", self.moment_axis, f"must be one of {', '.join(MOMENT_AXES)}")
+            p.check(_optional_positive, name, getattr(self, name))
+        for name in (
+            "k0x_n_per_m",
+            "k0y_n_per_m",
+            "kt_nm_per_rad",
+            "design_kx_n_per_m",
+            "design_ky_n_per_m",
+            "design_kd_n_per_m",
+            "design_mass_kg",
+        ):
+            p.check(check_positive, name, getattr(self, name))
+        p.check(check_bool, "use_interface", self.use_interface)
+        p.check(check_bool, "thrust_moment_in_torque_integral", self.thrust_moment_in_torque_integral)
+        p.check(check_choice, "moment_axis", self.moment_axis, MOMENT_AXES)
+        p.raise_if_any()
         self.gains(BusParams())  # validates the rest
 
     def gains(self, bus: BusParams) -> ForceWbcGains:
@@ -106,10 +112,12 @@ class ChainForceWbcSpec:
     use_interface: bool = True
 
     def __post_init__(self) -> None:
-        check_positive("k0_n_per_m", self.k0_n_per_m)
-        _optional_positive("zc_ns_per_m", self.zc_ns_per_m)
-        _optional_positive("z0_ns_per_m", self.z0_ns_per_m)
-        _check_bool("use_interface", self.use_interface)
+        p = Problems()
+        p.check(check_positive, "k0_n_per_m", self.k0_n_per_m)
+        p.check(_optional_positive, "zc_ns_per_m", self.zc_ns_per_m)
+        p.check(_optional_positive, "z0_ns_per_m", self.z0_ns_per_m)
+        p.check(check_bool, "use_interface", self.use_interface)
+        p.raise_if_any()
 
     def gains(self, chain: ChainParams) -> ForceWbcGains:
         zc = self.zc_ns_per_m or ZC_FACTOR * math.sqrt(self.k0_n_per_m * chain.actuator_mass_kg)
@@ -152,8 +160,15 @@ class PidWbcSpec:
     kd: float | None = None
 
     def __post_init__(self) -> None:
-        _optional_positive("z_ns_per_m", self.z_ns_per_m)
-        self.pid()  # validates
+        p = Problems()
+        p.check(_optional_positive, "z_ns_per_m", self.z_ns_per_m)
+        p.check(check_positive, "tuning_mass_kg", self.tuning_mass_kg)
+        p.check(check_positive, "omega_rad_s", self.omega_rad_s)
+        for name in ("kp", "ki", "kd"):
+            if getattr(self, name) is not None:
+                p.check(check_non_negative, name, getattr(self, name))
+        p.raise_if_any()
+        self.pid()  # validates the rest
 
     def pid(self) -> PidGains:
         tuned = PidGains.triple_pole(self.tuning_mass_kg, self.omega_rad_s)

@@ -10,8 +10,10 @@ from typing import Protocol
 
 import numpy as np
 
-from wbc_mujoco.errors import ParameterError
-from wbc_mujoco.params import check_finite, check_non_negative, check_positive
+from wbc_mujoco.errors import ParameterError, Problems
+from wbc_mujoco.params import check_finite, check_list, check_non_negative, check_positive
+
+MAX_KNOTS = 100_000
 
 
 class Signal(Protocol):
@@ -19,6 +21,11 @@ class Signal(Protocol):
 
     @property
     def final_value(self) -> float: ...
+
+    @property
+    def end_s(self) -> float:
+        """When the signal reaches its final value."""
+        ...
 
 
 @dataclass(frozen=True)
@@ -37,6 +44,10 @@ class Constant:
     def final_value(self) -> float:
         return self.value
 
+    @property
+    def end_s(self) -> float:
+        return 0.0
+
 
 @dataclass(frozen=True)
 class Ramp:
@@ -53,9 +64,11 @@ class Ramp:
     duration_s: float = 1.0
 
     def __post_init__(self) -> None:
-        check_finite("amplitude", self.amplitude)
-        check_non_negative("start_s", self.start_s)
-        check_non_negative("duration_s", self.duration_s)
+        p = Problems()
+        p.check(check_finite, "amplitude", self.amplitude)
+        p.check(check_non_negative, "start_s", self.start_s)
+        p.check(check_non_negative, "duration_s", self.duration_s)
+        p.raise_if_any()
 
     def __call__(self, t: float | np.ndarray) -> float | np.ndarray:
         if np.ndim(t):
@@ -73,6 +86,10 @@ class Ramp:
     def final_value(self) -> float:
         return self.amplitude
 
+    @property
+    def end_s(self) -> float:
+        return self.start_s + self.duration_s
+
 
 @dataclass(frozen=True)
 class PiecewiseLinear:
@@ -87,16 +104,23 @@ class PiecewiseLinear:
     values: tuple[float, ...]
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "times_s", tuple(float(t) for t in self.times_s))
-        object.__setattr__(self, "values", tuple(float(v) for v in self.values))
-        if len(self.times_s) < 2 or len(self.times_s) != len(self.values):
-            raise ParameterError("times_s", list(self.times_s), "needs at least two knots, one time per value")
-        for i, v in enumerate(self.values):
-            check_finite(f"values[{i}]", v)
-        for i, t in enumerate(self.times_s):
-            check_non_negative(f"times_s[{i}]", t)
-        if any(b <= a for a, b in zip(self.times_s, self.times_s[1:], strict=False)):
-            raise ParameterError("times_s", list(self.times_s), "must be strictly increasing")
+        p = Problems()
+        times = p.attempt(check_list, "times_s", self.times_s, 2, MAX_KNOTS, "knot times")
+        values = p.attempt(check_list, "values", self.values, 2, MAX_KNOTS, "knot values")
+        if times is not None:
+            for i, t in enumerate(times):
+                p.check(check_non_negative, f"times_s[{i}]", t)
+        if values is not None:
+            for i, v in enumerate(values):
+                p.check(check_finite, f"values[{i}]", v)
+        p.raise_if_any()
+        assert times is not None and values is not None
+        if len(times) != len(values):
+            raise ParameterError("values", list(values), f"must give one value per knot time ({len(times)})")
+        if any(b <= a for a, b in zip(times, times[1:], strict=False)):
+            raise ParameterError("times_s", list(times), "must be strictly increasing")
+        object.__setattr__(self, "times_s", tuple(float(t) for t in times))
+        object.__setattr__(self, "values", tuple(float(v) for v in values))
 
     def __call__(self, t: float | np.ndarray) -> float | np.ndarray:
         out = np.interp(t, self.times_s, self.values)
@@ -105,6 +129,10 @@ class PiecewiseLinear:
     @property
     def final_value(self) -> float:
         return self.values[-1]
+
+    @property
+    def end_s(self) -> float:
+        return self.times_s[-1]
 
 
 def path_through_waypoints(
@@ -117,9 +145,21 @@ def path_through_waypoints(
         leg_duration_s: time from one waypoint to the next.
         start_s: when the path leaves the first waypoint.
     """
-    check_positive("leg_duration_s", leg_duration_s)
-    if len(waypoints) < 2:
-        raise ParameterError("waypoints", waypoints, "needs at least two (x, y) points")
+    p = Problems()
+    p.check(check_positive, "leg_duration_s", leg_duration_s)
+    p.check(check_non_negative, "start_s", start_s)
+    if isinstance(waypoints, (str, bytes)) or not isinstance(waypoints, (list, tuple)) or len(waypoints) < 2:
+        p.add(ParameterError("waypoints", waypoints, "must be a list of at least two [x, y] points in metres"))
+    elif len(waypoints) > MAX_KNOTS:
+        p.add(ParameterError("waypoints", waypoints, f"must list at most {MAX_KNOTS} points"))
+    else:
+        for i, point in enumerate(waypoints):
+            if isinstance(point, (str, bytes)) or not isinstance(point, (list, tuple)) or len(point) != 2:
+                p.add(ParameterError(f"waypoints[{i}]", point, "must be an [x, y] pair in metres"))
+            else:
+                p.check(check_finite, f"waypoints[{i}][0]", point[0])
+                p.check(check_finite, f"waypoints[{i}][1]", point[1])
+    p.raise_if_any()
     times = tuple(start_s + i * leg_duration_s for i in range(len(waypoints)))
     xs = tuple(float(p[0]) for p in waypoints)
     ys = tuple(float(p[1]) for p in waypoints)
@@ -143,3 +183,8 @@ class Reference:
     @property
     def final(self) -> np.ndarray:
         return np.array([s.final_value for s in self.axes])
+
+    @property
+    def end_s(self) -> float:
+        """When every axis has reached its final value."""
+        return max(s.end_s for s in self.axes)

@@ -145,7 +145,7 @@ def run_all(scenarios_dir: str | Path, progress: Progress | None = None) -> list
     for i, path in enumerate(files):
         scenario = load_scenario(path)
         start = time.perf_counter()
-        traj = run_scenario(scenario)
+        traj = run_scenario(scenario, allow_divergence=True)
         stability = analyse(scenario)
         metrics = run_metrics(traj)
         rows.append(

@@ -92,6 +92,7 @@ def _run_single(
     info: dict[str, Any],
     progress: Progress | None,
     command: Callable[[SinglePlant], np.ndarray] | None = None,
+    coordinate_names: tuple[str, ...] = ("x", "y", "theta"),
 ) -> Trajectory:
     """One closed-loop run of a configured model from rest."""
     n_periods = n_periods_for(horizon_s, sim)
@@ -107,6 +108,7 @@ def _run_single(
         divergence_limit=sim.divergence_limit,
         progress=progress,
         command_out=None if command is None else command(plant),
+        coordinate_names=coordinate_names,
     )
     provenance = {
         "timestep_s": sim.timestep_s,
@@ -205,11 +207,22 @@ def simulate_chain(
         info,
         progress,
         command=lambda plant: chain_command_view(plant, ideal_actuator),
+        coordinate_names=("x",),
     )
 
 
-def run_scenario(scenario: Scenario, progress: Progress | None = None) -> Trajectory:
-    """Run a loaded ``Scenario`` (spacecraft or chain) from rest."""
+def run_scenario(scenario: Scenario, progress: Progress | None = None, allow_divergence: bool = False) -> Trajectory:
+    """Run a loaded ``Scenario`` (spacecraft or chain) from rest.
+
+    Raises:
+        SimulationDiverged: the run diverged (time, quantity, and the trajectory up to
+            then), unless allow_divergence, which returns that trajectory instead.
+    """
+    traj = _run_scenario(scenario, progress)
+    return traj if allow_divergence else traj.raise_if_diverged()
+
+
+def _run_scenario(scenario: Scenario, progress: Progress | None) -> Trajectory:
     meta = {"scenario": scenario.id}
     if scenario.spacecraft is not None:
         return simulate_spacecraft(

@@ -13,12 +13,15 @@ from wbc_mujoco.trajectory import Trajectory
 
 
 def summarize(scenario: Scenario, traj: Trajectory, stability: StabilityResult, wall_time_s: float) -> dict[str, Any]:
-    """``{"scenario", "stable", "max_growth_rate_per_s", "metrics", "stability", "run"}`` (see the README)."""
+    """``{"scenario", "stable", "max_growth_rate_per_s", "metrics", "stability", "run"}`` (see the README).
+
+    A run that diverged has ``metrics`` null: numbers from a run cut short would mislead.
+    """
     return {
         "scenario": scenario.id,
         "stable": stability.stable,
         "max_growth_rate_per_s": stability.max_growth_rate_per_s,
-        "metrics": run_metrics(traj),
+        "metrics": None if traj.diverged else run_metrics(traj),
         "stability": stability.as_dict(),
         "run": {
             "title": scenario.title,
@@ -31,6 +34,9 @@ def summarize(scenario: Scenario, traj: Trajectory, stability: StabilityResult, 
             "diverged": traj.diverged,
             "diverged_at_s": traj.diverged_at_s,
             "divergence_reason": traj.divergence_reason or None,
+            "divergence_quantity": traj.divergence_quantity or None,
+            "mujoco_warnings": traj.warnings,
+            "trajectory_sha256": traj.digest(),
             "wall_time_s": wall_time_s,
             "mujoco_version": mujoco.__version__,
         },
@@ -78,8 +84,10 @@ def format_table(summary: dict[str, Any]) -> str:
         f" in {run['wall_time_s']:.1f} s wall",
     ]
     if run["diverged"]:
-        lines.append(f"  DIVERGED at t = {run['diverged_at_s']:.4f} s: {run['divergence_reason']}")
-    if run["kind"] == "chain":
+        lines.append(f"  DIVERGED at t = {run['diverged_at_s']:.4f} s: {run['divergence_reason']} (no metrics)")
+    if m is None:
+        pass
+    elif run["kind"] == "chain":
         names = [k for k in m if isinstance(m[k], dict)]
         lines += _point_rows(m, names, rise=True)
         force = (

@@ -7,10 +7,13 @@ held over [t_k, t_k+1); there is one fewer command than samples.
 
 from __future__ import annotations
 
+import hashlib
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+
+from wbc_mujoco.errors import SimulationDiverged
 
 
 @dataclass(frozen=True)
@@ -29,6 +32,8 @@ class Trajectory:
         meta: scenario id, step sizes, element names and other provenance.
         diverged_at_s: time at which divergence was detected, or None.
         divergence_reason: what was detected, or "".
+        divergence_quantity: the quantity that failed (``bus x``, ``energy``, ...), or "".
+        warnings: MuJoCo warnings raised during the run, name -> count.
     """
 
     time_s: np.ndarray
@@ -41,6 +46,8 @@ class Trajectory:
     meta: dict[str, Any] = field(default_factory=dict)
     diverged_at_s: float | None = None
     divergence_reason: str = ""
+    divergence_quantity: str = ""
+    warnings: dict[str, int] = field(default_factory=dict)
 
     @property
     def diverged(self) -> bool:
@@ -49,6 +56,21 @@ class Trajectory:
     @property
     def period_s(self) -> float:
         return float(self.meta["control_period_s"])
+
+    def raise_if_diverged(self) -> Trajectory:
+        """self, or SimulationDiverged (carrying self) if the run diverged."""
+        if self.diverged_at_s is not None:
+            raise SimulationDiverged(self.diverged_at_s, self.divergence_reason, self.divergence_quantity, self)
+        return self
+
+    def digest(self) -> str:
+        """SHA-256 of every array's bytes, in a fixed order: equal digests, bitwise equal runs."""
+        h = hashlib.sha256()
+        for name, value in sorted(self.arrays().items()):
+            arr = np.ascontiguousarray(value)
+            h.update(f"{name}:{arr.dtype.str}:{arr.shape}".encode())
+            h.update(arr.tobytes())
+        return h.hexdigest()
 
     def arrays(self) -> dict[str, np.ndarray]:
         """Every array, truth channels prefixed with ``truth/``."""
