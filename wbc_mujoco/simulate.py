@@ -3,6 +3,7 @@ the plant, the sensor reader and the loop, for spacecraft and 1-D chains."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable
 from typing import Any
@@ -81,6 +82,27 @@ def spacecraft_truth(model: mujoco.MjModel, plant: SinglePlant, masses: list[str
     }
 
 
+class _WaveTap:
+    """Runs a wave-based controller and keeps the waves it computed each control period.
+
+    The controller stays pure: it only exposes its own last waves (``waves()``); this
+    wrapper copies them out after each call, as the loop records the command.
+    """
+
+    def __init__(self, controller: Controller) -> None:
+        self.controller = controller
+        self.rows: list[np.ndarray] = []
+
+    def reset(self) -> None:
+        self.controller.reset()
+        self.rows = []
+
+    def __call__(self, t: float, obs: Observation) -> np.ndarray:
+        u = self.controller(t, obs)
+        self.rows.append(self.controller.waves()[0].copy())  # type: ignore[attr-defined]
+        return u
+
+
 def _run_single(
     model: mujoco.MjModel,
     read: Callable[[np.ndarray], Observation],
@@ -96,10 +118,11 @@ def _run_single(
     """One closed-loop run of a configured model from rest."""
     n_periods = n_periods_for(horizon_s, sim)
     plant = SinglePlant(model)
+    tap = _WaveTap(controller) if callable(getattr(controller, "waves", None)) else None
     record = run_loop(
         plant,
         read,
-        controller,
+        controller if tap is None else tap,
         n_periods,
         sim.control_period_steps,
         sim.control_period_s,
@@ -113,7 +136,10 @@ def _run_single(
         "integrator": sim.integrator,
         "control_period_steps": sim.control_period_steps,
     }
-    return record.sim(0, reference, {**provenance, **info})
+    traj = record.sim(0, reference, {**provenance, **info})
+    if tap is None or not tap.rows:
+        return traj
+    return dataclasses.replace(traj, waves=np.array(tap.rows[: len(traj.command)]))
 
 
 def simulate_spacecraft(

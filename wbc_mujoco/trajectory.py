@@ -24,6 +24,9 @@ class Trajectory:
         interface: (N+1, n) sensed interface load f0 (M0 about the system mass centre).
         command: (N, n) controller output at t_0..t_{N-1}.
         reference: (N+1, n) reference r(t_k).
+        waves: (N, 3, n) for a wave-based controller that exposes them: the launch wave a,
+            the return wave b and the notional position c it computed at t_0..t_{N-1}
+            (like ``command``); None for other controllers.
         truth: ground-truth channels read from MuJoCo for checks and playback, never
             shown to the controller, each (N+1, ...); e.g. ``mass_xy`` (N+1, n_mass, 2).
         meta: scenario id, step sizes, element names and other provenance.
@@ -41,6 +44,7 @@ class Trajectory:
     meta: dict[str, Any] = field(default_factory=dict)
     diverged_at_s: float | None = None
     divergence_reason: str = ""
+    waves: np.ndarray | None = None
 
     @property
     def diverged(self) -> bool:
@@ -56,4 +60,6 @@ class Trajectory:
             name: getattr(self, name) for name in ("time_s", "position", "applied", "interface", "command", "reference")
         }
         out.update({f"truth/{k}": v for k, v in self.truth.items()})
+        if self.waves is not None:
+            out["waves"] = self.waves
         return out

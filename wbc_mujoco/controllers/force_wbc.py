@@ -14,6 +14,10 @@ The loops read only bus sensors. The integrals are the controller's own state:
 * int f_0 dt is the trapezoidal integral of the sensed interface load.
 
 With ``use_interface = False`` the f_0 term is dropped (Eq. 10).
+
+After each call ``waves()`` gives that period's waves per axis, for recording: the launch
+wave a = q0 - b (Eq. 2, x0 = a + b), the return wave b (Eq. 11/14) and the notional
+actuator's position c = r/2 + b (Eq. 12). They are outputs only: nothing reads them back.
 """
 
 from __future__ import annotations
@@ -145,6 +149,7 @@ class ForceWbc:
         self.int_f0: np.ndarray | None = None  # (B, n) int f_0 dt
         self._f0_prev: np.ndarray | None = None
         self._t_prev = 0.0
+        self._waves: np.ndarray | None = None  # (B, 3, n) a, b, c of the last call
 
     def interface_load(self, obs: Observation) -> np.ndarray:
         """(B, n) the f_0 each loop uses (M0 about the configured axis)."""
@@ -177,7 +182,17 @@ class ForceWbc:
         q0 = obs.position
         b = 0.5 * (q0 - self.int_fc * self._inv_zc + self.int_f0 * self._inv_z0)
         c = 0.5 * self.reference(t) + b
+        self._waves = np.stack([q0 - b, b, c], axis=1)
         return self._k0 * (c - q0)
+
+    def waves(self) -> np.ndarray:
+        """(B, 3, n) the launch wave a, return wave b and notional position c of the last call.
+
+        Units are those of the axis (m; rad for theta). Raises before the first call.
+        """
+        if self._waves is None:
+            raise RuntimeError("waves() is defined only after the controller has been called")
+        return self._waves
 
     def linear_form(self, period_s: float, layout: Layout, at: Observation | None = None) -> LinearForm:
         """The discrete loop as a state-space system; state (Ic, I0, f0_prev) per axis.
