@@ -1,4 +1,5 @@
-"""The Rerun recording holds the run: read it back and compare with the trajectory."""
+"""The Rerun recording holds the run: read it back and compare with the trajectory and
+with independent computations (spring tensions against MuJoCo's own spring forces)."""
 
 from __future__ import annotations
 
@@ -10,74 +11,241 @@ import pytest
 import rerun.chunk as rc
 from conftest import run
 
-from wbc_mujoco.rerun_log import write_recording
+from wbc_mujoco import naming as nm
+from wbc_mujoco import rerun_log
+from wbc_mujoco.build import node_position, spacecraft_springs
+from wbc_mujoco.rerun_log import TENSION_COMPRESSED, TENSION_NEUTRAL, TENSION_STRETCHED, write_recording
 from wbc_mujoco.scenario import Scenario
 from wbc_mujoco.trajectory import Trajectory
 
+HORIZON_S = 1.2
 FLOAT32_TOL = 1e-6  # positions are stored as float32 (~7 significant digits, |x| < 2 m)
+EVERY = 7
 
 
 @pytest.fixture(scope="module")
-def recorded(fig09: Scenario, tmp_path_factory: pytest.TempPathFactory) -> tuple[Trajectory, Path]:
-    traj = run(dataclasses.replace(fig09, horizon_s=1.2))
-    path = write_recording(traj, fig09.spacecraft, tmp_path_factory.mktemp("rrd") / "fig09.rrd", fps=50)
-    return traj, path
+def short_run(fig09: Scenario) -> Trajectory:
+    return run(dataclasses.replace(fig09, horizon_s=HORIZON_S))
+
+
+@pytest.fixture(scope="module")
+def recorded(fig09: Scenario, short_run: Trajectory, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return write_recording(short_run, fig09.spacecraft, tmp_path_factory.mktemp("rrd") / "fig09.rrd", scenario=fig09)
+
+
+def _chunks(path: Path) -> list:
+    return list(rc.RrdReader(path).store().stream().to_chunks())
 
 
 def _columns(path: Path, entity: str, column: str) -> tuple[np.ndarray, list]:
+    """(times in s, values) of a temporal column, in time order."""
     times, values = [], []
-    for chunk in rc.RrdReader(path).store().stream().to_chunks():
+    for chunk in _chunks(path):
         if chunk.entity_path != entity:
             continue
         batch = chunk.to_record_batch()
-        if "sim_time" not in batch.schema.names:
+        if "sim_time" not in batch.schema.names or column not in batch.schema.names:
             continue  # the static style chunk
         times += [t.value for t in batch.column("sim_time")]
         values += batch.column(column).to_pylist()
-    order = np.argsort(times)
+    order = np.argsort(times, kind="stable")
     return np.array(times)[order] * 1e-9, [values[i] for i in order]
 
 
-def test_recording_has_the_scene_the_plots_and_a_blueprint(recorded: tuple[Trajectory, Path]) -> None:
-    _, path = recorded
-    reader = rc.RrdReader(path)
+def _property(path: Path, name: str) -> dict:
+    for chunk in _chunks(path):
+        if chunk.entity_path == f"/__properties/{name}":
+            batch = chunk.to_record_batch()
+            return {k: batch.column(k).to_pylist()[0] for k in batch.schema.names if not k.startswith("rerun.")}
+    raise AssertionError(f"no property {name}")
+
+
+def _sample_index(times: np.ndarray, traj: Trajectory) -> np.ndarray:
+    k = np.rint(times / traj.period_s).astype(int)
+    np.testing.assert_allclose(traj.time_s[k], times, atol=1e-9)  # logged times are sample times
+    return k
+
+
+def test_recording_has_the_entities_properties_and_one_blueprint(recorded: Path, fig09: Scenario) -> None:
+    reader = rc.RrdReader(recorded)
     assert len(reader.recordings()) == 1 and len(reader.blueprints()) == 1
-    entities = {c.entity_path for c in reader.store().stream().to_chunks()}
-    for entity in (
+    entities = {c.entity_path for c in _chunks(recorded)}
+    expected = [
+        "/world/bus",
+        "/world/bus/outline",
+        "/world/bus/bar",
         "/world/springs",
         "/world/masses",
-        "/world/bus",
-        "/plots/position/x",
-        "/plots/command/fcy",
-        "/plots/interface/M0",
+        "/world/target",
+        "/world/force",
+        "/world/paths/bus",
         "/plots/energy",
-        "/plots/tips/tip_left_y",
-    ):
-        assert entity in entities
+        "/plots/force/f_cx",
+        "/plots/force/f_cy",
+        "/plots/torque/M_c",
+        "/plots/interface/f_0x",
+        "/plots/interface/f_0y",
+        "/plots/interface_moment/M_0",
+    ]
+    for axis in ("x", "y", "theta"):
+        expected += [f"/plots/displacement/{axis}/bus", f"/plots/displacement/{axis}/reference"]
+        expected += [f"/plots/waves/{axis}/{w}" for w in ("a", "b", "half_reference")]
+    for axis in ("x", "y"):
+        expected += [f"/plots/displacement/{axis}/{tip}" for tip in ("tip_left", "tip_right")]
+    assert set(expected) <= entities, sorted(set(expected) - entities)
+
+    scenario = _property(recorded, "scenario")
+    assert scenario["id"] == [fig09.id]
+    assert scenario["spacecraft.bus.mass_kg"] == [fig09.spacecraft.bus.mass_kg]
+    assert scenario["controller.k0x_n_per_m"] == [fig09.controller.k0x_n_per_m]
+    assert scenario["simulation.integrator"] == [fig09.simulation.integrator]
+    import mujoco
+
+    import wbc_mujoco
+
+    versions = _property(recorded, "versions")
+    assert versions["mujoco"] == [mujoco.__version__] and versions["wbc_mujoco"] == [wbc_mujoco.__version__]
 
 
-def test_mass_positions_round_trip(recorded: tuple[Trajectory, Path]) -> None:
-    traj, path = recorded
-    times, positions = _columns(path, "/world/masses", "Points2D:positions")
-    np.testing.assert_allclose(times, np.arange(0, 1.2 + 1e-9, 0.02), atol=1e-12)  # 50 frames per second
-    for t, frame in zip(times, positions, strict=True):
-        k = round(t / traj.period_s)
-        np.testing.assert_allclose(np.array(frame), traj.truth["mass_xy"][k], rtol=0, atol=FLOAT32_TOL)
+def test_blueprint_opens_on_the_scene_beside_the_paper_groups(recorded: Path) -> None:
+    reader = rc.RrdReader(recorded)
+    views, containers = {}, set()
+    for chunk in reader.store(store=reader.blueprints()[0]).stream().to_chunks():
+        batch = chunk.to_record_batch()
+        names = batch.schema.names
+        if "ViewBlueprint:display_name" in names:
+            views[batch.column("ViewBlueprint:display_name").to_pylist()[0][0]] = batch.column(
+                "ViewBlueprint:space_origin"
+            ).to_pylist()[0][0]
+        if "ContainerBlueprint:display_name" in names:
+            containers.add(batch.column("ContainerBlueprint:display_name").to_pylist()[0][0])
+    assert views["spacecraft"] == "world"
+    assert {"displacements", "forces and torque", "waves and energy"} <= containers
+    entities = {c.entity_path for c in _chunks(recorded)}
+    for name, origin in views.items():  # every view shows something that was logged
+        assert any(e == f"/{origin}" or e.startswith(f"/{origin}/") for e in entities), name
 
 
-def test_every_spring_is_drawn_between_its_nodes(recorded: tuple[Trajectory, Path]) -> None:
-    traj, path = recorded
-    _, strips = _columns(path, "/world/springs", "LineStrips2D:strips")
-    assert all(len(frame) == 50 for frame in strips)
-    masses = traj.truth["mass_xy"][-1]
-    ends = np.array(strips[-1]).reshape(-1, 2)
-    # every mass is the end of some spring in the last frame
-    for p in masses:
-        assert np.min(np.linalg.norm(ends - p, axis=1)) < FLOAT32_TOL
-
-
-def test_scalars_keep_every_control_period(recorded: tuple[Trajectory, Path]) -> None:
-    traj, path = recorded
-    times, values = _columns(path, "/plots/position/y", "Scalars:scalars")
+def test_bus_pose_round_trips_at_the_logged_times(recorded: Path, short_run: Trajectory) -> None:
+    traj = short_run
+    times, translation = _columns(recorded, "/world/bus", "Transform3D:translation")
+    _, quaternion = _columns(recorded, "/world/bus", "Transform3D:quaternion")
+    np.testing.assert_allclose(times, np.arange(0, HORIZON_S + 1e-9, 0.02), atol=1e-12)  # 50 frames per second
+    k = _sample_index(times, traj)
+    bus = traj.truth["bus_qpos"][k]
+    translation = np.array(translation).reshape(len(k), 3)
+    np.testing.assert_allclose(translation[:, :2], bus[:, :2], rtol=0, atol=FLOAT32_TOL)
+    np.testing.assert_array_equal(translation[:, 2], 0.0)
+    q = np.array(quaternion).reshape(len(k), 4)  # x, y, z, w: a rotation about z by theta
+    np.testing.assert_allclose(q[:, :2], 0.0, atol=0)
+    np.testing.assert_allclose(2 * np.arctan2(q[:, 2], q[:, 3]), bus[:, 2], rtol=0, atol=FLOAT32_TOL)
+    # the bus series keep every control period, in float64
+    times, values = _columns(recorded, "/plots/displacement/x/bus", "Scalars:scalars")
     assert len(times) == len(traj.time_s)
-    np.testing.assert_allclose(np.ravel(values), traj.position[:, 1], rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(np.ravel(values), traj.position[:, 0])
+    np.testing.assert_array_equal(
+        np.ravel(_columns(recorded, "/plots/displacement/theta/bus", "Scalars:scalars")[1]), traj.position[:, 2]
+    )
+
+
+def test_mass_positions_and_waves_round_trip(recorded: Path, short_run: Trajectory) -> None:
+    traj = short_run
+    times, positions = _columns(recorded, "/world/masses", "Points2D:positions")
+    for k, frame in zip(_sample_index(times, traj), positions, strict=True):
+        np.testing.assert_allclose(np.array(frame), traj.truth["mass_xy"][k], rtol=0, atol=FLOAT32_TOL)
+    times, b = _columns(recorded, "/plots/waves/y/b", "Scalars:scalars")
+    np.testing.assert_array_equal(np.ravel(b), traj.waves[_sample_index(times, traj), 1, 1])
+    times, fc = _columns(recorded, "/plots/force/f_cy", "Scalars:scalars")
+    np.testing.assert_array_equal(np.ravel(fc), traj.command[_sample_index(times, traj), 1])
+
+
+def _node_xy(fig09: Scenario, traj: Trajectory, node: tuple, k: np.ndarray) -> np.ndarray:
+    """(F, 2) world position of a lattice node, from the trajectory (our own transcription)."""
+    side, column, row = node
+    if column == 0:  # an attachment point, carried by the bus
+        ax, ay = node_position(fig09.spacecraft, side, 0, row)
+        x, y, th = traj.truth["bus_qpos"][k].T
+        return np.column_stack([x + np.cos(th) * ax - np.sin(th) * ay, y + np.sin(th) * ax + np.cos(th) * ay])
+    return traj.truth["mass_xy"][k, traj.meta["mass_names"].index(nm.mass_body(side, column, row))]
+
+
+def test_spring_tensions_are_the_forces_mujoco_puts_on_the_bus(
+    recorded: Path, short_run: Trajectory, fig09: Scenario
+) -> None:
+    """Tension k (L - L0), L0 the length at t = 0 (the run starts at rest); the root
+    springs' tensions along their lines add up to the spring force MuJoCo applies to the
+    bus slide joints (qfrc_passive; Table 1 has no damping)."""
+    traj = short_run
+    springs = spacecraft_springs(fig09.spacecraft)
+    assert all(sp.damping_ns_per_m == 0 for sp in springs)
+    times, logged = _columns(recorded, "/world/springs", "tension_n")
+    k = _sample_index(times, traj)
+    logged = np.array(logged)
+    assert logged.shape == (len(k), len(springs))
+    force_on_bus = np.zeros((len(k), 2))
+    for s, sp in enumerate(springs):
+        a, b = _node_xy(fig09, traj, sp.node_a, k), _node_xy(fig09, traj, sp.node_b, k)
+        rest = np.linalg.norm(
+            _node_xy(fig09, traj, sp.node_b, np.array([0])) - _node_xy(fig09, traj, sp.node_a, np.array([0]))
+        )
+        length = np.linalg.norm(b - a, axis=1)
+        tension = sp.stiffness_n_per_m * (length - rest)
+        np.testing.assert_allclose(logged[:, s], tension, rtol=0, atol=1e-8)  # 1e4 N/m x 1e-12 m
+        if sp.is_root:  # the spring pulls the bus towards its far end
+            force_on_bus += tension[:, None] * (b - a) / length[:, None]
+    assert np.abs(logged).max() > 1.0  # the manoeuvre loads the springs
+    np.testing.assert_allclose(force_on_bus, traj.truth["bus_spring_force"][k, :2], rtol=0, atol=1e-8)
+
+    # the colour is the documented diverging map of tension / (largest |tension|)
+    _, colours = _columns(recorded, "/world/springs", "LineStrips2D:colors")
+    rgb = np.array([[(c >> 24 & 255, c >> 16 & 255, c >> 8 & 255) for c in frame] for frame in colours], dtype=float)
+    scale = _property(recorded, "drawing")["tension_colour_scale_n"][0]
+    assert scale == pytest.approx(np.abs(logged).max(), rel=1e-12)
+    neutral = np.array(TENSION_NEUTRAL, dtype=float)
+    for end, sign in ((TENSION_STRETCHED, 1.0), (TENSION_COMPRESSED, -1.0)):
+        span = np.array(end, dtype=float) - neutral
+        c = int(np.argmax(np.abs(span)))
+        mask = sign * logged > 0
+        u = (rgb[..., c] - neutral[c]) / span[c]
+        np.testing.assert_allclose(sign * u[mask] * scale, logged[mask], atol=scale / abs(span[c]))  # uint8 steps
+    np.testing.assert_array_equal(rgb[0], np.broadcast_to(neutral, rgb[0].shape))  # at rest: all neutral
+
+
+def test_decimation_keeps_every_nth_period_and_the_last(fig09: Scenario, short_run: Trajectory, tmp_path: Path) -> None:
+    path = write_recording(short_run, fig09.spacecraft, tmp_path / "d.rrd", every=EVERY)
+    times, values = _columns(path, "/plots/displacement/y/bus", "Scalars:scalars")
+    k = _sample_index(times, short_run)
+    n = len(short_run.time_s)
+    np.testing.assert_array_equal(k, np.unique(np.append(np.arange(0, n, EVERY), n - 1)))
+    np.testing.assert_array_equal(np.ravel(values), short_run.position[k, 1])
+    frames, _ = _columns(path, "/world/masses", "Points2D:positions")
+    assert set(_sample_index(frames, short_run)) <= set(k)  # scene frames are logged samples
+    with pytest.raises(ValueError, match="every = 0"):
+        write_recording(short_run, fig09.spacecraft, tmp_path / "e.rrd", every=0)
+
+
+@pytest.mark.parametrize("exception", [RuntimeError, KeyboardInterrupt])
+def test_an_interrupted_write_leaves_no_file(
+    fig09: Scenario, short_run: Trajectory, tmp_path: Path, monkeypatch: pytest.MonkeyPatch, exception: type
+) -> None:
+    calls = []
+    real = rerun_log._scalars
+
+    def failing(*args: object) -> None:
+        calls.append(1)
+        if len(calls) == 5:  # mid-way through the series, after the scene was sent
+            raise exception("interrupted")
+        real(*args)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(rerun_log, "_scalars", failing)
+    target = tmp_path / "new.rrd"
+    with pytest.raises(exception):
+        write_recording(short_run, fig09.spacecraft, target)
+    assert not target.exists()
+    old = tmp_path / "old.rrd"
+    old.write_bytes(b"previous recording")
+    calls.clear()
+    with pytest.raises(exception):
+        write_recording(short_run, fig09.spacecraft, old)
+    assert old.read_bytes() == b"previous recording"  # replaced only by a whole new file
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["old.rrd"]  # no temporary left behind
