@@ -63,6 +63,11 @@ def test_run_writes_the_documented_json(tmp_path: Path) -> None:
         (("run", str(FIG09), "--horizon", "0.0005"), "horizon_s = 0.0005: must be a whole number of control periods"),
         (("run", str(FIG09), "--integrator", "leapfrog"), "invalid choice: 'leapfrog'"),
         (("fly",), "invalid choice: 'fly'"),
+        (("run", str(FIG09), "--plot", "out/x.jpg"), "--plot = 'out/x.jpg': must be a .png file"),
+        (("run", str(FIG09), "--plot", "/dev/null/x.png"), "--plot = '/dev/null/x.png': cannot be created"),
+        (("run", str(FIG09), "--rrd", "out/x.txt"), "--rrd = 'out/x.txt': must be a .rrd file"),
+        (("run", str(FIG09), "--rrd", "out/x.rrd", "--rrd-every", "0"), "--rrd-every = 0: must be a whole number"),
+        (("run", str(FIG09), "--rrd-every", "5"), "--rrd-every = 5: needs --rrd PATH"),
     ],
 )
 def test_bad_input_exits_2_with_one_line(args: tuple[str, ...], fragment: str) -> None:
@@ -70,6 +75,45 @@ def test_bad_input_exits_2_with_one_line(args: tuple[str, ...], fragment: str) -
     assert result.returncode == 2
     assert fragment in result.stderr
     assert "Traceback" not in result.stderr and len(result.stderr.strip().splitlines()) == 1
+
+
+def test_run_writes_a_recording_and_a_figure(tmp_path: Path) -> None:
+    from test_figures import png_size
+
+    from wbc_mujoco.figures import figure_size_px
+
+    rrd, png = tmp_path / "r" / "fig09.rrd", tmp_path / "p" / "fig09.png"
+    result = cli("run", str(FIG09), "--horizon", "1", "--rrd", str(rrd), "--rrd-every", "10", "--plot", str(png))
+    assert result.returncode == 0, result.stderr
+    assert png_size(png) == figure_size_px(3)
+    import rerun.chunk as rc
+
+    reader = rc.RrdReader(rrd)
+    assert len(reader.recordings()) == 1 and len(reader.blueprints()) == 1
+    chunks = [c for c in reader.store().stream().to_chunks() if c.entity_path == "/plots/displacement/x/bus"]
+    rows = sum(c.num_rows for c in chunks if "sim_time" in c.to_record_batch().schema.names)
+    assert rows == 1000 // 10 + 1  # every 10th of 1001 samples, the last included
+
+
+def test_an_interrupted_run_leaves_no_output(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Ctrl-C half-way through the simulation: exit 130, nothing at any requested path."""
+    from wbc_mujoco import cli as cli_module
+
+    real = cli_module.run_scenario
+
+    def interrupted(scenario, progress=None):  # type: ignore[no-untyped-def]
+        def stop(fraction: float) -> None:
+            if fraction >= 0.5:
+                raise KeyboardInterrupt
+
+        return real(scenario, progress=stop)
+
+    monkeypatch.setattr(cli_module, "run_scenario", interrupted)
+    outputs = [tmp_path / "s.json", tmp_path / "r.rrd", tmp_path / "f.png"]
+    args = ["run", str(FIG09), "--horizon", "0.2", "--no-progress"]
+    code = cli_module.main([*args, "--json", str(outputs[0]), "--rrd", str(outputs[1]), "--plot", str(outputs[2])])
+    assert code == 130
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_bad_field_in_a_file_names_file_and_field(tmp_path: Path) -> None:

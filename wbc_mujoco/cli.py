@@ -10,7 +10,7 @@ import argparse
 import dataclasses
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from wbc_mujoco.errors import ParameterError, WbcError
@@ -59,8 +59,40 @@ def _with_overrides(scenario: Scenario, args: argparse.Namespace) -> Scenario:
     return dataclasses.replace(scenario, simulation=sim, horizon_s=horizon)
 
 
+def _check_output(flag: str, path: Path | None, suffix: str | None = None) -> None:
+    """Refuse, before any simulation, an output path that cannot be written."""
+    if path is None:
+        return
+    if suffix is not None and path.suffix.lower() != suffix:
+        raise ParameterError(flag, str(path), f"must be a {suffix} file")
+    if path.is_dir():
+        raise ParameterError(flag, str(path), "is a directory; give a file path")
+    parent = path.parent
+    while not parent.exists() and parent != parent.parent:
+        parent = parent.parent
+    if not parent.is_dir():
+        raise ParameterError(flag, str(path), f"cannot be created: {parent} is not a directory")
+
+
+def _write(flag: str, path: Path, write: Callable[[], object]) -> None:
+    try:
+        write()
+    except OSError as err:
+        raise ParameterError(flag, str(path), f"cannot be written ({err.strerror or err})") from None
+
+
 def _run(args: argparse.Namespace) -> int:
     scenario = _with_overrides(load_scenario(args.scenario), args)
+    _check_output("--json", args.json)
+    _check_output("--rrd", args.rrd, ".rrd")
+    _check_output("--plot", args.plot, ".png")
+    if args.rrd_every is not None:
+        if args.rrd is None:
+            raise ParameterError("--rrd-every", args.rrd_every, "needs --rrd PATH")
+        if args.rrd_every < 1:
+            raise ParameterError("--rrd-every", args.rrd_every, "must be a whole number of control periods >= 1")
+    if args.rrd and scenario.spacecraft is None:
+        raise ParameterError("--rrd", str(args.rrd), "recordings are made for spacecraft scenarios only")
     show = args.progress if args.progress is not None else sys.stderr.isatty()
     progress = _progress_bar(scenario.id) if show else None
     start = time.perf_counter()
@@ -68,13 +100,18 @@ def _run(args: argparse.Namespace) -> int:
     wall = time.perf_counter() - start
     summary = summarize(scenario, traj, analyse(scenario), wall)
     if args.json:
-        write_json(args.json, summary)
+        _write("--json", args.json, lambda: write_json(args.json, summary))
     if args.rrd:
-        if scenario.spacecraft is None:
-            raise ParameterError("--rrd", str(args.rrd), "recordings are made for spacecraft scenarios only")
-        from wbc_mujoco.rerun_log import write_recording  # imported only when asked: rerun is heavy
+        from wbc_mujoco.rerun_log import DEFAULT_EVERY, write_recording  # imported only when asked: rerun is heavy
 
-        write_recording(traj, scenario.spacecraft, args.rrd)
+        spacecraft = scenario.spacecraft
+        assert spacecraft is not None
+        every = DEFAULT_EVERY if args.rrd_every is None else args.rrd_every
+        _write("--rrd", args.rrd, lambda: write_recording(traj, spacecraft, args.rrd, every=every, scenario=scenario))
+    if args.plot:
+        from wbc_mujoco.figures import write_run_figure  # imported only when asked: matplotlib is heavy
+
+        _write("--plot", args.plot, lambda: write_run_figure(scenario, traj, args.plot))
     print(format_table(summary))
     if traj.diverged:
         print(
@@ -131,6 +168,13 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("scenario", type=Path, help="scenario file, e.g. scenarios/fig09_xy_translation.toml")
     run.add_argument("--json", type=Path, metavar="PATH", help="write the JSON summary here (atomically)")
     run.add_argument("--rrd", type=Path, metavar="PATH", help="write a Rerun recording (.rrd) here (atomically)")
+    run.add_argument(
+        "--rrd-every",
+        type=int,
+        metavar="N",
+        help="log every N-th control period in the recording (default 1; the scene is drawn at 50 fps)",
+    )
+    run.add_argument("--plot", type=Path, metavar="PATH", help="write a figure of the run (.png) here (atomically)")
     run.add_argument("--timestep", type=float, metavar="S", help="override simulation.timestep_s")
     run.add_argument("--integrator", choices=INTEGRATORS, help="override simulation.integrator")
     run.add_argument("--horizon", type=float, metavar="S", help="override horizon_s")

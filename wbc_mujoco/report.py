@@ -23,9 +23,11 @@ from wbc_mujoco.runner import Progress
 from wbc_mujoco.scenario import Scenario, load_scenario, scenario_files
 from wbc_mujoco.simulate import run_scenario
 from wbc_mujoco.stability import StabilityResult, analyse
+from wbc_mujoco.trajectory import Trajectory
 
 TARGET_TOLERANCE_M: Final = 5e-3
 BISECTION_STEPS: Final = 30
+FIGURES_DIR: Final = "figures"
 
 
 @dataclass(frozen=True)
@@ -139,7 +141,12 @@ def with_k0(base: Scenario, k0: float) -> Scenario:
     return dataclasses.replace(base, controller=dataclasses.replace(base.controller, k0_n_per_m=k0))
 
 
-def run_all(scenarios_dir: str | Path, progress: Progress | None = None) -> list[Row]:
+def run_all(
+    scenarios_dir: str | Path,
+    progress: Progress | None = None,
+    on_run: Callable[[Scenario, Trajectory], None] | None = None,
+) -> list[Row]:
+    """Run and analyse every scenario; on_run(scenario, trajectory) sees each run as it ends."""
     files = scenario_files(scenarios_dir)
     rows = []
     for i, path in enumerate(files):
@@ -148,6 +155,8 @@ def run_all(scenarios_dir: str | Path, progress: Progress | None = None) -> list
         traj = run_scenario(scenario)
         stability = analyse(scenario)
         metrics = run_metrics(traj)
+        if on_run is not None:
+            on_run(scenario, traj)
         rows.append(
             Row(
                 scenario,
@@ -190,7 +199,8 @@ def _summary_line(row: Row) -> str:
     )
 
 
-def render(rows: list[Row], thresholds: dict[str, float | None]) -> str:
+def render(rows: list[Row], thresholds: dict[str, float | None], figures: list[tuple[str, str]] | None = None) -> str:
+    """The Markdown report; figures are (caption, link relative to the report) pairs."""
     lines = [
         "# wbc-mujoco: the paper's cases",
         "",
@@ -261,6 +271,10 @@ def render(rows: list[Row], thresholds: dict[str, float | None]) -> str:
         if any(twins):
             cells = [f"{t.metrics['attitude']['final_error_rad'] * 1e3:+.4g}" if t else "-" for t in (r, *twins)]
             lines.append(f"| {r.scenario.id} | " + " | ".join(cells) + " |")
+    if figures:
+        lines += ["", "## Figures", ""]
+        for caption, link in figures:
+            lines += [f"### {caption}", "", f"![{caption}]({link})", ""]
     lines += ["", f"Wall time: {sum(r.wall_time_s for r in rows):.0f} s for {len(rows)} scenarios.", ""]
     return "\n".join(lines)
 
@@ -285,11 +299,23 @@ def compute_thresholds(rows: list[Row]) -> dict[str, float | None]:
     return out
 
 
-def write_report(scenarios_dir: str | Path, out: str | Path, progress: Progress | None = None) -> Path:
-    """Run every scenario, write ``out`` (Markdown) and ``out`` with ``.json`` beside it."""
-    rows = run_all(scenarios_dir, progress)
-    thresholds = compute_thresholds(rows)
+def write_report(
+    scenarios_dir: str | Path, out: str | Path, progress: Progress | None = None, figures: bool = True
+) -> Path:
+    """Run every scenario, write ``out`` (Markdown) and ``out`` with ``.json`` beside it.
+
+    With ``figures`` the PNG figures go to ``figures/`` beside ``out`` and are embedded.
+    """
     out = Path(out)
+    collector = None
+    if figures:
+        from wbc_mujoco.figures import ReportFigures  # matplotlib only when figures are asked for
+
+        collector = ReportFigures(out.parent / FIGURES_DIR)
+    rows = run_all(scenarios_dir, progress, on_run=None if collector is None else collector.add)
+    written = collector.finish() if collector is not None else []
+    links = [(caption, path.relative_to(out.parent).as_posix()) for caption, path in written]
+    thresholds = compute_thresholds(rows)
     write_json(
         out.with_suffix(".json"),
         {
@@ -305,6 +331,7 @@ def write_report(scenarios_dir: str | Path, out: str | Path, progress: Progress 
                 }
                 for r in rows
             ],
+            "figures": [{"caption": caption, "path": link} for caption, link in links],
         },
     )
-    return atomic_write_text(out, render(rows, thresholds))
+    return atomic_write_text(out, render(rows, thresholds, links))

@@ -1,0 +1,94 @@
+"""Figures: valid PNGs of the documented size, labelled axes with units, legends; the
+report embeds them with links relative to itself."""
+
+from __future__ import annotations
+
+import dataclasses
+import re
+import struct
+from pathlib import Path
+
+import pytest
+from conftest import SCENARIOS
+
+from wbc_mujoco.figures import chain_figure, figure_size_px, spacecraft_figure, write_run_figure
+from wbc_mujoco.report import write_report
+from wbc_mujoco.scenario import Scenario, load_scenario
+from wbc_mujoco.simulate import run_scenario
+from wbc_mujoco.trajectory import Trajectory
+
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+SHORT_HORIZON_S = 5.0
+UNIT = re.compile(r"\((m|mrad|rad|N|N m|s)\)")
+
+
+def png_size(path: Path) -> tuple[int, int]:
+    """(width, height) from the IHDR chunk, after checking the signature and chunk type."""
+    head = path.read_bytes()[:24]
+    assert head[:8] == PNG_SIGNATURE and head[12:16] == b"IHDR"
+    return struct.unpack(">II", head[16:24])
+
+
+def _labelled(fig) -> None:  # type: ignore[no-untyped-def]
+    for ax in fig.axes:
+        assert UNIT.search(ax.get_xlabel()) and UNIT.search(ax.get_ylabel()), (ax.get_xlabel(), ax.get_ylabel())
+        assert ax.get_legend() is not None and ax.get_legend().get_texts()
+
+
+def test_spacecraft_figure_is_a_png_of_the_expected_size(
+    fig09: Scenario, fig09_run: Trajectory, tmp_path: Path
+) -> None:
+    path = write_run_figure(fig09, fig09_run, tmp_path / "deep" / "fig09.png")
+    assert png_size(path) == figure_size_px(3)
+    assert [p.name for p in path.parent.iterdir()] == ["fig09.png"]  # written atomically, nothing left over
+    fig = spacecraft_figure(fig09_run)
+    assert len(fig.axes) == 6
+    _labelled(fig)
+    # the x panel draws the bus and the tips as displacements and the reference
+    labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert labels == ["bus", "tip left", "tip right", "reference x"]
+    with pytest.raises(ValueError, match="must be a .png file"):
+        write_run_figure(fig09, fig09_run, tmp_path / "fig09.jpg")
+
+
+def _short(name: str, tmp: Path) -> Path:
+    text = (SCENARIOS / name).read_text()
+    text, n = re.subn(r"(?m)^horizon_s = .*$", f"horizon_s = {SHORT_HORIZON_S}", text)
+    assert n == 1
+    out = tmp / name
+    out.write_text(text)
+    return out
+
+
+def test_chain_figure_has_every_mass_and_the_forces(tmp_path: Path) -> None:
+    scenario = load_scenario(_short("fig07_force_wbc_components.toml", tmp_path))
+    traj = run_scenario(scenario)
+    fig = chain_figure(traj)
+    _labelled(fig)
+    labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert labels == ["x0 (actuator)", "m1", "m2", "reference r"]
+    path = write_run_figure(scenario, traj, tmp_path / "chain.png")
+    assert png_size(path) == figure_size_px(2)
+
+
+def test_report_embeds_a_family_figure_and_single_figures(tmp_path: Path) -> None:
+    scenarios = tmp_path / "scenarios"
+    scenarios.mkdir()
+    for name in ("fig01_ideal_actuator.toml", "fig05_force_wbc_k0_10.toml", "fig05_force_wbc_k0_50.toml"):
+        _short(name, scenarios)
+    out = write_report(scenarios, tmp_path / "out" / "report.md")
+    text = out.read_text()
+    links = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", text)
+    assert links == ["figures/fig01_ideal_actuator.png", "figures/fig05_force_wbc.png"]
+    for link in links:
+        assert png_size(out.parent / link)[0] == figure_size_px(2)[0]
+    assert "k0 = 10, 50 N/m" in text  # one figure overlays the family, named by its parameter values
+
+
+def test_family_members_are_named_from_their_parameters() -> None:
+    from wbc_mujoco.figures import family_of
+
+    sc = load_scenario(SCENARIOS / "fig06_force_wbc_m0_20.toml")
+    assert family_of(sc) == ("fig06_force_wbc", "m0", sc.chain.actuator_mass_kg)
+    assert family_of(dataclasses.replace(sc, id="fig07_force_wbc_components")) is None
+    assert family_of(load_scenario(SCENARIOS / "fig09_xy_translation.toml")) is None
