@@ -6,7 +6,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 export MUJOCO_GL ?= disable
 
-.PHONY: run test lint format models bench convergence clean
+.PHONY: run demo test lint format models bench bench-logging convergence clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -16,6 +16,10 @@ $(STAMP): pyproject.toml
 
 run: $(STAMP)  ## set up, then run the paper's Fig. 9 manoeuvre headless
 	$(BIN)/wbc-mujoco run scenarios/fig09_xy_translation.toml --json out/fig09_xy_translation.json
+
+demo: $(STAMP)  ## Fig. 9 with its JSON summary, Rerun recording and figure (open: .venv/bin/rerun out/fig09.rrd)
+	$(BIN)/wbc-mujoco run scenarios/fig09_xy_translation.toml --json out/fig09_xy_translation.json \
+		--rrd out/fig09.rrd --plot out/fig09.png
 
 test: $(STAMP)  ## set up, then lint and run the test suite
 	$(BIN)/ruff check wbc_mujoco tests benchmarks
@@ -34,6 +38,9 @@ models: $(STAMP)  ## regenerate models/*.xml from the scenario parameters
 
 bench: $(STAMP)  ## closed-loop step cost vs bare mj_step
 	$(BIN)/python benchmarks/step_cost.py
+
+bench-logging: $(STAMP)  ## cost of the Rerun recording against the Fig. 9 run
+	$(BIN)/python benchmarks/logging_cost.py
 
 convergence: $(STAMP)  ## Fig. 9 metrics at 1, 0.5 and 0.25 ms
 	$(BIN)/python benchmarks/convergence.py
