@@ -6,11 +6,13 @@ from __future__ import annotations
 import dataclasses
 from pathlib import Path
 
+import mujoco
 import numpy as np
 import pytest
 import rerun.chunk as rc
 from conftest import run
 
+import wbc_mujoco
 from wbc_mujoco import naming as nm
 from wbc_mujoco import rerun_log
 from wbc_mujoco.build import node_position, spacecraft_springs
@@ -99,10 +101,6 @@ def test_recording_has_the_entities_properties_and_one_blueprint(recorded: Path,
     assert scenario["spacecraft.bus.mass_kg"] == [fig09.spacecraft.bus.mass_kg]
     assert scenario["controller.k0x_n_per_m"] == [fig09.controller.k0x_n_per_m]
     assert scenario["simulation.integrator"] == [fig09.simulation.integrator]
-    import mujoco
-
-    import wbc_mujoco
-
     versions = _property(recorded, "versions")
     assert versions["mujoco"] == [mujoco.__version__] and versions["wbc_mujoco"] == [wbc_mujoco.__version__]
 
