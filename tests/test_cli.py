@@ -63,11 +63,6 @@ def test_run_writes_the_documented_json(tmp_path: Path) -> None:
         (("run", str(FIG09), "--horizon", "0.0005"), "horizon_s = 0.0005: must be a whole number of control periods"),
         (("run", str(FIG09), "--integrator", "leapfrog"), "invalid choice: 'leapfrog'"),
         (("fly",), "invalid choice: 'fly'"),
-        (("run", str(FIG09), "--plot", "out/x.jpg"), "--plot = 'out/x.jpg': must be a .png file"),
-        (("run", str(FIG09), "--plot", "/dev/null/x.png"), "--plot = '/dev/null/x.png': cannot be created"),
-        (("run", str(FIG09), "--rrd", "out/x.txt"), "--rrd = 'out/x.txt': must be a .rrd file"),
-        (("run", str(FIG09), "--rrd", "out/x.rrd", "--rrd-every", "0"), "--rrd-every = 0: must be a whole number"),
-        (("run", str(FIG09), "--rrd-every", "5"), "--rrd-every = 5: needs --rrd PATH"),
     ],
 )
 def test_bad_input_exits_2_with_one_line(args: tuple[str, ...], fragment: str) -> None:
@@ -75,6 +70,32 @@ def test_bad_input_exits_2_with_one_line(args: tuple[str, ...], fragment: str) -
     assert result.returncode == 2
     assert fragment in result.stderr
     assert "Traceback" not in result.stderr and len(result.stderr.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize(
+    ("args", "fragment"),
+    [
+        (("--plot", "out/x.jpg"), "--plot = 'out/x.jpg': must be a .png file"),
+        (("--plot", "/dev/null/x.png"), "--plot = '/dev/null/x.png': cannot be created: /dev/null is not a directory"),
+        (("--rrd", "out/x.txt"), "--rrd = 'out/x.txt': must be a .rrd file"),
+        (("--json", "."), "--json = '.': is a directory; give a file path"),
+        (("--rrd", "out/x.rrd", "--rrd-every", "0"), "--rrd-every = 0: must be a whole number of control periods >= 1"),
+        (("--rrd-every", "5"), "--rrd-every = 5: needs --rrd PATH"),
+    ],
+)
+def test_bad_output_options_exit_2_before_the_run(
+    args: tuple[str, ...], fragment: str, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """In-process (no simulation may start: run_scenario is replaced by a tripwire)."""
+    from wbc_mujoco import cli as cli_module
+
+    def tripwire(*_: object, **__: object) -> None:
+        raise AssertionError("the run started")
+
+    monkeypatch.setattr(cli_module, "run_scenario", tripwire)
+    assert cli_module.main(["run", str(FIG09), *args]) == 2
+    err = capsys.readouterr().err
+    assert fragment in err and len(err.strip().splitlines()) == 1
 
 
 def test_run_writes_a_recording_and_a_figure(tmp_path: Path) -> None:
