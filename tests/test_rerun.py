@@ -155,6 +155,11 @@ def test_mass_positions_and_waves_round_trip(recorded: Path, short_run: Trajecto
     np.testing.assert_array_equal(np.ravel(b), traj.waves[_sample_index(times, traj), 1, 1])
     times, fc = _columns(recorded, "/plots/force/f_cy", "Scalars:scalars")
     np.testing.assert_array_equal(np.ravel(fc), traj.command[_sample_index(times, traj), 1])
+    # a tip is the mean of its outer column's two masses, shown as displacement from its start
+    outer = [traj.meta["mass_names"].index(nm.mass_body("left", 5, row)) for row in nm.ROWS]
+    tip = traj.truth["mass_xy"][:, outer, 0].mean(axis=1)
+    times, x = _columns(recorded, "/plots/displacement/x/tip_left", "Scalars:scalars")
+    np.testing.assert_allclose(np.ravel(x), (tip - tip[0])[_sample_index(times, traj)], rtol=0, atol=1e-15)
 
 
 def _node_xy(fig09: Scenario, traj: Trajectory, node: tuple, k: np.ndarray) -> np.ndarray:

@@ -11,7 +11,8 @@ Layout (all on the ``sim_time`` timeline; S = scene frames, P = every logged per
     world/target          S  Points2D, the reference position r(t)
     world/force           S  Arrows2D, the commanded force f_c from the bus centre
     world/paths/*         static LineStrips2D, whole paths of the bus and the tips
-    plots/displacement/{x,y}/{bus,reference,tip_left,tip_right}   P  m     (Figs. 9, 11, 14, 15)
+    plots/displacement/{x,y}/{bus,reference,tip_left,tip_right}   P  m     (Figs. 9, 11, 14, 15;
+                                                                  each point from its own start)
     plots/displacement/theta/{bus,reference}                      P  rad
     plots/force/{f_cx,f_cy}, plots/torque/M_c                     P  N, N m (Figs. 10, 12)
     plots/interface/{f_0x,f_0y}, plots/interface_moment/M_0       P  N, N m
@@ -21,8 +22,8 @@ Layout (all on the ``sim_time`` timeline; S = scene frames, P = every logged per
 Series go in with ``send_columns`` (one call per series, every ``every``-th control
 period); the scene is decimated to about ``fps`` frames per second of simulated time, on
 the same samples. The blueprint opens on the scene beside the plots grouped like the
-paper's figures; the recording's properties hold the scenario, its parameters and the
-package versions.
+paper's figures and starts playing from t = 0; the recording's properties hold the
+scenario, its parameters and the package versions.
 
 Spring colour: u = T / T_max (T_max the largest |T| of any spring in any frame); the
 colour is interpolated linearly per channel from ``TENSION_NEUTRAL`` (u = 0) to
@@ -69,6 +70,7 @@ TENSION_COMPRESSED: Final = (40, 110, 235)
 AXES: Final = ("x", "y", "theta")
 _COLOURS = {
     "bus": (180, 186, 200),
+    "bus_series": (90, 200, 120),
     "reference": (160, 160, 160),
     "tip_left": (64, 140, 242),
     "tip_right": (242, 120, 38),
@@ -196,7 +198,7 @@ def blueprint() -> rrb.Blueprint:
             ),
             column_shares=[2, 3],
         ),
-        rrb.TimePanel(timeline=TIMELINE, expanded=True, play_state="following"),
+        rrb.TimePanel(timeline=TIMELINE, expanded=True, play_state="playing"),
         collapse_panels=False,
     )
 
@@ -321,12 +323,12 @@ def write_recording(
         for i, axis in enumerate(AXES):
             base = f"plots/displacement/{axis}"
             for leaf, values in (("bus", traj.position[:, i]), ("reference", traj.reference[:, i])):
-                _style(rec, f"{base}/{leaf}", leaf)
+                _style(rec, f"{base}/{leaf}", "bus_series" if leaf == "bus" else leaf, leaf)
                 _scalars(rec, f"{base}/{leaf}", ts, values[series])
             if axis != "theta":
                 for name, p in tips.items():
                     _style(rec, f"{base}/{name}", name)
-                    _scalars(rec, f"{base}/{name}", ts, p[series, i])
+                    _scalars(rec, f"{base}/{name}", ts, p[series, i] - p[0, i])  # from its own start
         for i, (group, leaf) in enumerate((("force", "f_cx"), ("force", "f_cy"), ("torque", "M_c"))):
             _style(rec, f"plots/{group}/{leaf}", AXES[i], leaf)
             _scalars(rec, f"plots/{group}/{leaf}", tc, traj.command[commands, i])
