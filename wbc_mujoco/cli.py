@@ -142,7 +142,9 @@ def _report(args: argparse.Namespace) -> int:
     from wbc_mujoco.report import write_report
 
     show = args.progress if args.progress is not None else sys.stderr.isatty()
-    path = write_report(args.scenarios, args.out, progress=_progress_bar("report") if show else None)
+    path = write_report(
+        args.scenarios, args.out, progress=_progress_bar("report") if show else None, figures=args.figures
+    )
     print(f"wrote {path}")
     return EXIT_OK
 
@@ -194,6 +196,12 @@ def build_parser() -> argparse.ArgumentParser:
     report = sub.add_parser("report", help="run every scenario and write a Markdown report")
     report.add_argument("--scenarios", type=Path, default=Path("scenarios"), help="scenario directory")
     report.add_argument("--out", type=Path, default=Path("out/report.md"), help="report file (Markdown)")
+    report.add_argument(
+        "--figures",
+        action=argparse.BooleanOptionalAction,
+        default=True,
+        help="draw the figures into figures/ beside the report and embed them (default: on)",
+    )
     report.add_argument(
         "--progress",
         action=argparse.BooleanOptionalAction,

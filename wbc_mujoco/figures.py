@@ -82,7 +82,9 @@ def _active_end_s(t: np.ndarray, paths: list[np.ndarray], floor_s: float = 0.0) 
 def _window_s(traj: Trajectory, paths: list[np.ndarray]) -> float:
     """The active window of a run (at least twice the reference's motion); a diverged run whole."""
     t = traj.time_s
-    if traj.diverged_at_s is not None or len(t) < 2:
+    if traj.diverged_at_s is not None:
+        return max(float(t[-1]), traj.diverged_at_s)  # up to the mark where it diverged
+    if len(t) < 2:
         return float(t[-1])
     ref = traj.reference
     moving = np.flatnonzero(np.any(ref != ref[-1], axis=1))
