@@ -8,6 +8,7 @@ import re
 import struct
 from pathlib import Path
 
+import numpy as np
 import pytest
 from conftest import SCENARIOS
 
@@ -47,6 +48,13 @@ def test_spacecraft_figure_is_a_png_of_the_expected_size(
     # the x panel draws the bus and the tips as displacements and the reference
     labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
     assert labels == ["bus", "tip left", "tip right", "reference x"]
+    # what is drawn is the run: the bus line is x(t) - x(0) of the bus, the reference r_x(t)
+    bus_line, *_, ref_line = fig.axes[0].get_lines()
+    x = fig09_run.truth["bus_qpos"][:, 0]
+    step = round(bus_line.get_xdata()[1] / fig09_run.period_s)  # the figure thins 40 001 samples
+    np.testing.assert_array_equal(bus_line.get_xdata(), fig09_run.time_s[::step])
+    np.testing.assert_array_equal(bus_line.get_ydata(), (x - x[0])[::step])
+    np.testing.assert_array_equal(ref_line.get_ydata(), fig09_run.reference[::step, 0])
     with pytest.raises(ValueError, match="must be a .png file"):
         write_run_figure(fig09, fig09_run, tmp_path / "fig09.jpg")
 
