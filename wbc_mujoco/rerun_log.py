@@ -32,25 +32,21 @@ colour is interpolated linearly per channel from ``TENSION_NEUTRAL`` (u = 0) to
 
 from __future__ import annotations
 
-import dataclasses
-import json
 import math
-from importlib import metadata
 from pathlib import Path
 from typing import Any, Final
 
-import mujoco
 import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
-import wbc_mujoco
 from wbc_mujoco import naming as nm
 from wbc_mujoco.build import BUS_HALF_WIDTH_M, node_position, spacecraft_springs
 from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.io import atomic_write
 from wbc_mujoco.metrics import tip_positions
 from wbc_mujoco.params import SpacecraftParams
+from wbc_mujoco.provenance import flatten, scenario_parameters, versions
 from wbc_mujoco.trajectory import Trajectory
 
 TIMELINE: Final = "sim_time"
@@ -121,35 +117,6 @@ def spring_tensions(params: SpacecraftParams, traj: Trajectory, rows: np.ndarray
     rest = np.array([math.dist(node_position(params, *sp.node_a), node_position(params, *sp.node_b)) for sp in springs])
     stiffness = np.array([sp.stiffness_n_per_m for sp in springs])
     return strips, stiffness * (length - rest)
-
-
-def _flatten(value: Any, prefix: str, out: dict[str, Any]) -> dict[str, Any]:
-    """Dotted keys -> str / float / bool leaves of nested dataclasses, dicts and sequences."""
-    if dataclasses.is_dataclass(value) and not isinstance(value, type):
-        out[f"{prefix}.type" if prefix else "type"] = type(value).__name__
-        for f in dataclasses.fields(value):
-            _flatten(getattr(value, f.name), f"{prefix}.{f.name}" if prefix else f.name, out)
-    elif isinstance(value, dict):
-        for k, v in value.items():
-            _flatten(v, f"{prefix}.{k}" if prefix else str(k), out)
-    elif isinstance(value, (list, tuple)) and all(dataclasses.is_dataclass(v) for v in value) and value:
-        for i, v in enumerate(value):
-            _flatten(v, f"{prefix}[{i}]", out)
-    elif isinstance(value, bool) or (isinstance(value, (int, float)) and math.isfinite(value)):
-        out[prefix] = value if isinstance(value, bool) else float(value)
-    else:
-        out[prefix] = value if isinstance(value, str) else json.dumps(value, default=str)
-    return out
-
-
-def versions() -> dict[str, str]:
-    """Versions of this package and of what it runs on."""
-    return {
-        "wbc_mujoco": wbc_mujoco.__version__,
-        "mujoco": mujoco.__version__,
-        "rerun_sdk": metadata.version("rerun-sdk"),
-        "numpy": np.__version__,
-    }
 
 
 def _scalars(rec: rr.RecordingStream, path: str, times: np.ndarray, values: np.ndarray) -> None:
@@ -372,24 +339,9 @@ def _properties(
     rec.send_property("versions", rr.AnyValues(**versions()))
     run = {k: v for k, v in traj.meta.items() if k not in ("mass_names", "tips")}
     run.update(diverged_at_s=traj.diverged_at_s, divergence_reason=traj.divergence_reason)
-    rec.send_property("run", rr.AnyValues(**_flatten(run, "", {})))
-    if scenario is not None:
-        fields = {
-            "id": scenario.id,
-            "title": scenario.title,
-            "kind": scenario.kind,
-            "horizon_s": scenario.horizon_s,
-            "simulation": scenario.simulation,
-            "spacecraft": scenario.spacecraft,
-            "controller": scenario.controller,
-            "reference": scenario.reference,
-        }
-        gains = getattr(scenario.make_controller(), "gains", None)  # the impedances actually used
-        if gains is not None:
-            fields["controller_gains"] = gains
-        rec.send_property("scenario", rr.AnyValues(**_flatten(fields, "", {})))
-    else:
-        rec.send_property("scenario", rr.AnyValues(**_flatten({"spacecraft": params}, "", {})))
+    rec.send_property("run", rr.AnyValues(**flatten(run)))
+    parameters = scenario_parameters(scenario) if scenario is not None else flatten({"spacecraft": params})
+    rec.send_property("scenario", rr.AnyValues(**parameters))
     rec.send_property(
         "drawing",
         rr.AnyValues(
