@@ -242,8 +242,8 @@ def test_an_output_path_that_cannot_be_a_file_is_refused_before_running(tmp_path
     assert cli.main(["run", str(FIG09), "--json", str(tmp_path)]) == 2
     assert "--json" in capsys.readouterr().err
     assert cli.main(["run", str(FIG09), "--rrd", str(tmp_path / "x.txt")]) == 2
-    assert "must end in .rrd" in capsys.readouterr().err
+    assert "must be a .rrd file" in capsys.readouterr().err
     blocker = tmp_path / "file"
     blocker.write_text("")
     assert cli.main(["run", str(FIG09), "--json", str(blocker / "s.json")]) == 2
-    assert "is a file, not a directory" in capsys.readouterr().err
+    assert "is not a directory" in capsys.readouterr().err

@@ -13,7 +13,7 @@ import dataclasses
 import os
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from wbc_mujoco.errors import ParameterError, SimulationDiverged, WbcError
@@ -66,22 +66,37 @@ def _with_overrides(scenario: Scenario, args: argparse.Namespace) -> Scenario:
 
 
 def check_output_path(flag: str, path: Path | None, suffix: str | None = None) -> None:
-    """Refuse, before any work, an output path that cannot be a file (one-line error)."""
+    """Refuse, before any simulation, an output path that cannot be written (one-line error)."""
     if path is None:
         return
+    if suffix is not None and path.suffix.lower() != suffix:
+        raise ParameterError(flag, str(path), f"must be a {suffix} file")
     if path.is_dir():
         raise ParameterError(flag, str(path), "is a directory; give a file path")
-    if suffix is not None and path.suffix != suffix:
-        raise ParameterError(flag, str(path), f"must end in {suffix}")
-    parent = next((p for p in path.parents if p.exists()), None)
-    if parent is not None and not parent.is_dir():
-        raise ParameterError(flag, str(path), f"{parent} is a file, not a directory")
+    parent = path.parent
+    while not parent.exists() and parent != parent.parent:
+        parent = parent.parent
+    if not parent.is_dir():
+        raise ParameterError(flag, str(path), f"cannot be created: {parent} is not a directory")
+
+
+def _write(flag: str, path: Path, write: Callable[[], object]) -> None:
+    try:
+        write()
+    except OSError as err:
+        raise ParameterError(flag, str(path), f"cannot be written ({err.strerror or err})") from None
 
 
 def _run(args: argparse.Namespace) -> int:
     scenario = _with_overrides(load_scenario(args.scenario), args)
     check_output_path("--json", args.json)
     check_output_path("--rrd", args.rrd, ".rrd")
+    check_output_path("--plot", args.plot, ".png")
+    if args.rrd_every is not None:
+        if args.rrd is None:
+            raise ParameterError("--rrd-every", args.rrd_every, "needs --rrd PATH")
+        if args.rrd_every < 1:
+            raise ParameterError("--rrd-every", args.rrd_every, "must be a whole number of control periods >= 1")
     if args.rrd and scenario.spacecraft is None:
         raise ParameterError("--rrd", str(args.rrd), "recordings are made for spacecraft scenarios only")
     show = args.progress if args.progress is not None else sys.stderr.isatty()
@@ -97,16 +112,23 @@ def _run(args: argparse.Namespace) -> int:
     for name, count in traj.warnings.items():
         print(f"warning: {scenario.id}: MuJoCo raised {name} {count} time(s)", file=sys.stderr)
     if args.json:
-        write_json(args.json, summary)  # a diverged run's summary says so and holds no metrics
+        # a diverged run's summary says when and what failed, and holds no metrics
+        _write("--json", args.json, lambda: write_json(args.json, summary))
+    if args.rrd:  # recordings and figures show a diverged run up to its divergence
+        from wbc_mujoco.rerun_log import DEFAULT_EVERY, write_recording  # imported only when asked: rerun is heavy
+
+        spacecraft = scenario.spacecraft
+        assert spacecraft is not None
+        every = DEFAULT_EVERY if args.rrd_every is None else args.rrd_every
+        _write("--rrd", args.rrd, lambda: write_recording(traj, spacecraft, args.rrd, every=every, scenario=scenario))
+    if args.plot:
+        from wbc_mujoco.figures import write_run_figure  # imported only when asked: matplotlib is heavy
+
+        _write("--plot", args.plot, lambda: write_run_figure(scenario, traj, args.plot))
     print(format_table(summary))
     if diverged is not None:
         print(f"error: {scenario.id}: {diverged} [{diverged.quantity}]", file=sys.stderr)
         return EXIT_DIVERGED
-    if args.rrd:
-        from wbc_mujoco.rerun_log import write_recording  # imported only when asked: rerun is heavy
-
-        assert scenario.spacecraft is not None
-        write_recording(traj, scenario.spacecraft, args.rrd)
     return EXIT_OK
 
 
@@ -130,7 +152,9 @@ def _report(args: argparse.Namespace) -> int:
     from wbc_mujoco.report import write_report
 
     show = args.progress if args.progress is not None else sys.stderr.isatty()
-    path = write_report(args.scenarios, args.out, progress=_progress_bar("report") if show else None)
+    path = write_report(
+        args.scenarios, args.out, progress=_progress_bar("report") if show else None, figures=args.figures
+    )
     print(f"wrote {path}")
     return EXIT_OK
 
@@ -157,6 +181,13 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("scenario", type=Path, help="scenario file, e.g. scenarios/fig09_xy_translation.toml")
     run.add_argument("--json", type=Path, metavar="PATH", help="write the JSON summary here (atomically)")
     run.add_argument("--rrd", type=Path, metavar="PATH", help="write a Rerun recording (.rrd) here (atomically)")
+    run.add_argument(
+        "--rrd-every",
+        type=int,
+        metavar="N",
+        help="log every N-th control period in the recording (default 1; the scene is drawn at 50 fps)",
+    )
+    run.add_argument("--plot", type=Path, metavar="PATH", help="write a figure of the run (.png) here (atomically)")
     run.add_argument("--timestep", type=float, metavar="S", help="override simulation.timestep_s")
     run.add_argument("--integrator", choices=INTEGRATORS, help="override simulation.integrator")
     run.add_argument("--horizon", type=float, metavar="S", help="override horizon_s")
@@ -176,6 +207,12 @@ def build_parser() -> argparse.ArgumentParser:
     report = sub.add_parser("report", help="run every scenario and write a Markdown report")
     report.add_argument("--scenarios", type=Path, default=Path("scenarios"), help="scenario directory")
     report.add_argument("--out", type=Path, default=Path("out/report.md"), help="report file (Markdown)")
+    report.add_argument(
+        "--figures",
+        action=argparse.BooleanOptionalAction,
+        default=True,
+        help="draw the figures into figures/ beside the report and embed them (default: on)",
+    )
     report.add_argument(
         "--progress",
         action=argparse.BooleanOptionalAction,
