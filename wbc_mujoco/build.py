@@ -306,6 +306,11 @@ def build_chain(params: ChainParams, ideal_actuator: bool = False) -> mjcf.RootE
     return root
 
 
+def model_value(value: float) -> float:
+    """The number a generated model file holds for value (15 significant digits)."""
+    return float(f"{value:.{XML_PRECISION_DIGITS}g}")
+
+
 def to_xml(root: mjcf.RootElement) -> str:
     """The MJCF text of a model, deterministic for given parameters."""
     return root.to_xml_string(precision=XML_PRECISION_DIGITS)

@@ -73,6 +73,7 @@ class SpacecraftSensors:
         vec = np.array([sensor_slice(model, nm.loadcell_vector(s)).start for s in springs], dtype=int)
         self._vector = np.stack([vec, vec + 1], axis=-1)  # x, y of each far end (attachment frame)
         tendon_ids = [model.tendon(s).id for s in springs]
+        self._tendon_ids = np.array(tendon_ids, dtype=int)
         self.stiffness = model.tendon_stiffness[tendon_ids].copy()
         self.damping = model.tendon_damping[tendon_ids].copy()
         self.rest_length = model.tendon_lengthspring[tendon_ids, 0].copy()
@@ -99,6 +100,16 @@ class SpacecraftSensors:
         resultant[0::2, 2] = -self.attach_local[:, 1]
         resultant[1::2, 2] = self.attach_local[:, 0]
         self._resultant = resultant
+
+    def calibrate(self, tendon_stiffness: np.ndarray, tendon_damping: np.ndarray) -> None:
+        """Per-simulation load-cell calibration for a batch whose springs differ.
+
+        Args:
+            tendon_stiffness: (B, ntendon) each simulation's tendon stiffness (N/m).
+            tendon_damping: (B, ntendon) each simulation's tendon damping (N s/m).
+        """
+        self.stiffness = np.array(tendon_stiffness[:, self._tendon_ids])
+        self.damping = np.array(tendon_damping[:, self._tendon_ids])
 
     def read(self, sensordata: np.ndarray) -> Observation:
         """Typed observation from a (B, nsensordata) array.

@@ -19,6 +19,7 @@ With ``use_interface = False`` the f_0 term is dropped (Eq. 10).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Final, Literal
 
@@ -138,6 +139,28 @@ class ForceWbc:
         self._bus_axis = gains.moment_axis == "bus_centre"
         self._thrust_moment = gains.thrust_moment_in_torque_integral
         self.reset()
+
+    @classmethod
+    def batched(cls, gains: Sequence[ForceWbcGains], reference: Reference) -> ForceWbc:
+        """One controller for a batch whose simulation i has gains[i].
+
+        k0, 1/Zc and 1/Z0 become (B, n) arrays computed per variant exactly as a single
+        controller computes its (n,) ones, so row i of every command is bitwise what
+        ``ForceWbc(gains[i], reference)`` gives. The switches (use_interface, moment_axis,
+        thrust_moment_in_torque_integral) must be common to the batch. ``gains`` and
+        ``linear_form`` describe the first variant only.
+        """
+        if not gains:
+            raise ParameterError("gains", [], "needs at least one variant")
+        switches = {(g.use_interface, g.moment_axis, g.thrust_moment_in_torque_integral) for g in gains}
+        if len(switches) != 1:
+            raise ParameterError("gains", sorted(switches), "use_interface and moment_axis must be common to a batch")
+        single = [cls(g, reference) for g in gains]
+        out = single[0]
+        out._k0 = np.stack([c._k0 for c in single])
+        out._inv_zc = np.stack([c._inv_zc for c in single])
+        out._inv_z0 = np.stack([c._inv_z0 for c in single])
+        return out
 
     def reset(self) -> None:
         """Forget all history; the next call is t = 0 of a new run."""

@@ -1,0 +1,334 @@
+"""Sweep files (``scenarios/sweeps/*.toml``): a base scenario and the runs made from it.
+
+A sweep names a base scenario and either a grid over parameters (every combination, in
+the order the parameters are listed, the last varying fastest) or a Monte Carlo
+dispersion (``runs`` draws per parameter from a uniform or normal distribution, with an
+explicit seed). Parameters are the scenario's own dotted field paths, e.g.
+``spacecraft.appendages.left.kx_n_per_m``, ``spacecraft.bus.mass_kg``,
+``controller.k0x_n_per_m``. Every error is one line: ``FILE: FIELD = VALUE: allowed``.
+
+Drawn values are rounded to 15 significant digits, the precision of the generated model
+files, so that a run's recorded parameters, the batch's per-simulation model fields and
+a freshly compiled model of the same variant all hold exactly the same number.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import itertools
+import json
+import math
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Final
+
+import numpy as np
+
+from wbc_mujoco.build import model_value
+from wbc_mujoco.errors import ParameterError, ScenarioError
+from wbc_mujoco.params import AppendageParams, BusParams, SimulationParams, check_count, check_positive
+from wbc_mujoco.scenario import Scenario, load_scenario
+
+DISTRIBUTIONS: Final = ("uniform", "normal")
+DEFAULT_CHUNK_SIZE: Final = 32
+MAX_RUNS: Final = 1_000_000
+TOP_LEVEL: Final = ["title", "base", "horizon_s", "chunk_size", "grid", "montecarlo"]
+
+
+def quantise(value: float) -> float:
+    """The double nearest to value written with 15 significant digits (what a model file holds)."""
+    return model_value(value)
+
+
+def _fields(cls: type) -> list[str]:
+    return [f.name for f in dataclasses.fields(cls)]
+
+
+def parameter_names(scenario: Scenario) -> list[str]:
+    """Every dotted parameter a sweep of this (spacecraft) scenario may vary."""
+    assert scenario.spacecraft is not None
+    names = [f"spacecraft.bus.{f}" for f in _fields(BusParams)]
+    for app in scenario.spacecraft.appendages:
+        names += [f"spacecraft.appendages.{app.side}.{f}" for f in _fields(AppendageParams) if f != "side"]
+    names += [f"controller.{f}" for f in _fields(type(scenario.controller))]
+    names += [f"simulation.{f}" for f in _fields(SimulationParams)]
+    names.append("horizon_s")
+    return names
+
+
+def get_parameter(scenario: Scenario, name: str) -> Any:
+    """The base value of a dotted parameter (None where the scenario leaves it to a rule)."""
+    parts = name.split(".")
+    if name == "horizon_s":
+        return scenario.horizon_s
+    if parts[0] == "spacecraft" and scenario.spacecraft is not None:
+        if parts[1] == "bus":
+            return getattr(scenario.spacecraft.bus, parts[2])
+        app = scenario.spacecraft.appendage(parts[2])  # type: ignore[arg-type]
+        return getattr(app, parts[3])
+    if parts[0] == "controller":
+        return getattr(scenario.controller, parts[1])
+    return getattr(scenario.simulation, parts[1])
+
+
+def apply_parameters(scenario: Scenario, values: dict[str, Any]) -> Scenario:
+    """The scenario with the dotted parameters set (names already checked); validated.
+
+    Raises:
+        ParameterError: a value outside what its field allows (field = the dotted name).
+    """
+    sc = scenario.spacecraft
+    assert sc is not None
+    bus: dict[str, Any] = {}
+    apps: dict[str, dict[str, Any]] = {}
+    controller: dict[str, Any] = {}
+    sim: dict[str, Any] = {}
+    horizon = scenario.horizon_s
+    for name, value in values.items():
+        parts = name.split(".")
+        if name == "horizon_s":
+            check_positive(name, value)
+            horizon = float(value)
+        elif parts[:2] == ["spacecraft", "bus"]:
+            bus[parts[2]] = value
+        elif parts[:2] == ["spacecraft", "appendages"]:
+            apps.setdefault(parts[2], {})[parts[3]] = value
+        elif parts[0] == "controller":
+            controller[parts[1]] = value
+        else:
+            sim[parts[1]] = value
+
+    def replace(obj: Any, changes: dict[str, Any], prefix: str) -> Any:
+        if not changes:
+            return obj
+        try:
+            return dataclasses.replace(obj, **changes)
+        except ParameterError as err:
+            raise err.within(prefix) from None
+
+    new_bus = replace(sc.bus, bus, "spacecraft.bus")
+    new_apps = tuple(replace(a, apps.get(a.side, {}), f"spacecraft.appendages.{a.side}") for a in sc.appendages)
+    spacecraft = dataclasses.replace(sc, bus=new_bus, appendages=new_apps) if bus or apps else sc
+    return dataclasses.replace(
+        scenario,
+        spacecraft=spacecraft,
+        controller=replace(scenario.controller, controller, "controller"),
+        simulation=replace(scenario.simulation, sim, "simulation"),
+        horizon_s=horizon,
+    )
+
+
+@dataclass(frozen=True)
+class Sweep:
+    """A validated sweep file.
+
+    Attributes:
+        id: the file stem.
+        title: one line for the summary.
+        base: the base scenario (its horizon already overridden if the file says so).
+        mode: ``grid`` or ``montecarlo``.
+        names: the swept dotted parameters, in file order.
+        values: one dict name -> value per run, run i at index i.
+        chunk_size: runs per chunk (the unit of work, of output and of resumption).
+        seed: the Monte Carlo seed (None for a grid).
+        source: the sweep file.
+    """
+
+    id: str
+    title: str
+    base: Scenario
+    mode: str
+    names: tuple[str, ...]
+    values: tuple[dict[str, Any], ...]
+    chunk_size: int
+    seed: int | None = None
+    source: Path | None = None
+
+    @property
+    def n_runs(self) -> int:
+        return len(self.values)
+
+    def scenario(self, run: int) -> Scenario:
+        return apply_parameters(self.base, self.values[run])
+
+    def chunks(self) -> list[range]:
+        """Run indices of each chunk: consecutive, fixed by the file alone."""
+        return [range(i, min(i + self.chunk_size, self.n_runs)) for i in range(0, self.n_runs, self.chunk_size)]
+
+    def fingerprint(self) -> str:
+        """A hash of everything that decides the results (base scenario, runs, chunking)."""
+        base = dataclasses.replace(self.base, source=None, id="", title="")
+        payload = json.dumps(
+            {
+                "base": repr(base),
+                "names": self.names,
+                "values": [repr(v) for v in self.values],
+                "chunk": self.chunk_size,
+            }
+        )
+        return hashlib.sha256(payload.encode()).hexdigest()[:16]
+
+
+def _check_name(name: str, allowed: list[str], where: str, value: object) -> None:
+    if name not in allowed:
+        raise ParameterError(f"{where}.{name}", value, f"unknown parameter; allowed: {', '.join(allowed)}")
+
+
+def _grid(table: Any, base: Scenario, allowed: list[str]) -> tuple[tuple[str, ...], list[dict[str, Any]]]:
+    if not isinstance(table, dict) or not table:
+        raise ParameterError("grid", table, 'must be a table of parameter = [values], e.g. "controller.k0x_n_per_m"')
+    for name, values in table.items():
+        _check_name(name, allowed, "grid", values)
+        if not isinstance(values, list) or not values:
+            raise ParameterError(f'grid."{name}"', values, "must be a non-empty list of values")
+    names = tuple(table)
+    runs = [dict(zip(names, combo, strict=True)) for combo in itertools.product(*(table[n] for n in names))]
+    if len(runs) > MAX_RUNS:
+        raise ParameterError("grid", len(runs), f"at most {MAX_RUNS} runs")
+    return names, runs
+
+
+def _number(where: str, value: object) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise ParameterError(where, value, "must be a finite number")
+    return float(value)
+
+
+def _draw(where: str, spec: Any, base_value: Any, n: int, rng: np.random.Generator) -> np.ndarray:
+    """n draws of one parameter; spec = {distribution, low/high | mean/std | relative}."""
+    if not isinstance(spec, dict):
+        raise ParameterError(where, spec, 'must be a table, e.g. { distribution = "uniform", relative = 0.2 }')
+    allowed = ["distribution", "low", "high", "mean", "std", "relative"]
+    for key in spec:
+        if key not in allowed:
+            raise ParameterError(f"{where}.{key}", spec[key], f"unknown field; allowed: {', '.join(allowed)}")
+    kind = spec.get("distribution")
+    if kind not in DISTRIBUTIONS:
+        raise ParameterError(f"{where}.distribution", kind, f"must be one of {', '.join(DISTRIBUTIONS)}")
+    if isinstance(base_value, bool) or isinstance(base_value, int) and not isinstance(base_value, float):
+        raise ParameterError(where, base_value, "is an integer or switch: vary it with a [grid], not a distribution")
+    if "relative" in spec:
+        relative = _number(f"{where}.relative", spec["relative"])
+        if not relative > 0:
+            raise ParameterError(f"{where}.relative", relative, "must be > 0 (a fraction of the base value)")
+        if base_value is None:
+            raise ParameterError(where, None, "has no value in the base scenario: give low/high or mean/std")
+        if any(k in spec for k in ("low", "high", "mean", "std")):
+            raise ParameterError(f"{where}.relative", relative, "give relative or absolute bounds, not both")
+    if kind == "uniform":
+        if "relative" in spec:
+            if relative >= 1:
+                raise ParameterError(f"{where}.relative", relative, "must be < 1 for a uniform spread of +-relative")
+            low, high = base_value * (1 - relative), base_value * (1 + relative)
+        else:
+            low, high = _number(f"{where}.low", spec.get("low")), _number(f"{where}.high", spec.get("high"))
+            if not low < high:
+                raise ParameterError(f"{where}.high", high, f"must be greater than low ({low:g})")
+        return rng.uniform(low, high, n)
+    if "relative" in spec:
+        mean, std = float(base_value), relative * abs(float(base_value))
+    else:
+        if base_value is None and "mean" not in spec:
+            raise ParameterError(f"{where}.mean", None, "needed: the base scenario has no value")
+        mean = _number(f"{where}.mean", spec.get("mean", base_value))
+        std = _number(f"{where}.std", spec.get("std"))
+        if not std > 0:
+            raise ParameterError(f"{where}.std", std, "must be > 0")
+    return rng.normal(mean, std, n)
+
+
+def _montecarlo(table: Any, base: Scenario, allowed: list[str]) -> tuple[tuple[str, ...], list[dict[str, Any]], int]:
+    if not isinstance(table, dict):
+        raise ParameterError("montecarlo", table, "must be a table with runs, seed and parameters")
+    for key in table:
+        if key not in ("runs", "seed", "parameters"):
+            raise ParameterError(f"montecarlo.{key}", table[key], "unknown field; allowed: runs, seed, parameters")
+    runs = table.get("runs")
+    check_count("montecarlo.runs", runs, 1, MAX_RUNS)  # type: ignore[arg-type]
+    seed = table.get("seed")
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise ParameterError("montecarlo.seed", seed, "must be given, an integer >= 0 (the same seed, the same runs)")
+    params = table.get("parameters")
+    if not isinstance(params, dict) or not params:
+        raise ParameterError("montecarlo.parameters", params, "must be a table of parameter = { distribution, ... }")
+    rng = np.random.default_rng(seed)
+    draws: dict[str, np.ndarray] = {}
+    for name, spec in params.items():
+        _check_name(name, allowed, "montecarlo.parameters", spec)
+        where = f'montecarlo.parameters."{name}"'
+        draws[name] = _draw(where, spec, get_parameter(base, name), runs, rng)  # type: ignore[arg-type]
+    names = tuple(draws)
+    values = [{n: quantise(float(draws[n][i])) for n in names} for i in range(runs)]  # type: ignore[arg-type]
+    return names, values, seed
+
+
+def parse_sweep(doc: dict[str, Any], sweep_id: str, source: Path) -> Sweep:
+    """A sweep from a parsed TOML document; raises ParameterError (or ScenarioError for the base)."""
+    for key in doc:
+        if key not in TOP_LEVEL:
+            raise ParameterError(key, doc[key], f"unknown field; allowed: {', '.join(TOP_LEVEL)}")
+    base_name = doc.get("base")
+    if not isinstance(base_name, str) or not base_name:
+        raise ParameterError("base", base_name, "must name the base scenario file (relative to this file)")
+    base_path = (source.parent / base_name).resolve()
+    if not base_path.is_file():
+        raise ParameterError("base", base_name, f"no such scenario file ({base_path})")
+    base = load_scenario(base_path)
+    if base.spacecraft is None:
+        raise ParameterError("base", base_name, "sweeps are made of spacecraft scenarios")
+    if "horizon_s" in doc:
+        check_positive("horizon_s", doc["horizon_s"])
+        base = dataclasses.replace(base, horizon_s=float(doc["horizon_s"]))
+    chunk_size = doc.get("chunk_size", DEFAULT_CHUNK_SIZE)
+    check_count("chunk_size", chunk_size, 1, 4096)
+    if ("grid" in doc) == ("montecarlo" in doc):
+        raise ParameterError(
+            "grid/montecarlo", sorted(k for k in doc if k in ("grid", "montecarlo")), "give exactly one"
+        )
+    allowed = parameter_names(base)
+    seed = None
+    if "grid" in doc:
+        mode = "grid"
+        names, values = _grid(doc["grid"], base, allowed)
+    else:
+        mode = "montecarlo"
+        names, values, seed = _montecarlo(doc["montecarlo"], base, allowed)
+    for run, run_values in enumerate(values):  # every run must be a valid scenario
+        try:
+            apply_parameters(base, run_values)
+        except ParameterError as err:
+            raise ParameterError(err.field, err.value, f"{err.allowed} (run {run})") from None
+    return Sweep(
+        id=sweep_id,
+        title=str(doc.get("title", sweep_id)),
+        base=base,
+        mode=mode,
+        names=names,
+        values=tuple(values),
+        chunk_size=chunk_size,  # type: ignore[arg-type]
+        seed=seed,
+        source=source,
+    )
+
+
+def load_sweep(path: str | Path) -> Sweep:
+    """Read and validate a sweep file.
+
+    Raises:
+        ScenarioError: one line naming the file, the field and what is allowed.
+    """
+    path = Path(path)
+    try:
+        doc = tomllib.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ScenarioError(f"{path}: no such sweep file") from None
+    except (OSError, UnicodeDecodeError) as err:
+        raise ScenarioError(f"{path}: cannot read: {err}") from None
+    except tomllib.TOMLDecodeError as err:
+        raise ScenarioError(f"{path}: not valid TOML: {err}") from None
+    try:
+        return parse_sweep(doc, path.stem, path)
+    except ParameterError as err:
+        raise ScenarioError(f"{path}: {err}") from None
