@@ -110,6 +110,52 @@ def _report(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _sweep(args: argparse.Namespace) -> int:
+    from wbc_mujoco.sweep import run_sweep  # imported only when asked: matplotlib, dask
+    from wbc_mujoco.sweep_report import format_summary, write_report
+    from wbc_mujoco.sweep_spec import load_sweep
+
+    sweep = load_sweep(args.sweep)
+    for flag, value in (("--workers", args.workers), ("--threads", args.threads)):
+        if value is not None and value < 1:
+            raise ParameterError(flag, value, "must be an integer >= 1")
+    out = args.out if args.out is not None else Path("out") / sweep.id
+    show = args.progress if args.progress is not None else sys.stderr.isatty()
+    bar = _progress_bar(f"{sweep.id} ({sweep.n_runs} runs)") if show else None
+    executor, client = None, None
+    if args.dask:
+        try:
+            from distributed import Client
+        except ImportError:
+            raise ParameterError("--dask", args.dask, 'needs Dask: pip install "wbc-mujoco[cluster]"') from None
+        try:
+            client = Client(args.dask, timeout=args.dask_timeout)
+        except OSError as err:
+            raise ParameterError("--dask", args.dask, f"no Dask scheduler answered there ({err})") from None
+        executor = client.get_executor()
+    start = time.perf_counter()
+    try:
+        outcome = run_sweep(
+            sweep,
+            out,
+            executor=executor,
+            nthread=args.threads or 1,
+            workers=args.workers,
+            progress=None if bar is None else lambda done, total: bar(done / total),
+        )
+    finally:
+        if client is not None:
+            client.close()
+    wall = time.perf_counter() - start
+    summary = write_report(out, sweep, outcome.rows)
+    print(format_summary(summary))
+    print(
+        f"  {outcome.ran_chunks} chunks run, {outcome.skipped_chunks} already done, {wall:.1f} s wall; "
+        f"table {outcome.table}, summary {out / 'summary.md'}, figure {out / 'settling.png'}"
+    )
+    return EXIT_OK
+
+
 def _models(args: argparse.Namespace) -> int:
     if args.check:
         stale = stale_models(args.scenarios, args.models)
@@ -157,6 +203,23 @@ def build_parser() -> argparse.ArgumentParser:
         help="progress bar on stderr (default: when stderr is a terminal)",
     )
     report.set_defaults(func=_report)
+
+    sweep = sub.add_parser("sweep", help="run a parameter sweep or Monte Carlo file (resumable) -> table + summary")
+    sweep.add_argument("sweep", type=Path, help="sweep file, e.g. scenarios/sweeps/fig09_montecarlo.toml")
+    sweep.add_argument("--out", type=Path, metavar="DIR", help="output directory (default out/SWEEP_ID)")
+    sweep.add_argument(
+        "--dask", metavar="SCHEDULER_ADDRESS", help="send chunks to a Dask cluster, e.g. tcp://host:8786"
+    )
+    sweep.add_argument("--dask-timeout", type=float, default=30.0, metavar="S", help=argparse.SUPPRESS)
+    sweep.add_argument("--workers", type=int, metavar="N", help="local worker processes (default: the cores)")
+    sweep.add_argument("--threads", type=int, metavar="T", help="C threads per batch (default 1)")
+    sweep.add_argument(
+        "--progress",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="progress bar on stderr (default: when stderr is a terminal)",
+    )
+    sweep.set_defaults(func=_sweep)
 
     models = sub.add_parser("models", help="regenerate models/*.xml from the scenarios (or --check them)")
     models.add_argument("--check", action="store_true", help="exit 1 if a committed model file is stale")

@@ -1,0 +1,98 @@
+"""``wbc-mujoco sweep``: the default process pool end to end, and one-line errors (exit 2)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from conftest import FIG09, ROOT
+
+from wbc_mujoco.cli import EXIT_BAD_INPUT, EXIT_OK, main
+from wbc_mujoco.sweep import read_table
+from wbc_mujoco.sweep_spec import load_sweep
+
+
+def _sweep(tmp_path: Path, body: str, base: str | None = None) -> Path:
+    path = tmp_path / "s.toml"
+    path.write_text(f'base = "{base or FIG09}"\n{body}', encoding="utf-8")
+    return path
+
+
+def test_sweep_command_with_the_default_process_pool(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    path = _sweep(
+        tmp_path,
+        'horizon_s = 0.2\nchunk_size = 1\n[grid]\n"spacecraft.appendages.left.kx_n_per_m" = [6000.0, 8000.0]\n',
+    )
+    out = tmp_path / "out"
+    assert main(["sweep", str(path), "--out", str(out), "--workers", "2", "--no-progress"]) == EXIT_OK
+    rows = read_table(out / "results.csv")
+    assert [r["spacecraft.appendages.left.kx_n_per_m"] for r in rows] == [6000.0, 8000.0]
+    for name in ("summary.md", "summary.json", "settling.png", "sweep.json"):
+        assert (out / name).stat().st_size > 0
+    assert "2 runs (grid)" in capsys.readouterr().out
+    # started again: nothing to run, the same table
+    before = (out / "results.csv").read_bytes()
+    assert main(["sweep", str(path), "--out", str(out), "--no-progress"]) == EXIT_OK
+    assert "0 chunks run, 2 already done" in capsys.readouterr().out
+    assert (out / "results.csv").read_bytes() == before
+
+
+BAD = [
+    ('[grid]\n"spacecraft.bus.colour" = [1.0]\n', "grid.spacecraft.bus.colour = [1.0]: unknown parameter; allowed: "),
+    ("[montecarlo]\nruns = 4\n[montecarlo.parameters]\n", "montecarlo.seed = None: must be given"),
+    (
+        '[montecarlo]\nruns = 4\nseed = 1\n[montecarlo.parameters]\n"spacecraft.bus.mass_kg" = '
+        '{ distribution = "cauchy", relative = 0.1 }\n',
+        "distribution = 'cauchy': must be one of uniform, normal",
+    ),
+    (
+        '[montecarlo]\nruns = 4\nseed = 1\n[montecarlo.parameters]\n"spacecraft.appendages.left.segments" = '
+        '{ distribution = "uniform", relative = 0.1 }\n',
+        "is an integer or switch: vary it with a [grid]",
+    ),
+    (
+        '[montecarlo]\nruns = 50\nseed = 1\n[montecarlo.parameters]\n"spacecraft.bus.mass_kg" = '
+        '{ distribution = "normal", mean = 1.0, std = 5.0 }\n',
+        "spacecraft.bus.mass_kg = ",
+    ),
+    ('[grid]\n"controller.k0x_n_per_m" = []\n', "must be a non-empty list"),
+    ("chunk = 3\n", "chunk = 3: unknown field; allowed: title, base, horizon_s"),
+    ("", "grid/montecarlo = []: give exactly one"),
+]
+
+
+@pytest.mark.parametrize(("body", "message"), BAD)
+def test_bad_sweep_files_are_one_line_errors(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], body: str, message: str
+) -> None:
+    path = _sweep(tmp_path, body)
+    assert main(["sweep", str(path), "--out", str(tmp_path / "out")]) == EXIT_BAD_INPUT
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith(f"error: {path}: ") and message in err, err
+    assert not (tmp_path / "out").exists()
+
+
+def test_missing_base_and_missing_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    path = _sweep(tmp_path, '[grid]\n"controller.k0x_n_per_m" = [1.0]\n', base="nope.toml")
+    assert main(["sweep", str(path)]) == EXIT_BAD_INPUT
+    assert "base = 'nope.toml': no such scenario file" in capsys.readouterr().err
+    assert main(["sweep", str(tmp_path / "absent.toml")]) == EXIT_BAD_INPUT
+    assert "no such sweep file" in capsys.readouterr().err
+
+
+def test_another_sweep_in_the_same_directory_is_refused(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "out"
+    first = _sweep(tmp_path, 'horizon_s = 0.05\n[grid]\n"controller.k0x_n_per_m" = [900.0]\n')
+    assert main(["sweep", str(first), "--out", str(out), "--workers", "1"]) == EXIT_OK
+    second = _sweep(tmp_path, 'horizon_s = 0.05\n[grid]\n"controller.k0x_n_per_m" = [950.0]\n')
+    capsys.readouterr()
+    assert main(["sweep", str(second), "--out", str(out)]) == EXIT_BAD_INPUT
+    assert "holds the results of another sweep" in capsys.readouterr().err
+
+
+def test_committed_sweep_files_load() -> None:
+    files = sorted((ROOT / "scenarios" / "sweeps").glob("*.toml"))
+    assert files
+    for path in files:
+        sweep = load_sweep(path)
+        assert sweep.n_runs >= 1 and sweep.base.spacecraft is not None
