@@ -6,7 +6,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 export MUJOCO_GL ?= disable
 
-.PHONY: run test lint format models bench convergence clean
+.PHONY: run test lint format models bench step-cost montecarlo convergence clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -32,8 +32,14 @@ format: $(STAMP)
 models: $(STAMP)  ## regenerate models/*.xml from the scenario parameters
 	$(BIN)/wbc-mujoco models
 
-bench: $(STAMP)  ## closed-loop step cost vs bare mj_step
+bench: $(STAMP)  ## the README's benchmark figures (about 10 min on 2 cores: includes the 1000-run Monte Carlo)
+	$(BIN)/python benchmarks/run.py --json out/bench.json
+
+step-cost: $(STAMP)  ## where a closed-loop step's time goes
 	$(BIN)/python benchmarks/step_cost.py
+
+montecarlo: $(STAMP)  ## 1000-run Monte Carlo of Fig. 9 -> out/fig09_montecarlo/ (table, summary.md, settling.png)
+	$(BIN)/wbc-mujoco sweep scenarios/sweeps/fig09_montecarlo.toml --out out/fig09_montecarlo
 
 convergence: $(STAMP)  ## Fig. 9 metrics at 1, 0.5 and 0.25 ms
 	$(BIN)/python benchmarks/convergence.py

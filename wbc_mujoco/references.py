@@ -31,6 +31,8 @@ class Constant:
         check_finite("value", self.value)
 
     def __call__(self, t: float | np.ndarray) -> float | np.ndarray:
+        if isinstance(t, float):  # the per-period path: no numpy call
+            return self.value
         return np.full(np.shape(t), self.value) if np.ndim(t) else self.value
 
     @property
@@ -58,7 +60,7 @@ class Ramp:
         check_non_negative("duration_s", self.duration_s)
 
     def __call__(self, t: float | np.ndarray) -> float | np.ndarray:
-        if np.ndim(t):
+        if not isinstance(t, float) and np.ndim(t):
             if self.duration_s == 0.0:
                 return np.where(np.asarray(t) >= self.start_s, self.amplitude, 0.0)
             return self.amplitude * np.clip((np.asarray(t, dtype=float) - self.start_s) / self.duration_s, 0.0, 1.0)

@@ -8,6 +8,7 @@ sees only the observation; ground truth goes to the record, never back into the 
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Final
@@ -154,8 +155,9 @@ def run_loop(
             truth_arrays[name][k] = channel()
 
         checked = k % WARNING_CHECK_PERIODS == 0 or k == n_periods
-        # fast path: |q| < limit is False for NaN too, so two reductions clear a healthy step
-        healthy = (np.abs(obs.position) < divergence_limit).all() and np.isfinite(obs.interface).all()
+        # fast path: max |q| < limit is False for NaN too, and a sum is finite only if every
+        # term is (an overflowing sum of finite terms just takes the exact path below)
+        healthy = np.abs(obs.position).max() < divergence_limit and math.isfinite(obs.interface.sum())
         if not healthy or checked:
             nonfinite, out_of_range = _divergence(obs, divergence_limit)
             fatal = _fatal_warnings(plant) if checked else np.zeros_like(nonfinite)

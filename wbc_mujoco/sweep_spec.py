@@ -30,6 +30,7 @@ from wbc_mujoco.build import model_value
 from wbc_mujoco.errors import ParameterError, ScenarioError
 from wbc_mujoco.params import AppendageParams, BusParams, SimulationParams, check_count, check_positive
 from wbc_mujoco.scenario import Scenario, load_scenario
+from wbc_mujoco.simulate import n_periods_for
 
 DISTRIBUTIONS: Final = ("uniform", "normal")
 DEFAULT_CHUNK_SIZE: Final = 32
@@ -297,7 +298,8 @@ def parse_sweep(doc: dict[str, Any], sweep_id: str, source: Path) -> Sweep:
         names, values, seed = _montecarlo(doc["montecarlo"], base, allowed)
     for run, run_values in enumerate(values):  # every run must be a valid scenario
         try:
-            apply_parameters(base, run_values)
+            variant = apply_parameters(base, run_values)
+            n_periods_for(variant.horizon_s, variant.simulation)
         except ParameterError as err:
             raise ParameterError(err.field, err.value, f"{err.allowed} (run {run})") from None
     return Sweep(
