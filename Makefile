@@ -32,7 +32,7 @@ format: $(STAMP)
 models: $(STAMP)  ## regenerate models/*.xml from the scenario parameters
 	$(BIN)/wbc-mujoco models
 
-bench: $(STAMP)  ## the README's benchmark figures (about 10 min on 2 cores: includes the 1000-run Monte Carlo)
+bench: $(STAMP)  ## the README benchmark figures (about 12 min on 2 cores, most of it the 1000-run Monte Carlo)
 	$(BIN)/python benchmarks/run.py --json out/bench.json
 
 step-cost: $(STAMP)  ## where a closed-loop step's time goes

@@ -96,3 +96,21 @@ def test_committed_sweep_files_load() -> None:
     for path in files:
         sweep = load_sweep(path)
         assert sweep.n_runs >= 1 and sweep.base.spacecraft is not None
+
+
+def test_sweep_command_on_a_dask_cluster(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """--dask ADDRESS: the same table as the local process pool."""
+    distributed = pytest.importorskip("distributed")
+    path = _sweep(tmp_path, 'horizon_s = 0.1\nchunk_size = 1\n[grid]\n"controller.k0y_n_per_m" = [900.0, 1100.0]\n')
+    assert main(["sweep", str(path), "--out", str(tmp_path / "local"), "--workers", "1"]) == EXIT_OK
+    with distributed.LocalCluster(
+        processes=False, n_workers=1, threads_per_worker=1, dashboard_address=None
+    ) as cluster:
+        args = ["sweep", str(path), "--out", str(tmp_path / "dask"), "--dask", cluster.scheduler_address]
+        assert main(args) == EXIT_OK
+    local, remote = (tmp_path / d / "results.csv" for d in ("local", "dask"))
+    assert remote.read_bytes() == local.read_bytes()
+    capsys.readouterr()
+    bad = ["sweep", str(path), "--out", str(tmp_path / "x"), "--dask", "tcp://127.0.0.1:1", "--dask-timeout", "1"]
+    assert main(bad) == EXIT_BAD_INPUT
+    assert "no Dask scheduler answered there" in capsys.readouterr().err

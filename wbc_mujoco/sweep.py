@@ -154,7 +154,10 @@ def _check_manifest(out: Path, sweep: Sweep) -> None:
             old = json.loads(path.read_text(encoding="utf-8"))
         except (OSError, ValueError):
             old = None
-        if not isinstance(old, dict) or old.get("fingerprint") != manifest["fingerprint"]:
+        if not isinstance(old, dict) or (old.get("fingerprint"), old.get("columns")) != (
+            manifest["fingerprint"],
+            manifest["columns"],
+        ):
             raise ScenarioError(
                 f"{out}: holds the results of another sweep (or of another version of this one); "
                 "use another --out directory or remove this one"
