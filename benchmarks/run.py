@@ -32,6 +32,7 @@ from pathlib import Path
 os.environ.setdefault("MUJOCO_GL", "disable")
 
 import mujoco  # noqa: E402
+import mujoco.batch  # noqa: E402
 
 from wbc_mujoco.batch_run import run_batch  # noqa: E402
 from wbc_mujoco.build import build_spacecraft, compile_model  # noqa: E402
@@ -113,12 +114,30 @@ def main() -> None:
 
         return case
 
+    def physics_only(threads: int) -> Callable[[], float]:
+        """The same 64 simulations stepped open loop in C (no sensors, no Python per step)."""
+
+        def case() -> float:
+            batch = mujoco.batch.Batch(model, BATCH_SIZE, threads, persistent=True)
+            start = time.perf_counter()
+            batch.step(nstep=batch_steps)
+            return (time.perf_counter() - start) / (batch_steps * BATCH_SIZE) * 1e6
+
+        return case
+
     print(
         f"Table 1 model (nv {model.nv}, {model.ntendon} springs), RK4 1 ms; mujoco {mujoco.__version__}; "
         f"{cpu_name()}, {os.cpu_count()} cores; medians of {args.repeats}"
     )
     t = interleaved(
-        {"bare": bare, "closed": closed_loop, "batch1": batched(1), "batch2": batched(2)}, repeats=args.repeats
+        {
+            "bare": bare,
+            "closed": closed_loop,
+            "batch1": batched(1),
+            "batch2": batched(2),
+            "physics2": physics_only(2),
+        },
+        repeats=args.repeats,
     )
     results: dict[str, object] = {
         "bare_step_us": t["bare"],
@@ -128,6 +147,10 @@ def main() -> None:
         "batch_step_us_per_variant_2t": t["batch2"],
         "batch_fraction_of_floor": t["bare"] / (2 * t["batch2"]),
         "batch_fraction_of_floor_1t": t["bare"] / t["batch1"],
+        # what 2 threads give on this machine now, open loop: separates the closed loop's
+        # cost from a second core that is not free
+        "batch_physics_only_us_per_variant_2t": t["physics2"],
+        "batch_fraction_of_measured_2t_physics": t["physics2"] / t["batch2"],
     }
     rows = [
         ("bare mj_step", t["bare"], ""),
@@ -139,6 +162,13 @@ def main() -> None:
             f"{results['batch_fraction_of_floor']:.2f} of the 2-thread floor",
         ),
     ]
+    rows.append(
+        (
+            f"batch of {BATCH_SIZE}, 2 threads, open-loop physics only",
+            t["physics2"],
+            f"closed loop reaches {results['batch_fraction_of_measured_2t_physics']:.2f} of it",
+        )
+    )
     for label, us, note in rows:
         print(f"  {label:<40} {us:8.1f} us/step  {note}")
 
