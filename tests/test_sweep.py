@@ -134,7 +134,7 @@ def test_montecarlo_of_stiffness_settles_and_records_the_draws(fig09: Scenario, 
         recorded = np.array([r[column] for r in rows])
         np.testing.assert_array_equal(recorded, [float(f"{d:.15g}") for d in drawn])
         assert np.all(np.abs(recorded / k - 1) <= 0.2)
-    assert all(r["settled"] and not r["diverged"] for r in rows)
+    assert all(r["settled"] and r["stable"] and not r["diverged"] for r in rows)
     assert max(r["settling_time_s"] for r in rows) < 5.0
 
 
@@ -183,6 +183,8 @@ def test_a_diverging_run_is_recorded_and_the_others_complete(fig09: Scenario, tm
     good, bad = rows
     assert bad["diverged"] is True and 0 < bad["diverged_at_s"] < 1.0
     assert bad["settled"] is False
+    assert bad["stable"] is False and bad["max_growth_rate_per_s"] > 1.0  # the analysis sees it too
+    assert good["stable"] is True
     assert all(bad[k] is None for k in ("settling_time_s", "bus_final_error_m", "force_peak_n"))
     single = run_scenario(sweep.scenario(1))
     assert single.diverged and single.diverged_at_s == bad["diverged_at_s"]

@@ -30,6 +30,7 @@ from wbc_mujoco.batch_run import batch_key, run_batch
 from wbc_mujoco.errors import ScenarioError
 from wbc_mujoco.io import atomic_write_text, write_json
 from wbc_mujoco.metrics import spacecraft_metrics
+from wbc_mujoco.stability import StabilityResult, analyse
 from wbc_mujoco.sweep_spec import Sweep, apply_parameters
 from wbc_mujoco.trajectory import Trajectory
 
@@ -47,7 +48,9 @@ METRIC_COLUMNS: Final = (
     "torque_peak_nm",
     "energy_final_j",
 )
-STATUS_COLUMNS: Final = ("diverged", "diverged_at_s", "settled")
+# stable / max_growth_rate_per_s: the eigen-analysis of the run's own linearised closed
+# loop at its target (stability.analyse, as `wbc-mujoco run` reports it), about 0.07 s a run.
+STATUS_COLUMNS: Final = ("diverged", "diverged_at_s", "stable", "max_growth_rate_per_s", "settled")
 TABLE_NAME: Final = "results.csv"
 MANIFEST_NAME: Final = "sweep.json"
 CHUNK_DIR: Final = "chunks"
@@ -59,8 +62,9 @@ def columns(sweep: Sweep) -> list[str]:
     return ["run", *sweep.names, *STATUS_COLUMNS, *METRIC_COLUMNS]
 
 
-def _row(run: int, values: dict[str, Any], traj: Trajectory) -> dict[str, Any]:
+def _row(run: int, values: dict[str, Any], traj: Trajectory, stability: StabilityResult) -> dict[str, Any]:
     row: dict[str, Any] = {"run": run, **values}
+    row.update(stable=stability.stable, max_growth_rate_per_s=stability.max_growth_rate_per_s)
     if traj.diverged:
         row.update(diverged=True, diverged_at_s=traj.diverged_at_s, settled=False)
         row.update(dict.fromkeys(METRIC_COLUMNS))
@@ -94,7 +98,7 @@ def run_chunk(sweep: Sweep, runs: Sequence[int], nthread: int = 1) -> list[dict[
     for members in groups.values():
         trajectories = run_batch([scenarios[r] for r in members], nthread=nthread)
         for run, traj in zip(members, trajectories, strict=True):
-            rows[run] = _row(run, sweep.values[run], traj)
+            rows[run] = _row(run, sweep.values[run], traj, analyse(scenarios[run]))
     return [rows[r] for r in sorted(rows)]
 
 

@@ -59,6 +59,7 @@ def summarize_sweep(sweep: Sweep, rows: list[dict[str, Any]]) -> dict[str, Any]:
         "horizon_s": sweep.base.horizon_s,
         "parameters": list(sweep.names),
         "seed": sweep.seed,
+        "stable_fraction": sum(bool(r.get("stable")) for r in rows) / n if n else 0.0,
         "settled_fraction": sum(bool(r.get("settled")) for r in rows) / n if n else 0.0,
         "diverged_fraction": sum(bool(r.get("diverged")) for r in rows) / n if n else 0.0,
         "diverged_runs": [r["run"] for r in rows if r.get("diverged")],
@@ -74,7 +75,8 @@ def format_summary(summary: dict[str, Any]) -> str:
     lines = [
         f"{summary['sweep']}: {summary['title']}",
         f"  {summary['runs']} runs ({summary['mode']}), horizon {summary['horizon_s']:g} s; "
-        f"settled {100 * summary['settled_fraction']:.1f} %, diverged {100 * summary['diverged_fraction']:.1f} %",
+        f"stable {100 * summary['stable_fraction']:.1f} %, settled {100 * summary['settled_fraction']:.1f} %, "
+        f"diverged {100 * summary['diverged_fraction']:.1f} %",
         f"  {'metric':<30} {'p5':>11} {'p50':>11} {'p95':>11} {'max':>11}",
     ]
     for name in SUMMARY_METRICS:
@@ -95,7 +97,8 @@ def summary_markdown(summary: dict[str, Any], figure: str | None) -> str:
         + f"), horizon {summary['horizon_s']:g} s, parameters: "
         + ", ".join(f"`{p}`" for p in summary["parameters"]),
         "",
-        f"Settled (bus and both tips within 2 % by the end): **{100 * summary['settled_fraction']:.1f} %**; "
+        f"Stable (eigen-analysis of each run's closed loop): **{100 * summary['stable_fraction']:.1f} %**; "
+        f"settled (bus and both tips within 2 % by the end): **{100 * summary['settled_fraction']:.1f} %**; "
         f"diverged: **{100 * summary['diverged_fraction']:.1f} %**.",
         "",
         "| metric | p5 | p50 | p95 | max | runs |",
