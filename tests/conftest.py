@@ -19,6 +19,21 @@ MODELS = ROOT / "models"
 FIG09 = SCENARIOS / "fig09_xy_translation.toml"
 
 
+QUICK_RAMPS = {"duration_s = 1.0": "duration_s = 0.05", "duration_s = 2.0": "duration_s = 0.1"}
+
+
+def quick_fig09(directory: Path) -> Path:
+    """Fig. 9 with its ramps 20x faster (the reference ends at 0.1 s), so that a scenario
+    may stop after a fraction of a second and still outlast its reference, as it must."""
+    text = FIG09.read_text()
+    for old, new in QUICK_RAMPS.items():
+        assert text.count(old) == 1
+        text = text.replace(old, new)
+    path = directory / "fig09_quick.toml"
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
 def run(scenario: Scenario) -> Trajectory:
     return simulate_spacecraft(
         scenario.spacecraft, scenario.make_controller(), scenario.reference, scenario.horizon_s, scenario.simulation

@@ -157,7 +157,13 @@ def _path(where: str, key: str) -> str:
 
 def suggest(key: str, allowed: list[str]) -> str | None:
     """The allowed name a user most likely meant: one the key begins (``k0x`` for
-    ``k0x_n_per_m``), else the closest spelling; None if nothing is close."""
+    ``k0x_n_per_m``), else the closest spelling; None if nothing is close. Dotted names
+    (``spacecraft.bus.mas_kg``) are matched on their last part, among the same table's."""
+    if "." in key:
+        table, last = key.rsplit(".", 1)
+        siblings = {a.rsplit(".", 1)[1]: a for a in allowed if "." in a and a.rsplit(".", 1)[0] == table}
+        best = suggest(last, list(siblings)) if siblings else None
+        return None if best is None else siblings[best]
     low = key.lower()
     starts = [a for a in allowed if a.lower().startswith(low) or low.startswith(a.lower())]
     if len(low) >= 2 and starts:

@@ -82,16 +82,20 @@ def spacecraft_truth(model: mujoco.MjModel, plant: SinglePlant, masses: list[str
     }
 
 
-class _WaveTap:
+class WaveTap:
     """Runs a wave-based controller and keeps the waves it computed each control period.
 
-    The controller stays pure: it only exposes its own last waves (``waves()``); this
-    wrapper copies them out after each call, as the loop records the command.
+    The controller stays pure: it only exposes its own last waves (``waves()``, (B, 3, n));
+    this wrapper copies them out after each call, as the loop records the command.
     """
 
     def __init__(self, controller: Controller) -> None:
         self.controller = controller
         self.rows: list[np.ndarray] = []
+
+    @staticmethod
+    def wraps(controller: Controller) -> bool:
+        return callable(getattr(controller, "waves", None))
 
     def reset(self) -> None:
         self.controller.reset()
@@ -99,8 +103,14 @@ class _WaveTap:
 
     def __call__(self, t: float, obs: Observation) -> np.ndarray:
         u = self.controller(t, obs)
-        self.rows.append(self.controller.waves()[0].copy())  # type: ignore[attr-defined]
+        self.rows.append(self.controller.waves().copy())  # type: ignore[attr-defined]
         return u
+
+    def attach(self, traj: Trajectory, i: int = 0) -> Trajectory:
+        """traj (simulation i of the batch) with its waves, one row per command."""
+        if not self.rows:
+            return traj
+        return dataclasses.replace(traj, waves=np.array(self.rows[: len(traj.command)])[:, i])
 
 
 def _run_single(
@@ -119,7 +129,7 @@ def _run_single(
     """One closed-loop run of a configured model from rest."""
     n_periods = n_periods_for(horizon_s, sim)
     plant = SinglePlant(model)
-    tap = _WaveTap(controller) if callable(getattr(controller, "waves", None)) else None
+    tap = WaveTap(controller) if WaveTap.wraps(controller) else None
     record = run_loop(
         plant,
         read,
@@ -139,9 +149,7 @@ def _run_single(
         "control_period_steps": sim.control_period_steps,
     }
     traj = record.sim(0, reference, {**provenance, **info})
-    if tap is None or not tap.rows:
-        return traj
-    return dataclasses.replace(traj, waves=np.array(tap.rows[: len(traj.command)]))
+    return traj if tap is None else tap.attach(traj)
 
 
 def simulate_spacecraft(
