@@ -14,12 +14,11 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e ".[dev]"
 	touch $(STAMP)
 
-run: $(STAMP)  ## set up, then run the paper's Fig. 9 manoeuvre headless
-	$(BIN)/wbc-mujoco run scenarios/fig09_xy_translation.toml --json out/fig09_xy_translation.json
-
-demo: $(STAMP)  ## Fig. 9 with its JSON summary, Rerun recording and figure (open: .venv/bin/rerun out/fig09.rrd)
+run: $(STAMP)  ## set up, then run Fig. 9 headless: metrics, JSON, Rerun recording and figure in out/
 	$(BIN)/wbc-mujoco run scenarios/fig09_xy_translation.toml --json out/fig09_xy_translation.json \
 		--rrd out/fig09.rrd --plot out/fig09.png
+
+demo: run  ## the same as run (open the recording with: .venv/bin/rerun out/fig09.rrd)
 
 test: $(STAMP)  ## set up, then lint and run the test suite
 	$(BIN)/ruff check wbc_mujoco tests benchmarks
