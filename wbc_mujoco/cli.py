@@ -99,8 +99,7 @@ def _run(args: argparse.Namespace) -> int:
             raise ParameterError("--rrd-every", args.rrd_every, "must be a whole number of control periods >= 1")
     if args.rrd and scenario.spacecraft is None:
         raise ParameterError("--rrd", str(args.rrd), "recordings are made for spacecraft scenarios only")
-    show = args.progress if args.progress is not None else sys.stderr.isatty()
-    progress = _progress_bar(scenario.id) if show else None
+    progress = _bar(args, scenario.id)
     start = time.perf_counter()
     diverged: SimulationDiverged | None = None
     try:
@@ -151,10 +150,7 @@ def _stability(args: argparse.Namespace) -> int:
 def _report(args: argparse.Namespace) -> int:
     from wbc_mujoco.report import write_report
 
-    show = args.progress if args.progress is not None else sys.stderr.isatty()
-    path = write_report(
-        args.scenarios, args.out, progress=_progress_bar("report") if show else None, figures=args.figures
-    )
+    path = write_report(args.scenarios, args.out, progress=_bar(args, "report"), figures=args.figures)
     print(f"wrote {path}")
     return EXIT_OK
 
@@ -169,8 +165,7 @@ def _sweep(args: argparse.Namespace) -> int:
         if value is not None and value < 1:
             raise ParameterError(flag, value, "must be an integer >= 1")
     out = args.out if args.out is not None else Path("out") / sweep.id
-    show = args.progress if args.progress is not None else sys.stderr.isatty()
-    bar = _progress_bar(f"{sweep.id} ({sweep.n_runs} runs)") if show else None
+    bar = _bar(args, f"{sweep.id} ({sweep.n_runs} runs)")
     executor, client = None, None
     if args.dask:
         try:
@@ -218,6 +213,21 @@ def _models(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _add_progress(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--progress",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="progress bar on stderr (default: when stderr is a terminal)",
+    )
+
+
+def _bar(args: argparse.Namespace, label: str) -> Progress | None:
+    """A progress bar if --progress, or by default when stderr is a terminal."""
+    show = args.progress if args.progress is not None else sys.stderr.isatty()
+    return _progress_bar(label) if show else None
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _ArgumentParser(prog="wbc-mujoco", description="Wave-based control of flexible spacecraft in MuJoCo.")
     parser.add_argument("--debug", action="store_true", help="show tracebacks instead of one-line errors")
@@ -237,12 +247,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--timestep", type=float, metavar="S", help="override simulation.timestep_s")
     run.add_argument("--integrator", choices=INTEGRATORS, help="override simulation.integrator")
     run.add_argument("--horizon", type=float, metavar="S", help="override horizon_s")
-    run.add_argument(
-        "--progress",
-        action=argparse.BooleanOptionalAction,
-        default=None,
-        help="progress bar on stderr (default: when stderr is a terminal)",
-    )
+    _add_progress(run)
     run.set_defaults(func=_run)
 
     stability = sub.add_parser("stability", help="eigen-analysis of a scenario's closed loop at its target")
@@ -259,12 +264,7 @@ def build_parser() -> argparse.ArgumentParser:
         default=True,
         help="draw the figures into figures/ beside the report and embed them (default: on)",
     )
-    report.add_argument(
-        "--progress",
-        action=argparse.BooleanOptionalAction,
-        default=None,
-        help="progress bar on stderr (default: when stderr is a terminal)",
-    )
+    _add_progress(report)
     report.set_defaults(func=_report)
 
     sweep = sub.add_parser("sweep", help="run a parameter sweep or Monte Carlo file (resumable) -> table + summary")
@@ -276,12 +276,7 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument("--dask-timeout", type=float, default=30.0, metavar="S", help=argparse.SUPPRESS)
     sweep.add_argument("--workers", type=int, metavar="N", help="local worker processes (default: the cores)")
     sweep.add_argument("--threads", type=int, metavar="T", help="C threads per batch (default 1)")
-    sweep.add_argument(
-        "--progress",
-        action=argparse.BooleanOptionalAction,
-        default=None,
-        help="progress bar on stderr (default: when stderr is a terminal)",
-    )
+    _add_progress(sweep)
     sweep.set_defaults(func=_sweep)
 
     models = sub.add_parser("models", help="regenerate models/*.xml from the scenarios (or --check them)")
