@@ -115,3 +115,38 @@ def test_sweep_command_on_a_dask_cluster(tmp_path: Path, capsys: pytest.CaptureF
     bad = ["sweep", str(path), "--out", str(tmp_path / "x"), "--dask", "tcp://127.0.0.1:1", "--dask-timeout", "1"]
     assert main(bad) == EXIT_BAD_INPUT
     assert "no Dask scheduler answered there" in capsys.readouterr().err
+
+
+def test_ctrl_c_stops_a_sweep_at_once_and_keeps_the_finished_chunks(tmp_path: Path) -> None:
+    """Ctrl-C reaches the whole process group, as from a terminal: exit 130, one line, the
+    chunks already written kept (a restart resumes from them), no table."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    runs = ", ".join(f"{900.0 + 10 * i}" for i in range(12))
+    path = _sweep(tmp_path, f'horizon_s = 3.0\nchunk_size = 1\n[grid]\n"controller.k0x_n_per_m" = [{runs}]\n')
+    out = tmp_path / "out"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "wbc_mujoco.cli", "sweep", str(path), "--out", str(out), "--workers", "2"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env={**os.environ, "MUJOCO_GL": "disable"},
+        start_new_session=True,
+    )
+    deadline = time.monotonic() + 120
+    while not list((out / "chunks").glob("*.csv")) and time.monotonic() < deadline and proc.poll() is None:
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    assert (
+        err.replace("\r", "\n").strip().splitlines()[-1] == "interrupted (Ctrl-C): stopped; no partial output written"
+    )
+    assert "Traceback" not in err
+    done = sorted((out / "chunks").glob("*.csv"))
+    assert 1 <= len(done) < 12 and not (out / "results.csv").exists()
+    assert all(p.read_text().count("\n") == 2 for p in done)  # header + one whole row each

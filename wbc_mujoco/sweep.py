@@ -20,6 +20,7 @@ import json
 import math
 import multiprocessing
 import os
+import signal
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
@@ -174,10 +175,30 @@ def chunk_path(out: Path, chunk: int) -> Path:
     return out / CHUNK_DIR / f"chunk_{chunk:05d}.csv"
 
 
+def _ignore_ctrl_c() -> None:
+    """Worker initializer: Ctrl-C is the parent's to handle (it stops the workers itself)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 def default_executor(n_chunks: int, workers: int | None = None) -> ProcessPoolExecutor:
     """A process pool over the cores (spawned: MuJoCo's threads and fork do not mix)."""
     n = workers or os.cpu_count() or 1
-    return ProcessPoolExecutor(max_workers=max(1, min(n, n_chunks)), mp_context=multiprocessing.get_context("spawn"))
+    return ProcessPoolExecutor(
+        max_workers=max(1, min(n, n_chunks)),
+        mp_context=multiprocessing.get_context("spawn"),
+        initializer=_ignore_ctrl_c,
+    )
+
+
+def _stop_now(pool: ProcessPoolExecutor) -> None:
+    """End a pool at once: queued chunks are cancelled, running ones killed. They have no
+    file yet, so a resumed sweep runs them again; finished chunks are already on disk."""
+    processes = list(getattr(pool, "_processes", {}).values())  # no public way to stop a running call
+    pool.shutdown(wait=False, cancel_futures=True)
+    for process in processes:
+        process.terminate()
+    for process in processes:
+        process.join()
 
 
 def run_sweep(
@@ -211,6 +232,7 @@ def run_sweep(
         own = executor is None
         pool = default_executor(len(pending), workers) if executor is None else executor
         futures: dict[Future[list[dict[str, Any]]], int] = {}
+        interrupted = False
         try:
             futures = {pool.submit(run_chunk, sweep, list(chunks[i]), nthread): i for i in pending}
             for future in as_completed(futures):
@@ -219,10 +241,15 @@ def run_sweep(
                 done_runs += len(chunks[i])
                 if progress is not None:
                     progress(done_runs, sweep.n_runs)
+        except KeyboardInterrupt:
+            interrupted = True
+            raise
         finally:
             for future in futures:
                 future.cancel()
-            if own:
+            if own and interrupted and isinstance(pool, ProcessPoolExecutor):
+                _stop_now(pool)  # Ctrl-C: do not wait for the running chunks
+            elif own:
                 pool.shutdown(wait=True, cancel_futures=True)
     text = "".join(
         chunk_path(out, i).read_text(encoding="utf-8").split("\n", 1)[1] for i in range(len(chunks))
