@@ -85,17 +85,18 @@ def spacecraft_truth(model: mujoco.MjModel, plant: SinglePlant, masses: list[str
 class WaveTap:
     """Runs a wave-based controller and keeps the waves it computed each control period.
 
-    The controller stays pure: it only exposes its own last waves (``waves()``, (B, 3, n));
-    this wrapper copies them out after each call, as the loop records the command.
+    The controller stays pure: it only exposes its own last waves (``wave_parts()``: a, b,
+    c, each (B, n), fresh arrays); this wrapper keeps them after each call, as the loop
+    records the command, and stacks them once at the end.
     """
 
     def __init__(self, controller: Controller) -> None:
         self.controller = controller
-        self.rows: list[np.ndarray] = []
+        self.rows: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
 
     @staticmethod
     def wraps(controller: Controller) -> bool:
-        return callable(getattr(controller, "waves", None))
+        return callable(getattr(controller, "wave_parts", None))
 
     def reset(self) -> None:
         self.controller.reset()
@@ -103,14 +104,15 @@ class WaveTap:
 
     def __call__(self, t: float, obs: Observation) -> np.ndarray:
         u = self.controller(t, obs)
-        self.rows.append(self.controller.waves().copy())  # type: ignore[attr-defined]
+        self.rows.append(self.controller.wave_parts())  # type: ignore[attr-defined]
         return u
 
     def attach(self, traj: Trajectory, i: int = 0) -> Trajectory:
-        """traj (simulation i of the batch) with its waves, one row per command."""
+        """traj (simulation i of the batch) with its waves, (N, 3, n): one row per command."""
         if not self.rows:
             return traj
-        return dataclasses.replace(traj, waves=np.array(self.rows[: len(traj.command)])[:, i])
+        rows = self.rows[: len(traj.command)]
+        return dataclasses.replace(traj, waves=np.array([[a[i], b[i], c[i]] for a, b, c in rows]))
 
 
 def _run_single(

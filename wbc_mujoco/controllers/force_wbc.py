@@ -172,7 +172,7 @@ class ForceWbc:
         self.int_f0: np.ndarray | None = None  # (B, n) int f_0 dt
         self._f0_prev: np.ndarray | None = None
         self._t_prev = 0.0
-        self._waves: np.ndarray | None = None  # (B, 3, n) a, b, c of the last call
+        self._waves: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None  # a, b, c of the last call
 
     def interface_load(self, obs: Observation) -> np.ndarray:
         """(B, n) the f_0 each loop uses (M0 about the configured axis)."""
@@ -205,14 +205,19 @@ class ForceWbc:
         q0 = obs.position
         b = 0.5 * (q0 - self.int_fc * self._inv_zc + self.int_f0 * self._inv_z0)
         c = 0.5 * self.reference(t) + b
-        self._waves = np.stack([q0 - b, b, c], axis=1)
+        self._waves = (q0 - b, b, c)  # fresh arrays; stacked only if asked for (off the hot path)
         return self._k0 * (c - q0)
 
     def waves(self) -> np.ndarray:
         """(B, 3, n) the launch wave a, return wave b and notional position c of the last call.
 
-        Units are those of the axis (m; rad for theta). Raises before the first call.
+        Units are those of the axis (m; rad for theta). A new array on every call. Raises
+        before the first call.
         """
+        return np.stack(self.wave_parts(), axis=1)
+
+    def wave_parts(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(a, b, c) of the last call, each (B, n): fresh arrays, cheap to keep per period."""
         if self._waves is None:
             raise RuntimeError("waves() is defined only after the controller has been called")
         return self._waves
