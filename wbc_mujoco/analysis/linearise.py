@@ -21,6 +21,7 @@ import numpy as np
 from wbc_mujoco.actuators.base import ActuatorModel
 from wbc_mujoco.controllers.linear import Layout
 from wbc_mujoco.sensing.observation import Observation
+from wbc_mujoco.sim.oracle import oracle_layout, oracle_reader
 from wbc_mujoco.sim.plant import SinglePlant
 
 __all__ = ["FD_STEP", "LinearisedPlant"]
@@ -39,6 +40,8 @@ class LinearisedPlant:
         command_eq: the held command at equilibrium (n_command,).
         period_steps: physics steps per control period.
         actuator: the actuator model that turns a held command into the engine's inputs.
+        oracle: also measure the full state (qpos, qvel), as an ORACLE controller reads it
+            (``sim/oracle.py``): the layout gets nq + nv ground-truth entries.
     """
 
     def __init__(
@@ -50,12 +53,16 @@ class LinearisedPlant:
         command_eq: np.ndarray,
         period_steps: int = 1,
         actuator: ActuatorModel | None = None,
+        oracle: bool = False,
     ) -> None:
         from wbc_mujoco.actuators.motors import IdealMotors
 
-        self.model, self.read, self.layout = model, read, layout
         self.plant = SinglePlant(model)
         self.data = self.plant.data
+        self.model, self.read, self.layout = model, read, layout
+        if oracle:
+            self.read = oracle_reader(read, self.plant)
+            self.layout = oracle_layout(layout, model.nq, model.nv)
         self.actuator = actuator if actuator is not None else IdealMotors()
         self.actuator.bind(self.plant)
         self.steps = period_steps

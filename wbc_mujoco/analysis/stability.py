@@ -27,8 +27,9 @@ import numpy as np
 
 from wbc_mujoco.analysis.linearise import LinearisedPlant
 from wbc_mujoco.config.scenario import Scenario
-from wbc_mujoco.controllers.base import has_linear_form
+from wbc_mujoco.controllers.base import Controller, has_linear_form
 from wbc_mujoco.errors import UsageError
+from wbc_mujoco.sensing.oracle import is_oracle
 
 __all__ = [
     "INVARIANT_TOL",
@@ -135,8 +136,9 @@ def close_loop(
     return np.vstack([top, bottom])
 
 
-def scenario_plant(scenario: Scenario) -> LinearisedPlant:
-    """The linearisable plant of a scenario, at the target its kind gives."""
+def scenario_plant(scenario: Scenario, oracle: bool = False) -> LinearisedPlant:
+    """The linearisable plant of a scenario, at the target its kind gives (``oracle``: its
+    measurement also carries the full state, for an ORACLE controller)."""
     kind, sim = scenario.plant_kind, scenario.simulation
     model = kind.compile(scenario.plant, sim)
     final = scenario.reference.final
@@ -148,19 +150,25 @@ def scenario_plant(scenario: Scenario) -> LinearisedPlant:
         kind.command_at_rest(scenario.plant, final),
         sim.control_period_steps,
         kind.actuator(scenario.plant),
+        oracle=oracle,
     )
 
 
-def closed_loop_matrix(scenario: Scenario) -> tuple[np.ndarray, float]:
+def closed_loop_matrix(scenario: Scenario, controller: Controller | None = None) -> tuple[np.ndarray, float]:
     """The closed-loop transition matrix of a scenario and its control period.
 
+    Args:
+        scenario: the plant, its target and the simulation settings.
+        controller: the controller to close the loop with (default: the scenario's own,
+            designed on its plant; give one designed elsewhere, e.g. on nominal values).
+
     Raises:
-        UsageError: the scenario's controller has no linear form.
+        UsageError: the controller has no linear form.
     """
-    controller = scenario.make_controller()
+    controller = scenario.make_controller() if controller is None else controller
     if not has_linear_form(controller):
         raise UsageError(f"{type(controller).__name__} has no linear form: its closed loop cannot be analysed")
-    plant = scenario_plant(scenario)
+    plant = scenario_plant(scenario, oracle=is_oracle(controller))
     period = scenario.simulation.control_period_s
     at = plant.measure_observation()
     form = controller.linear_form(period, plant.layout, at)  # type: ignore[attr-defined]
@@ -168,10 +176,12 @@ def closed_loop_matrix(scenario: Scenario) -> tuple[np.ndarray, float]:
     return close_loop(phi, gamma, h, form.A, form.B, form.C, form.D), period
 
 
-def analyse(scenario: Scenario) -> StabilityResult | None:
-    """Eigen-analysis of a scenario's closed loop at its target; None if the controller has
-    no linear form (the analysis is an option of controllers that have one)."""
-    if not has_linear_form(scenario.make_controller()):
+def analyse(scenario: Scenario, controller: Controller | None = None) -> StabilityResult | None:
+    """Eigen-analysis of a scenario's closed loop at its target (with ``controller``, or the
+    scenario's own); None if the controller has no linear form (the analysis is an option
+    of controllers that have one)."""
+    controller = scenario.make_controller() if controller is None else controller
+    if not has_linear_form(controller):
         return None
-    matrix, period = closed_loop_matrix(scenario)
+    matrix, period = closed_loop_matrix(scenario, controller)
     return modes_of(matrix, period)

@@ -7,7 +7,8 @@ At control step k a controller with state xi reads the measurement vector y_k an
 
 The measurement vector is the observation flattened in a fixed order (see ``Layout``):
 position (n), applied (n), interface (n) and, for the spacecraft, the interface moment
-about the bus centre (1).
+about the bus centre (1); for an ORACLE controller (``sensing/oracle.py``) the plant's
+full state (qpos, qvel) follows (``full_state`` entries).
 """
 
 from __future__ import annotations
@@ -24,14 +25,27 @@ __all__ = ["Layout", "LinearForm"]
 
 @dataclass(frozen=True)
 class Layout:
-    """Index map of the measurement vector for n controlled axes."""
+    """Index map of the measurement vector for n controlled axes.
+
+    Attributes:
+        n: controlled axes.
+        moment_bus: the vector carries the interface moment about the bus centre.
+        full_state: nq + nv ground-truth entries (qpos, then qvel) appended for an ORACLE
+            controller; 0 for every controller that reads the bus sensors only.
+    """
 
     n: int
     moment_bus: bool = False
+    full_state: int = 0
+
+    @property
+    def sensors_size(self) -> int:
+        """Entries that come from the bus sensors."""
+        return 3 * self.n + (1 if self.moment_bus else 0)
 
     @property
     def size(self) -> int:
-        return 3 * self.n + (1 if self.moment_bus else 0)
+        return self.sensors_size + self.full_state
 
     def position(self, i: int) -> int:
         return i
@@ -48,12 +62,23 @@ class Layout:
             raise UsageError("this layout has no bus-centre moment")
         return 3 * self.n
 
+    def state(self, j: int) -> int:
+        """Index of ground-truth entry j (qpos first, then qvel) of an ORACLE layout."""
+        if not 0 <= j < self.full_state:
+            raise UsageError(f"this layout has {self.full_state} ground-truth entries, not entry {j}")
+        return self.sensors_size + j
+
     def vector(self, obs: Observation) -> np.ndarray:
         """(B, size) measurement vectors of an observation."""
         parts = [obs.position, obs.applied, obs.interface]
         if self.moment_bus:
             assert obs.interface_moment_bus is not None
             parts.append(obs.interface_moment_bus[:, None])
+        if self.full_state:
+            qpos, qvel = getattr(obs, "qpos", None), getattr(obs, "qvel", None)
+            if qpos is None or qvel is None:
+                raise UsageError("an ORACLE layout needs an OracleObservation (qpos, qvel)")
+            parts += [qpos, qvel]
         return np.concatenate(parts, axis=1)
 
 

@@ -5,5 +5,6 @@ Nothing here imports MuJoCo.
 
 from wbc_mujoco.sensing.models import IdentitySensors, SensorModel
 from wbc_mujoco.sensing.observation import Observation
+from wbc_mujoco.sensing.oracle import OracleObservation, is_oracle
 
-__all__ = ["IdentitySensors", "Observation", "SensorModel"]
+__all__ = ["IdentitySensors", "Observation", "OracleObservation", "SensorModel", "is_oracle"]

@@ -21,7 +21,9 @@ import mujoco
 import numpy as np
 
 from wbc_mujoco.config.scenario import Scenario
+from wbc_mujoco.controllers.base import Controller
 from wbc_mujoco.errors import ParameterError
+from wbc_mujoco.sensing.oracle import is_oracle
 from wbc_mujoco.sim.loop import Progress, run_loop
 from wbc_mujoco.sim.plant import BatchPlant
 from wbc_mujoco.sim.run import make_session, run_meta
@@ -86,6 +88,7 @@ def run_batch(
     nthread: int = 1,
     all_masses: bool = False,
     progress: Progress | None = None,
+    controller: Controller | None = None,
 ) -> list[Trajectory]:
     """Run variants of one structure (equal ``batch_key``) in one Batch, from rest.
 
@@ -95,6 +98,8 @@ def run_batch(
         all_masses: record every point mass (as a single run does); by default only the
             tips' masses, which is all the metrics need and a fifth of the memory.
         progress: called with the completed fraction.
+        controller: one batch-first controller that drives every variant (e.g. designed
+            once on nominal parameters); by default each variant's own spec makes its row.
 
     Returns:
         One trajectory per variant, each cut where that variant diverged, with the meta a
@@ -113,9 +118,9 @@ def run_batch(
     set_variant_models(plant.batch, model, [kind.batch_model_fields(model, s.plant) for s in scenarios])
     fields = {name: _field(plant.batch, model, name) for name in ("tendon_stiffness", "tendon_damping")}
     spec = base.controller
-    if hasattr(spec, "batched"):
+    if controller is None and hasattr(spec, "batched"):
         controller = spec.batched([s.controller for s in scenarios], [s.plant for s in scenarios], base.reference)
-    else:  # no per-variant gains: batch_key keeps the specs identical
+    elif controller is None:  # no per-variant gains: batch_key keeps the specs identical
         controller = base.make_controller()
     recorded = kind.recorded_masses(base.plant, all_masses)
     session = make_session(
@@ -127,6 +132,7 @@ def run_batch(
         sim,
         truth=kind.truth(model, plant, base.plant, recorded),
         reader=kind.batch_reader(model, fields),
+        oracle=is_oracle(controller),
     )
     driven, tap = tapped(controller)
     # A diverging variant keeps stepping beside the others until the batch ends: its

@@ -12,7 +12,9 @@ from wbc_mujoco.config.simulation import SimulationParams, n_periods
 from wbc_mujoco.controllers.base import Controller
 from wbc_mujoco.plants.base import PlantKind
 from wbc_mujoco.references import Reference
+from wbc_mujoco.sensing.oracle import is_oracle
 from wbc_mujoco.sim.loop import Progress, run_loop
+from wbc_mujoco.sim.oracle import oracle_reader
 from wbc_mujoco.sim.plant import Plant, SinglePlant
 from wbc_mujoco.sim.session import Session
 from wbc_mujoco.sim.taps import tapped
@@ -41,12 +43,17 @@ def make_session(
     sim: SimulationParams,
     truth: dict[str, Any] | None = None,
     reader: Any = None,
+    oracle: bool = False,
 ) -> Session:
-    """The session of a plant of this kind: its reader, its default actuator, its truth."""
+    """The session of a plant of this kind: its reader, its default actuator, its truth.
+
+    ``oracle``: the observations also carry the plant's full state (``sim/oracle.py``), for
+    a controller that declares ``oracle = True``; off for every other controller.
+    """
     reader = reader if reader is not None else kind.reader(model)
     return Session(
         plant,
-        reader.read,
+        oracle_reader(reader.read, plant) if oracle else reader.read,
         kind.actuator(params),
         n_periods=n_periods(horizon_s, sim),
         period_steps=sim.control_period_steps,
@@ -71,7 +78,7 @@ def simulate(
     sim = sim or SimulationParams()
     model = kind.compile(params, sim)
     plant = SinglePlant(model)
-    session = make_session(kind, params, model, plant, horizon_s, sim)
+    session = make_session(kind, params, model, plant, horizon_s, sim, oracle=is_oracle(controller))
     driven, tap = tapped(controller)
     record = run_loop(session, driven, progress=progress)
     traj = record.sim(0, reference, run_meta(kind, sim, kind.meta(params), **(meta or {})))
