@@ -26,7 +26,7 @@ if TYPE_CHECKING:
     from wbc_mujoco.plants.base import PlantKind
     from wbc_mujoco.plants.specs import ControllerSpec
 
-__all__ = ["TOP_LEVEL", "Scenario", "load_scenario", "parse_scenario", "scenario_files"]
+__all__ = ["TOP_LEVEL", "Scenario", "load_scenario", "parse_controller", "parse_scenario", "scenario_files"]
 
 DEFAULT_CONTROLLER: Final = "force_wbc"
 
@@ -66,7 +66,8 @@ class Scenario:
         return plant_kind(self.kind)
 
     def make_controller(self) -> Controller:
-        return self.controller.make(self.plant, self.reference)
+        """The controller its spec makes for this plant, reference and simulation settings."""
+        return self.controller.make(self.plant, self.reference, simulation=self.simulation)
 
 
 def _tables() -> list[str]:
@@ -81,12 +82,13 @@ def top_level() -> list[str]:
 TOP_LEVEL: Final = ["id", "title", "kind", "horizon_s", "simulation", "controller", "reference", "expect", "paper"]
 
 
-def _controller(doc: dict[str, Any], registry: dict[str, type]) -> ControllerSpec:
+def parse_controller(doc: dict[str, Any], registry: dict[str, type], where: str = "controller") -> ControllerSpec:
+    """The spec of a ``[controller]`` table (``type`` and its fields), problems under ``where``."""
     kind = doc.get("type", DEFAULT_CONTROLLER)
     if not isinstance(kind, str) or kind not in registry:
-        raise ParameterError("controller.type", kind, f"must be one of {', '.join(registry)}")
+        raise ParameterError(f"{where}.type", kind, f"must be one of {', '.join(registry)}")
     cls = registry[kind]
-    return construct(cls, {k: v for k, v in doc.items() if k != "type"}, "controller", fields(cls))
+    return construct(cls, {k: v for k, v in doc.items() if k != "type"}, where, fields(cls))
 
 
 def parse_scenario(doc: dict[str, Any], scenario_id: str, source: Path | None = None) -> Scenario:
@@ -121,7 +123,7 @@ def parse_scenario(doc: dict[str, Any], scenario_id: str, source: Path | None = 
             if other_table != kind.table and other_table in doc:
                 problems.add(ParameterError(other_table, doc[other_table], f'only for kind = "{other}"'))
         plant = problems.attempt(lambda: kind.parse(table(doc, kind.table, "")))
-        controller = problems.attempt(lambda: _controller(table(doc, "controller", ""), dict(kind.controllers)))
+        controller = problems.attempt(lambda: parse_controller(table(doc, "controller", ""), dict(kind.controllers)))
         reference = problems.attempt(lambda: parse_reference(table(doc, "reference", ""), kind.axes))
         if plant is not None and controller is not None:
             for err in kind.check(plant, controller):

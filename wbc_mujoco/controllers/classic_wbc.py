@@ -1,14 +1,19 @@
-"""Classic (motion-controls-motion) WBC of Sec. 1 and 2.1, for a 1-D chain.
+"""Classic (motion-controls-motion) WBC of Sec. 1 and 2.1, for a 1-D chain, and its
+per-axis form for the planar spacecraft (the Sec. 2.2 idea in 2-D).
 
-The outer loop is the same in both controllers (Eqs. 3 and 8):
+The outer loop is the same in both controllers (Eqs. 3 and 8), one per axis q:
 
-    c = r/2 + b,   b = 1/2 (x0 - (1/Z) int f0 dt),   Z = sqrt(k1 m1)
+    c = r/2 + b,   b = 1/2 (q0 - (1/Z) int f0 dt),   Z = sqrt(k1 m1) (chain)
+
+(for the spacecraft: Z per axis from the design lattice, f0 and M0 the sensed interface
+load, M0 about the system mass centre, as the force WBC reads them).
 
 * ``IdealWbc`` (Fig. 1 with an ideal actuator): the command *is* the actuator position,
   x0 = c; the runner places a kinematic (mocap) actuator there.
 * ``PidWbc`` (Fig. 3): an actuator of mass m0 is driven by a PID position sub-controller,
   f = Kp e + Ki int e dt + Kd de/dt with e = c - x0, discretised with a backward-Euler
-  integral and a backward-difference derivative.
+  integral and a backward-difference derivative; on the spacecraft one PID per axis drives
+  the bus (m0, m0, I0) towards c.
 
 x0 in b is the measured actuator position at the same instant; for the ideal actuator that
 is where it was placed one control period earlier (the explicit form of x0 = c).
@@ -17,6 +22,7 @@ is where it was placed one control period earlier (the explicit form of x0 = c).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -60,14 +66,21 @@ class PidGains:
         )
 
 
-class _WaveOuterLoop:
-    """State and update of b = 1/2 (x0 - int f0 dt / Z) (trapezoidal integral)."""
+def _per_axis(values: float | Sequence[float], n: int, name: str) -> np.ndarray:
+    out = np.array([values] * n if isinstance(values, (int, float)) else list(values), dtype=float)
+    if out.shape != (n,):
+        raise ParameterError(name, list(out), f"needs one value per reference axis ({n})")
+    return out
 
-    def __init__(self, impedance: float, reference: Reference) -> None:
-        check_positive("z_ns_per_m", impedance)
-        if len(reference.axes) != 1:
-            raise ParameterError("reference", len(reference.axes), "a 1-D chain takes one reference axis (x)")
-        self.impedance = impedance
+
+class _WaveOuterLoop:
+    """State and update of b = 1/2 (q0 - int f0 dt / Z) per axis (trapezoidal integral)."""
+
+    def __init__(self, impedance: float | Sequence[float], reference: Reference) -> None:
+        z = _per_axis(impedance, len(reference.axes), "z_ns_per_m")
+        for i, v in enumerate(z):
+            check_positive(f"z_ns_per_m[{i}]" if z.size > 1 else "z_ns_per_m", float(v))
+        self.impedance = z
         self.reference = reference
         self._t_prev = 0.0
         self.int_f0: np.ndarray | None = None
@@ -79,7 +92,7 @@ class _WaveOuterLoop:
         self._t_prev = 0.0
 
     def wave_command(self, t: float, obs: Observation) -> np.ndarray:
-        """c = r/2 + b, (B, 1)."""
+        """c = r/2 + b, (B, n)."""
         f0 = obs.interface
         if self.int_f0 is None or self._f0_prev is None:
             self.int_f0 = np.zeros_like(f0)
@@ -92,9 +105,11 @@ class _WaveOuterLoop:
 
 
 class IdealWbc:
-    """Classic WBC with an ideal position actuator: returns x0 = c (m)."""
+    """Classic WBC with an ideal position actuator (a 1-D chain): returns x0 = c (m)."""
 
     def __init__(self, impedance_ns_per_m: float, reference: Reference) -> None:
+        if len(reference.axes) != 1:
+            raise ParameterError("reference", len(reference.axes), "a 1-D chain takes one reference axis (x)")
         self._outer = _WaveOuterLoop(impedance_ns_per_m, reference)
         self.reference = reference
 
@@ -114,18 +129,34 @@ class IdealWbc:
         B = np.zeros((2, layout.size))
         B[0, layout.interface(0)] = 0.5 * period_s
         B[1, layout.interface(0)] = 1.0
-        C = np.array([[-0.5 / self._outer.impedance, 0.0]])
+        C = np.array([[-0.5 / self._outer.impedance[0], 0.0]])
         D = np.zeros((1, layout.size))
         D[0, layout.position(0)] = 0.5
         return LinearForm(A, B, C, D)
 
 
 class PidWbc:
-    """Classic WBC whose actuator of mass m0 follows c through a PID sub-controller (N)."""
+    """Classic WBC whose actuator (the chain's m0, or the bus per axis) follows c through a
+    PID sub-controller (N; N m for theta).
 
-    def __init__(self, impedance_ns_per_m: float, pid: PidGains, reference: Reference) -> None:
+    Args:
+        impedance_ns_per_m: Z, one for all axes or one per axis.
+        pid: the PID gains, one for all axes or one per axis.
+        reference: one signal per axis.
+    """
+
+    def __init__(
+        self, impedance_ns_per_m: float | Sequence[float], pid: PidGains | Sequence[PidGains], reference: Reference
+    ) -> None:
         self._outer = _WaveOuterLoop(impedance_ns_per_m, reference)
+        n = len(reference.axes)
+        pids = (pid,) * n if isinstance(pid, PidGains) else tuple(pid)
+        if len(pids) != n:
+            raise ParameterError("pid", len(pids), f"needs one PID per reference axis ({n})")
         self.pid = pid
+        self._kp = np.array([g.kp for g in pids])
+        self._ki = np.array([g.ki for g in pids])
+        self._kd = np.array([g.kd for g in pids])
         self.reference = reference
         self.reset()
 
@@ -151,26 +182,29 @@ class PidWbc:
             de = (e - self._e_prev) / dt
         self._e_prev = e
         self._t_prev = t
-        return self.pid.kp * e + self.pid.ki * self._int_e + self.pid.kd * de
+        return self._kp * e + self._ki * self._int_e + self._kd * de
 
     def linear_form(self, period_s: float, layout: Layout, at: Observation | None = None) -> LinearForm:
-        """State (I0, f0_prev, int e, e, e_prev) at step k, with e = -x0/2 - I0/(2Z) (+ r/2)."""
-        dt, z = period_s, self._outer.impedance
-        x0, f0 = layout.position(0), layout.interface(0)
-        A = np.zeros((5, 5))
-        B = np.zeros((5, layout.size))
-        # I0_k = I0_(k-1) + dt/2 (f0_(k-1) + f0_k); f0_prev_k = f0_k
-        A[0, 0], A[0, 1], B[0, f0] = 1.0, 0.5 * dt, 0.5 * dt
-        B[1, f0] = 1.0
-        # e_k = -x0_k / 2 - I0_k / (2 Z), with I0_k from the row above
-        A[3] = -0.5 / z * A[0]
-        B[3] = -0.5 / z * B[0]
-        B[3, x0] += -0.5
-        # int e_k = int e_(k-1) + dt e_k;  e_prev_k = e_(k-1)
-        A[2] = dt * A[3]
-        A[2, 2] += 1.0
-        B[2] = dt * B[3]
-        A[4, 3] = 1.0
-        kp, ki, kd = self.pid.kp, self.pid.ki, self.pid.kd
-        C = np.array([[0.0, 0.0, ki, kp + kd / dt, -kd / dt]])
-        return LinearForm(A, B, C, np.zeros((1, layout.size)))
+        """Per axis the state (I0, f0_prev, int e, e, e_prev) at step k, e = -q0/2 - I0/(2Z) (+ r/2)."""
+        dt, n = period_s, len(self._kp)
+        A, B = np.zeros((5 * n, 5 * n)), np.zeros((5 * n, layout.size))
+        C = np.zeros((n, 5 * n))
+        for i in range(n):
+            z = self._outer.impedance[i]
+            q0, f0 = layout.position(i), layout.interface(i)
+            i0, fp, ie, e, ep = (5 * i + j for j in range(5))
+            # I0_k = I0_(k-1) + dt/2 (f0_(k-1) + f0_k); f0_prev_k = f0_k
+            A[i0, i0], A[i0, fp], B[i0, f0] = 1.0, 0.5 * dt, 0.5 * dt
+            B[fp, f0] = 1.0
+            # e_k = -q0_k / 2 - I0_k / (2 Z), with I0_k from the row above
+            A[e] = -0.5 / z * A[i0]
+            B[e] = -0.5 / z * B[i0]
+            B[e, q0] += -0.5
+            # int e_k = int e_(k-1) + dt e_k;  e_prev_k = e_(k-1)
+            A[ie] = dt * A[e]
+            A[ie, ie] += 1.0
+            B[ie] = dt * B[e]
+            A[ep, e] = 1.0
+            kp, ki, kd = self._kp[i], self._ki[i], self._kd[i]
+            C[i, ie], C[i, e], C[i, ep] = ki, kp + kd / dt, -kd / dt
+        return LinearForm(A, B, C, np.zeros((n, layout.size)))

@@ -11,6 +11,7 @@ from collections.abc import Sequence
 from typing import Any, Protocol
 
 from wbc_mujoco.config.checks import check_positive
+from wbc_mujoco.config.simulation import SimulationParams
 from wbc_mujoco.controllers.base import Controller
 from wbc_mujoco.references import Reference
 
@@ -18,8 +19,12 @@ __all__ = ["BatchableSpec", "ControllerSpec", "optional_positive"]
 
 
 class ControllerSpec(Protocol):
-    def make(self, plant: Any, reference: Reference) -> Controller:
-        """The controller for one plant (the kind's parameter dataclass)."""
+    def make(self, plant: Any, reference: Reference, simulation: SimulationParams | None = None) -> Controller:
+        """The controller for one plant (the kind's parameter dataclass).
+
+        ``simulation`` gives the control period and integrator to a design that needs them
+        (a discrete filter, a gain from the linearised plant); None means the defaults.
+        """
         ...
 
 

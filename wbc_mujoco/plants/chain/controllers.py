@@ -6,18 +6,20 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Final
+from typing import Any, Final
 
 from wbc_mujoco.config.checks import check_bool, check_non_negative, check_positive
+from wbc_mujoco.config.simulation import SimulationParams
 from wbc_mujoco.controllers.base import Controller
 from wbc_mujoco.controllers.classic_wbc import IdealWbc, PidGains, PidWbc
 from wbc_mujoco.controllers.force_wbc import ZC_FACTOR, ForceWbc, ForceWbcGains
 from wbc_mujoco.errors import Problems
+from wbc_mujoco.plants.baselines import LqrOracleSpec, RigidPdSpec
 from wbc_mujoco.plants.chain.params import ChainParams
 from wbc_mujoco.plants.specs import optional_positive
 from wbc_mujoco.references import Reference
 
-__all__ = ["CONTROLLERS", "ChainForceWbcSpec", "IdealWbcSpec", "PidWbcSpec"]
+__all__ = ["CONTROLLERS", "ChainForceWbcSpec", "ChainLqrOracleSpec", "ChainRigidPdSpec", "IdealWbcSpec", "PidWbcSpec"]
 
 
 def _chain_z0(chain: ChainParams) -> float:
@@ -47,7 +49,7 @@ class ChainForceWbcSpec:
         z0 = self.z0_ns_per_m or _chain_z0(chain)
         return ForceWbcGains(k0=(self.k0_n_per_m,), zc=(zc,), z0=(z0,), use_interface=self.use_interface)
 
-    def make(self, plant: ChainParams, reference: Reference) -> Controller:
+    def make(self, plant: ChainParams, reference: Reference, simulation: SimulationParams | None = None) -> Controller:
         return ForceWbc(self.gains(plant), reference)
 
 
@@ -60,7 +62,7 @@ class IdealWbcSpec:
     def __post_init__(self) -> None:
         optional_positive("z_ns_per_m", self.z_ns_per_m)
 
-    def make(self, plant: ChainParams, reference: Reference) -> Controller:
+    def make(self, plant: ChainParams, reference: Reference, simulation: SimulationParams | None = None) -> Controller:
         return IdealWbc(self.z_ns_per_m or _chain_z0(plant), reference)
 
 
@@ -99,8 +101,37 @@ class PidWbcSpec:
             kd=tuned.kd if self.kd is None else self.kd,
         )
 
-    def make(self, plant: ChainParams, reference: Reference) -> Controller:
+    def make(self, plant: ChainParams, reference: Reference, simulation: SimulationParams | None = None) -> Controller:
         return PidWbc(self.z_ns_per_m or _chain_z0(plant), self.pid(), reference)
 
 
-CONTROLLERS: Final[dict[str, type]] = {"force_wbc": ChainForceWbcSpec, "ideal_wbc": IdealWbcSpec, "pid_wbc": PidWbcSpec}
+def _kind() -> Any:
+    from wbc_mujoco.plants.chain.kind import KIND  # the kind imports this module
+
+    return KIND
+
+
+@dataclass(frozen=True)
+class ChainRigidPdSpec(RigidPdSpec):
+    """The rigid PD on the actuator's x, tuned for the chain frozen rigid (M = m0 + sum m_i),
+    with its optional filter and shaper (``plants/baselines.RigidPdSpec``)."""
+
+    def kind(self) -> Any:
+        return _kind()
+
+
+@dataclass(frozen=True)
+class ChainLqrOracleSpec(LqrOracleSpec):
+    """The ORACLE LQR of the chain (``plants/baselines.LqrOracleSpec``)."""
+
+    def kind(self) -> Any:
+        return _kind()
+
+
+CONTROLLERS: Final[dict[str, type]] = {
+    "force_wbc": ChainForceWbcSpec,
+    "ideal_wbc": IdealWbcSpec,
+    "pid_wbc": PidWbcSpec,
+    "rigid_pd": ChainRigidPdSpec,
+    "lqr_oracle": ChainLqrOracleSpec,
+}

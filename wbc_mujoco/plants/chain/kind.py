@@ -20,6 +20,8 @@ from wbc_mujoco.actuators.motors import IdealMotors
 from wbc_mujoco.config.schema import construct, fields
 from wbc_mujoco.config.simulation import SimulationParams
 from wbc_mujoco.controllers.linear import Layout
+from wbc_mujoco.controllers.lqr import RigidMotion
+from wbc_mujoco.controllers.rigid_pd import RigidBody
 from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.plants.base import Channel
 from wbc_mujoco.plants.chain import naming as nm
@@ -35,6 +37,16 @@ __all__ = ["KIND", "Chain"]
 
 TABLE: Final = "chain"
 SCALAR_FIELDS: Final = ("actuator_mass_kg", "gap_m", "damping_ns_per_m")  # what a sweep may vary
+ELEMENT_FIELDS: Final = ("masses_kg", "stiffnesses_n_per_m")  # and each element of these, by index
+
+
+def _split(name: str) -> tuple[str, int | None]:
+    """``chain.masses_kg[1]`` -> ("masses_kg", 1); ``chain.gap_m`` -> ("gap_m", None)."""
+    field = name.split(".", 1)[1]
+    if field.endswith("]") and "[" in field:
+        head, index = field[:-1].split("[", 1)
+        return head, int(index)
+    return field, None
 
 
 class Chain:
@@ -60,16 +72,31 @@ class Chain:
         return []
 
     def parameter_names(self, params: ChainParams) -> list[str]:
-        return [f"{TABLE}.{f}" for f in SCALAR_FIELDS]
+        """The scalar fields, and each mass and spring by index: ``chain.masses_kg[0]``."""
+        names = [f"{TABLE}.{f}" for f in SCALAR_FIELDS]
+        for field in ELEMENT_FIELDS:
+            names += [f"{TABLE}.{field}[{i}]" for i in range(params.n_masses)]
+        return names
 
     def get_parameter(self, params: ChainParams, name: str) -> Any:
-        return getattr(params, name.split(".", 1)[1])
+        field, index = _split(name)
+        value = getattr(params, field)
+        return value if index is None else value[index]
 
     def with_parameters(self, params: ChainParams, values: dict[str, Any]) -> ChainParams:
         if not values:
             return params
+        changes: dict[str, Any] = {}
+        for name, value in values.items():
+            field, index = _split(name)
+            if index is None:
+                changes[field] = value
+            else:
+                element = list(changes.get(field, getattr(params, field)))
+                element[index] = value
+                changes[field] = tuple(element)
         try:
-            return dataclasses.replace(params, **{k.split(".", 1)[1]: v for k, v in values.items()})
+            return dataclasses.replace(params, **changes)
         except ParameterError as err:
             raise err.within(TABLE) from None
 
@@ -115,6 +142,21 @@ class Chain:
     def command_at_rest(self, params: ChainParams, final: np.ndarray) -> np.ndarray:
         """No force at rest; or the kinematic actuator held at the final reference."""
         return final[:1].copy() if params.ideal_actuator else np.zeros(1)
+
+    # --- the chain frozen rigid (the baselines' designs, plants/baselines.py) ----------
+    def rigid_body(self, params: ChainParams) -> RigidBody:
+        """The actuator and every mass moving as one: M = m0 + sum m_i (translation only)."""
+        return RigidBody(params.actuator_mass_kg + sum(params.masses_kg))
+
+    def rigid_motion(self, model: mujoco.MjModel, params: ChainParams) -> RigidMotion:
+        """Every slide of a chain moves with the actuator."""
+        points = [[int(model.joint(nm.mass_joint(i)).qposadr[0]), -1] for i in range(1, params.n_masses + 1)]
+        return RigidMotion(
+            qpos0=model.qpos0.copy(),
+            axes=(int(model.joint(nm.ACTUATOR_JOINT).qposadr[0]),),
+            points=np.array(points, dtype=int),
+            rest_xy=np.zeros((params.n_masses, 2)),
+        )
 
     def metrics(self, traj: Trajectory) -> ChainMetrics:
         return chain_metrics(traj)

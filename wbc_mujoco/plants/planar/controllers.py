@@ -9,6 +9,7 @@ from dataclasses import dataclass
 from typing import Final
 
 from wbc_mujoco.config.checks import check_bool, check_choice, check_positive
+from wbc_mujoco.config.simulation import SimulationParams
 from wbc_mujoco.controllers.base import Controller
 from wbc_mujoco.controllers.force_wbc import (
     DEFAULT_K0_N_PER_M,
@@ -96,7 +97,9 @@ class PlanarForceWbcSpec:
         z0 = tuple(o if o is not None else z for o, z in zip((self.z0x, self.z0y, self.z0t), base.z0, strict=True))
         return dataclasses.replace(base, zc=zc, z0=z0)
 
-    def make(self, plant: SpacecraftParams, reference: Reference) -> Controller:
+    def make(
+        self, plant: SpacecraftParams, reference: Reference, simulation: SimulationParams | None = None
+    ) -> Controller:
         return ForceWbc(self.gains(plant.bus), reference)
 
     @classmethod
@@ -111,4 +114,15 @@ class PlanarForceWbcSpec:
         return ForceWbc.batched([s.gains(p.bus) for s, p in zip(specs, plants, strict=True)], reference)
 
 
-CONTROLLERS: Final[dict[str, type]] = {"force_wbc": PlanarForceWbcSpec}
+def _registry() -> dict[str, type]:
+    from wbc_mujoco.plants.planar.baselines import PlanarLqrOracleSpec, PlanarPidWbcSpec, PlanarRigidPdSpec
+
+    return {
+        "force_wbc": PlanarForceWbcSpec,
+        "pid_wbc": PlanarPidWbcSpec,
+        "rigid_pd": PlanarRigidPdSpec,
+        "lqr_oracle": PlanarLqrOracleSpec,
+    }
+
+
+CONTROLLERS: Final[dict[str, type]] = _registry()

@@ -16,6 +16,8 @@ from dm_control import mjcf
 from wbc_mujoco.actuators.motors import IdealMotors
 from wbc_mujoco.config.simulation import SimulationParams
 from wbc_mujoco.controllers.linear import Layout
+from wbc_mujoco.controllers.lqr import RigidMotion
+from wbc_mujoco.controllers.rigid_pd import RigidBody
 from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.plants.base import Channel
 from wbc_mujoco.plants.mjcf import compile_model, configure
@@ -26,6 +28,7 @@ from wbc_mujoco.plants.planar.controllers import CONTROLLERS
 from wbc_mujoco.plants.planar.lattice import mass_names, tip_indices
 from wbc_mujoco.plants.planar.metrics import SpacecraftMetrics, spacecraft_metrics
 from wbc_mujoco.plants.planar.params import SpacecraftParams
+from wbc_mujoco.plants.planar.rigid import rigid_body, rigid_motion
 from wbc_mujoco.plants.planar.sensors import SpacecraftSensors
 from wbc_mujoco.plants.planar.targets import rigid_target
 from wbc_mujoco.sim.trajectory import Trajectory
@@ -111,6 +114,13 @@ class PlanarSpacecraft:
 
     def command_at_rest(self, params: SpacecraftParams, final: np.ndarray) -> np.ndarray:
         return np.zeros(len(self.axes))  # no force is needed to hold a free body at rest
+
+    # --- the spacecraft frozen rigid (the baselines' designs, plants/baselines.py) -------
+    def rigid_body(self, params: SpacecraftParams) -> RigidBody:
+        return rigid_body(params)
+
+    def rigid_motion(self, model: mujoco.MjModel, params: SpacecraftParams) -> RigidMotion:
+        return rigid_motion(model, params)
 
     def metrics(self, traj: Trajectory) -> SpacecraftMetrics:
         return spacecraft_metrics(traj)
