@@ -16,6 +16,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from wbc_mujoco.cli import commands
+from wbc_mujoco.cli import compare as compare_command
 from wbc_mujoco.cli.commands import check_output_path
 from wbc_mujoco.cli.progress import add_progress
 from wbc_mujoco.cli.status import EXIT_BAD_INPUT, EXIT_DIVERGED, EXIT_INTERRUPTED, EXIT_OK, EXIT_STALE
@@ -90,12 +91,22 @@ def build_parser() -> argparse.ArgumentParser:
     add_progress(sweep)
     sweep.set_defaults(func=commands.sweep)
 
+    compare = sub.add_parser(
+        "compare", help="fly every controller of a compare file on one manoeuvre (and its Monte Carlo) -> one table"
+    )
+    compare.add_argument("compare", type=Path, help="compare file, e.g. scenarios/compare/fig09.toml")
+    compare.add_argument("--json", type=Path, metavar="PATH", help="write the comparison as JSON here (atomically)")
+    compare.add_argument("--plot", type=Path, metavar="PATH", help="write the overlay figure (.png) here (atomically)")
+    compare.add_argument("--workers", type=int, metavar="N", help="local worker processes (default: the cores)")
+    add_progress(compare)
+    compare.set_defaults(func=compare_command.compare)
+
     models = sub.add_parser("models", help="regenerate models/*.xml from the scenarios (or --check them)")
     models.add_argument("--check", action="store_true", help="exit 1 if a committed model file is stale")
     models.add_argument("--scenarios", type=Path, default=Path("scenarios"), help="scenario directory")
     models.add_argument("--models", type=Path, default=Path("models"), help="model directory")
     models.set_defaults(func=commands.models)
-    for command in (run, stability, report, models):  # accepted after the command too
+    for command in (run, stability, report, compare, models):  # accepted after the command too
         command.add_argument("--debug", action="store_true", default=argparse.SUPPRESS, help=argparse.SUPPRESS)
     return parser
 

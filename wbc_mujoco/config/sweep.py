@@ -33,7 +33,7 @@ from wbc_mujoco.config.simulation import check_horizon
 from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.plants.mjcf import model_value
 
-__all__ = ["DISTRIBUTIONS", "Sweep", "load_sweep", "parse_sweep", "quantise"]
+__all__ = ["DISTRIBUTIONS", "Sweep", "draw_montecarlo", "load_sweep", "parse_sweep", "quantise"]
 
 DISTRIBUTIONS: Final = ("uniform", "normal")
 DEFAULT_CHUNK_SIZE: Final = 32
@@ -171,26 +171,30 @@ def _draw(where: str, spec: Any, base_value: Any, n: int, rng: np.random.Generat
     return rng.normal(mean, std, n)
 
 
-def _montecarlo(table: Any, base: Scenario, allowed: list[str]) -> tuple[tuple[str, ...], list[dict[str, Any]], int]:
+def draw_montecarlo(
+    table: Any, base: Scenario, allowed: list[str], where: str = "montecarlo"
+) -> tuple[tuple[str, ...], list[dict[str, Any]], int]:
+    """(names, one dict of drawn values per run, seed) of a Monte Carlo table
+    ``{runs, seed, parameters}``; every problem named under ``where``."""
     if not isinstance(table, dict):
-        raise ParameterError("montecarlo", table, "must be a table with runs, seed and parameters")
+        raise ParameterError(where, table, "must be a table with runs, seed and parameters")
     for key in table:
         if key not in ("runs", "seed", "parameters"):
-            raise _unknown(f"montecarlo.{key}", table[key], "field", ["runs", "seed", "parameters"], key)
+            raise _unknown(f"{where}.{key}", table[key], "field", ["runs", "seed", "parameters"], key)
     runs = table.get("runs")
-    check_count("montecarlo.runs", runs, 1, MAX_RUNS)  # type: ignore[arg-type]
+    check_count(f"{where}.runs", runs, 1, MAX_RUNS)  # type: ignore[arg-type]
     seed = table.get("seed")
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-        raise ParameterError("montecarlo.seed", seed, "must be given, an integer >= 0 (the same seed, the same runs)")
+        raise ParameterError(f"{where}.seed", seed, "must be given, an integer >= 0 (the same seed, the same runs)")
     params = table.get("parameters")
     if not isinstance(params, dict) or not params:
-        raise ParameterError("montecarlo.parameters", params, "must be a table of parameter = { distribution, ... }")
+        raise ParameterError(f"{where}.parameters", params, "must be a table of parameter = { distribution, ... }")
     rng = np.random.default_rng(seed)
     draws: dict[str, np.ndarray] = {}
     for name, spec in params.items():
-        _check_name(name, allowed, "montecarlo.parameters", spec)
-        where = f'montecarlo.parameters."{name}"'
-        draws[name] = _draw(where, spec, get_parameter(base, name), runs, rng)  # type: ignore[arg-type]
+        _check_name(name, allowed, f"{where}.parameters", spec)
+        at = f'{where}.parameters."{name}"'
+        draws[name] = _draw(at, spec, get_parameter(base, name), runs, rng)  # type: ignore[arg-type]
     names = tuple(draws)
     values = [{n: quantise(float(draws[n][i])) for n in names} for i in range(runs)]  # type: ignore[arg-type]
     return names, values, seed
@@ -228,7 +232,7 @@ def parse_sweep(doc: dict[str, Any], sweep_id: str, source: Path) -> Sweep:
         names, values = _grid(doc["grid"], base, allowed)
     else:
         mode = "montecarlo"
-        names, values, seed = _montecarlo(doc["montecarlo"], base, allowed)
+        names, values, seed = draw_montecarlo(doc["montecarlo"], base, allowed)
     for run, run_values in enumerate(values):  # every run must be a valid scenario
         try:
             variant = apply_parameters(base, run_values)

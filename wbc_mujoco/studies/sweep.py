@@ -35,7 +35,16 @@ from wbc_mujoco.io import atomic_write_text, write_json
 from wbc_mujoco.sim.batch import batch_key, run_batch
 from wbc_mujoco.sim.trajectory import Trajectory
 
-__all__ = ["METRIC_COLUMNS", "STATUS_COLUMNS", "SweepOutcome", "read_table", "run_chunk", "run_sweep"]
+__all__ = [
+    "METRIC_COLUMNS",
+    "STATUS_COLUMNS",
+    "SweepOutcome",
+    "default_executor",
+    "read_table",
+    "run_chunk",
+    "run_sweep",
+    "stop_now",
+]
 
 POINTS: Final = ("bus", "tip_left", "tip_right")
 # (column, unit) of every metric in the table; see metrics.py for the definitions.
@@ -196,7 +205,7 @@ def default_executor(n_chunks: int, workers: int | None = None) -> ProcessPoolEx
     )
 
 
-def _stop_now(pool: ProcessPoolExecutor) -> None:
+def stop_now(pool: ProcessPoolExecutor) -> None:
     """End a pool at once: queued chunks are cancelled, running ones killed. They have no
     file yet, so a resumed sweep runs them again; finished chunks are already on disk."""
     processes = list(getattr(pool, "_processes", {}).values())  # no public way to stop a running call
@@ -254,7 +263,7 @@ def run_sweep(
             for future in futures:
                 future.cancel()
             if own and interrupted and isinstance(pool, ProcessPoolExecutor):
-                _stop_now(pool)  # Ctrl-C: do not wait for the running chunks
+                stop_now(pool)  # Ctrl-C: do not wait for the running chunks
             elif own:
                 pool.shutdown(wait=True, cancel_futures=True)
     text = "".join(

@@ -1,0 +1,85 @@
+"""``wbc-mujoco compare FILE``: every controller of a compare file side by side, its table
+on stdout, the issue's JSON layout with ``--json`` and the overlay figure with ``--plot``."""
+
+from __future__ import annotations
+
+import argparse
+import time
+from typing import Any
+
+from wbc_mujoco.cli.commands import check_output_path
+from wbc_mujoco.cli.progress import progress_bar
+from wbc_mujoco.cli.status import EXIT_OK
+from wbc_mujoco.errors import ParameterError
+from wbc_mujoco.io import write_json
+
+__all__ = ["compare", "format_compare"]
+
+
+def _num(value: float | None, scale: float = 1.0, digits: int = 3) -> str:
+    return "-" if value is None else f"{value * scale:.{digits}g}"
+
+
+def _time(value: float | None) -> str:
+    return "never" if value is None else f"{value:.3g}"
+
+
+def format_compare(
+    report: dict[str, Any], title: str, bound_from: str | None, worst: dict[str, float | None] | None = None
+) -> str:
+    """The terminal table of a compare JSON (``studies.compare.compare_json``), with each
+    controller's worst growth rate over the Monte Carlo when given."""
+    head = (
+        f"  {'controller':<14} {'settling s':>10} {'residual mm':>11} {'|f| peak N':>10} {'impulse Ns':>10}"
+        f" {'M peak Nm':>9} {'att. mrad':>9} {'stable':>6}"
+    )
+    lines = [f"{report['scenario']}: {title}", head]
+    for name, m in report["controllers"].items():
+        lines.append(
+            f"  {name:<14} {_time(m['settling_time_s']):>10} {_num(m['residual_m'], 1e3):>11}"
+            f" {_num(m['force_peak_n']):>10} {_num(m['force_impulse_ns']):>10} {_num(m['torque_peak_nm']):>9}"
+            f" {_num(m['attitude_error_rad'], 1e3):>9} {'yes' if m['stable'] else 'NO':>6}"
+        )
+    bound = report["time_optimal_s"]
+    if bound is not None:
+        lines.append(f"  rigid time-optimal bound with the peak |f| of {bound_from}: {bound:.3g} s")
+    if report["robustness"]:
+        lines.append(
+            f"  robustness (designed on nominal):  {'settling s p50 / p95 / max':>28}  {'stable':>7}"
+            f"  {'residual mm p50 / p95 / max':>28}  worst growth 1/s"
+        )
+        for name, r in report["robustness"].items():
+            s, res = r["settling_time_s"], r["residual_m"]
+            lines.append(
+                f"  {name:<33} {_time(s['p50']):>8} / {_time(s['p95']):>6} / {_time(s['max']):>6}"
+                f"  {100 * r['stable_fraction']:6.1f}%  {_num(res['p50'], 1e3):>8} / {_num(res['p95'], 1e3):>6}"
+                f" / {_num(res['max'], 1e3):>6}  {_num((worst or {}).get(name)):>8}"
+            )
+    return "\n".join(lines)
+
+
+def compare(args: argparse.Namespace) -> int:
+    from wbc_mujoco.config.compare import load_compare
+    from wbc_mujoco.studies.compare import compare_json, run_compare
+
+    spec = load_compare(args.compare)
+    check_output_path("--json", args.json)
+    check_output_path("--plot", args.plot, ".png")
+    if args.workers is not None and args.workers < 1:
+        raise ParameterError("--workers", args.workers, "must be an integer >= 1")
+    runs = len(spec.names) * (1 + (spec.robustness.runs if spec.robustness else 0))
+    bar = progress_bar(args, f"{spec.id} ({runs} runs)")
+    start = time.perf_counter()
+    outcome = run_compare(spec, workers=args.workers, progress=bar)
+    wall = time.perf_counter() - start
+    report = compare_json(outcome)
+    if args.json:
+        write_json(args.json, report)
+    if args.plot:
+        from wbc_mujoco.sinks.compare_figure import write_overlay  # matplotlib only when asked
+
+        write_overlay(outcome.nominal, f"{spec.id}: {spec.title}", args.plot)
+    print(format_compare(report, spec.title, spec.bound_from, outcome.worst_growth_per_s()))
+    outputs = ", ".join(f"{flag} {path}" for flag, path in (("json", args.json), ("figure", args.plot)) if path)
+    print(f"  {runs} runs in {wall:.1f} s wall" + (f"; {outputs}" if outputs else ""))
+    return EXIT_OK

@@ -1,0 +1,277 @@
+"""The comparison study: every controller of a compare file on the same plant and manoeuvre,
+the rigid time-optimal bound, and each design's robustness to model error.
+
+Per controller (``compare_metrics``; the JSON's ``controllers.NAME``):
+
+* settling_time_s: the latest 2 % settling time of the furthest points (the tips; the
+  chain's last mass), None if one never settles or the run diverged;
+* residual_m: the residual vibration after the move, the largest over those points of
+  max |p - mean p| over the last 5 s of the run (``analysis/metrics.residual``);
+* force_peak_n, force_impulse_ns, torque_peak_nm: of the commanded |f| and |M_c|;
+* attitude_error_rad: the final attitude error (None for a chain);
+* stable: the linearised closed loop at the target is stable (``analysis/stability``) and
+  the run did not diverge.
+
+time_optimal_s: the least rest-to-rest time of the plant frozen rigid moved along the
+straight line to the target by bang-bang force of the peak |f| the ``bound_from`` run used,
+2 sqrt(d M / F) (``controllers/time_optimal.py``); for a slew also 2 sqrt(|dtheta| J / tau)
+with its peak torque, the larger of the two. No controller with that force can beat it.
+
+Robustness: each controller is designed once, on the nominal plant, and flown on every
+dispersed plant of the Monte Carlo (planar spacecraft: in one ``mujoco.batch.Batch`` per
+chunk, ``sim/batch.run_batch``; a chain: run by run), each run with its own eigen-analysis
+of that nominal design on that plant. Quantiles are empirical (inverted CDF, no
+interpolation) over all runs, a run that never settles (or diverged) counting as infinite
+time, or residual if it diverged; an infinite quantile is null in the JSON.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
+from dataclasses import dataclass
+from typing import Any, Final
+
+import numpy as np
+
+from wbc_mujoco.analysis.stability import StabilityResult, analyse
+from wbc_mujoco.config.compare import Compare
+from wbc_mujoco.controllers.time_optimal import rest_to_rest_time_s
+from wbc_mujoco.sim.batch import run_batch
+from wbc_mujoco.sim.run import simulate
+from wbc_mujoco.sim.trajectory import Trajectory
+from wbc_mujoco.sinks.compare_figure import figure_data
+from wbc_mujoco.studies.sweep import default_executor, stop_now
+
+__all__ = [
+    "CHUNK_RUNS",
+    "QUANTILES",
+    "CompareOutcome",
+    "compare_json",
+    "compare_metrics",
+    "run_compare",
+    "summarize_runs",
+    "time_optimal_s",
+]
+
+CHUNK_RUNS: Final = 8  # Monte Carlo runs per task (one Batch)
+QUANTILES: Final = {"p50": 50.0, "p95": 95.0, "max": 100.0}
+FIGURE_POINTS: Final = 2000  # samples kept per line for the overlay figure
+
+Progress = Callable[[float], None]
+
+
+def compare_metrics(kind: Any, traj: Trajectory, stability: StabilityResult | None) -> dict[str, Any]:
+    """The issue's seven numbers of one run (see the module docstring)."""
+    stable = (stability is None or stability.stable) and not traj.diverged
+    if traj.diverged:
+        return dict.fromkeys(
+            (
+                "settling_time_s",
+                "residual_m",
+                "force_peak_n",
+                "force_impulse_ns",
+                "torque_peak_nm",
+                "attitude_error_rad",
+            ),
+            None,
+        ) | {"stable": False}
+    metrics = kind.metrics(traj)
+    d = metrics.as_dict()
+    settling = [d[p]["settling_time_s"] for p in metrics.furthest]
+    attitude = d.get("attitude")
+    return {
+        "settling_time_s": None if any(s is None for s in settling) else max(settling),
+        "residual_m": max(d[p]["residual_m"] for p in metrics.furthest),
+        "force_peak_n": d.get("force_peak_n"),
+        "force_impulse_ns": d.get("force_impulse_ns"),
+        "torque_peak_nm": d.get("torque_peak_nm"),
+        "attitude_error_rad": None if attitude is None else attitude["final_error_rad"],
+        "stable": bool(stable),
+    }
+
+
+def time_optimal_s(compare: Compare, row: dict[str, Any], torque: bool = True) -> float | None:
+    """The rigid rest-to-rest bound with the peak force (and torque) of ``row``; None if that
+    run has no peak (it diverged) or nothing moves."""
+    kind, plant, final = compare.base.plant_kind, compare.base.plant, compare.base.reference.final
+    body = kind.rigid_body(plant)
+    bounds = []
+    distance = float(np.linalg.norm(final[: min(2, final.size)]))
+    force = row.get("force_peak_n")
+    if distance > 0 and force:
+        bounds.append(rest_to_rest_time_s(distance, body.mass_kg, force))
+    peak_torque = row.get("torque_peak_nm")
+    if torque and final.size == 3 and final[2] != 0 and peak_torque and body.inertia_kgm2 is not None:
+        bounds.append(rest_to_rest_time_s(float(final[2]), body.inertia_kgm2, peak_torque))
+    return max(bounds) if bounds else None
+
+
+def run_nominal(compare: Compare, name: str) -> dict[str, Any]:
+    """One controller on the nominal plant: its metrics, its analysis and its figure data.
+    A module-level function of picklable arguments (any executor can run it)."""
+    scenario = compare.scenario(name)
+    controller = scenario.make_controller()
+    traj = simulate(
+        scenario.plant_kind,
+        scenario.plant,
+        controller,
+        scenario.reference,
+        scenario.horizon_s,
+        scenario.simulation,
+        meta={"scenario": scenario.id},
+    )
+    stability = analyse(scenario, controller)
+    return {
+        "name": name,
+        "metrics": compare_metrics(scenario.plant_kind, traj, stability),
+        "max_growth_rate_per_s": None if stability is None else stability.max_growth_rate_per_s,
+        "diverged_at_s": traj.diverged_at_s,
+        "figure": figure_data(traj, FIGURE_POINTS),
+    }
+
+
+def run_robustness(compare: Compare, name: str, runs: Sequence[int]) -> list[dict[str, Any]]:
+    """The nominal design of one controller flown on some dispersed plants: per run its
+    settling time, residual and stability. Module-level and picklable, like ``run_nominal``."""
+    controller = compare.scenario(name).make_controller()  # designed once, on the nominal plant
+    variants = [compare.variant(name, run) for run in runs]
+    kind = compare.base.plant_kind
+    if hasattr(kind, "batch_structure"):
+        trajectories = run_batch(variants, controller=controller)
+    else:
+        trajectories = [simulate(kind, v.plant, controller, v.reference, v.horizon_s, v.simulation) for v in variants]
+    out = []
+    for run, variant, traj in zip(runs, variants, trajectories, strict=True):
+        stability = analyse(variant, controller)
+        row = compare_metrics(kind, traj, stability)
+        growth = None if stability is None else stability.max_growth_rate_per_s
+        out.append(
+            {"run": run, **{k: row[k] for k in ("settling_time_s", "residual_m", "stable")}, "growth_per_s": growth}
+        )
+    return out
+
+
+def _quantiles(values: list[float]) -> dict[str, float | None]:
+    arr = np.array(values, dtype=float)
+    out: dict[str, float | None] = {}
+    for key, q in QUANTILES.items():
+        v = float(np.percentile(arr, q, method="inverted_cdf"))
+        out[key] = v if math.isfinite(v) else None
+    return out
+
+
+def summarize_runs(rows: list[dict[str, Any]]) -> dict[str, Any]:
+    """``{"settling_time_s": {p50, p95, max}, "stable_fraction", "residual_m": {p50, p95, max}}``."""
+    inf = math.inf
+    settling = [inf if r["settling_time_s"] is None else r["settling_time_s"] for r in rows]
+    residual = [inf if r["residual_m"] is None else r["residual_m"] for r in rows]
+    return {
+        "settling_time_s": _quantiles(settling),
+        "stable_fraction": sum(bool(r["stable"]) for r in rows) / len(rows),
+        "residual_m": _quantiles(residual),
+    }
+
+
+@dataclass
+class CompareOutcome:
+    """Everything a compare run found.
+
+    Attributes:
+        compare: the compare file.
+        nominal: name -> ``run_nominal``'s result, in file order.
+        robustness: name -> the per-run rows (empty without a [robustness] table).
+    """
+
+    compare: Compare
+    nominal: dict[str, dict[str, Any]]
+    robustness: dict[str, list[dict[str, Any]]]
+
+    def worst_growth_per_s(self) -> dict[str, float | None]:
+        """Per controller, the largest closed-loop growth rate over the Monte Carlo (1/s)."""
+        out: dict[str, float | None] = {}
+        for name, rows in self.robustness.items():
+            rates = [r["growth_per_s"] for r in rows if r["growth_per_s"] is not None]
+            out[name] = max(rates) if rates else None
+        return out
+
+    @property
+    def time_optimal_s(self) -> float | None:
+        name = self.compare.bound_from
+        return None if name is None else time_optimal_s(self.compare, self.nominal[name]["metrics"])
+
+
+def compare_json(outcome: CompareOutcome) -> dict[str, Any]:
+    """The issue's layout, exactly: scenario, controllers, time_optimal_s, robustness."""
+    return {
+        "scenario": outcome.compare.base.id,
+        "controllers": {name: r["metrics"] for name, r in outcome.nominal.items()},
+        "time_optimal_s": outcome.time_optimal_s,
+        "robustness": {name: summarize_runs(rows) for name, rows in outcome.robustness.items() if rows},
+    }
+
+
+def _tasks(compare: Compare) -> list[tuple[str, str, list[int]]]:
+    """(what, controller, runs) of every unit of work: one nominal run per controller, then
+    the Monte Carlo in chunks of CHUNK_RUNS."""
+    tasks = [("nominal", name, [0]) for name in compare.names]
+    if compare.robustness is not None:
+        runs = list(range(compare.robustness.runs))
+        for name in compare.names:
+            tasks += [("robustness", name, runs[i : i + CHUNK_RUNS]) for i in range(0, len(runs), CHUNK_RUNS)]
+    return tasks
+
+
+def run_compare(
+    compare: Compare,
+    executor: Executor | None = None,
+    workers: int | None = None,
+    progress: Progress | None = None,
+) -> CompareOutcome:
+    """Run every controller, nominal and dispersed, on an executor (default: a process pool
+    over the cores, closed here; Ctrl-C stops it at once).
+
+    Args:
+        compare: the compare file.
+        executor: where the tasks run.
+        workers: size of the default pool.
+        progress: called with the fraction of runs done (each run weighs its simulated time).
+    """
+    tasks = _tasks(compare)
+    total = sum(len(runs) for _, _, runs in tasks)
+    nominal: dict[str, dict[str, Any]] = {}
+    robustness: dict[str, list[dict[str, Any]]] = {name: [] for name in compare.names}
+    own = executor is None
+    pool = default_executor(len(tasks), workers) if executor is None else executor
+    futures: dict[Future[Any], tuple[str, str, list[int]]] = {}
+    done, interrupted = 0, False
+    if progress is not None:
+        progress(0.0)
+    try:
+        for task in tasks:
+            what, name, runs = task
+            call = (run_nominal, compare, name) if what == "nominal" else (run_robustness, compare, name, runs)
+            futures[pool.submit(*call)] = task
+        for future in as_completed(futures):
+            what, name, runs = futures[future]
+            if what == "nominal":
+                nominal[name] = future.result()
+            else:
+                robustness[name] += future.result()
+            done += len(runs)
+            if progress is not None:
+                progress(done / total)
+    except KeyboardInterrupt:
+        interrupted = True
+        raise
+    finally:
+        for future in futures:
+            future.cancel()
+        if own and interrupted and isinstance(pool, ProcessPoolExecutor):
+            stop_now(pool)
+        elif own:
+            pool.shutdown(wait=True, cancel_futures=True)
+    for name in robustness:
+        robustness[name].sort(key=lambda r: r["run"])
+    return CompareOutcome(compare, {name: nominal[name] for name in compare.names}, robustness)
