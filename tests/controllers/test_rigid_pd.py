@@ -11,6 +11,7 @@ import math
 
 import numpy as np
 import pytest
+import scipy.linalg
 
 from wbc_mujoco.analysis.stability import close_loop
 from wbc_mujoco.controllers.linear import Layout
@@ -225,3 +226,113 @@ def test_bad_gains_report_every_problem() -> None:
     assert {p.field for p in info.value.problems} == {"kp[1]", "kd", "derivative_filter_s"}
     with pytest.raises(ParameterError, match="reference"):
         RigidPd(RigidPdGains.pole_placement(BODY, 1.0), Reference((Constant(0.0),)))
+
+
+def offset_rigid_plant(
+    mass: float, inertia: float, offset: tuple[float, float], theta: float, period_s: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Phi, Gamma, H of a planar rigid body whose mass centre sits at R(theta) c from the bus
+    centre, pushed at the bus centre (force) and turned by a torque, linearised at rest at
+    attitude theta, discretised exactly (ZOH) on (q, v, held u) with q the bus pose.
+
+    Written from Newton-Euler alone: M (p_bus + R(theta) c)'' = F and J theta'' = tau + (p_bus -
+    p_com) x F, i.e. tau - a x F with a = R(theta) c; linearised, p_bus'' = F / M - R'(theta) c theta''.
+    """
+    a = np.array(
+        [
+            math.cos(theta) * offset[0] - math.sin(theta) * offset[1],
+            math.sin(theta) * offset[0] + math.cos(theta) * offset[1],
+        ]
+    )
+    da = np.array([-a[1], a[0]])  # R'(theta) c
+    acc = np.zeros((3, 3))  # accelerations of (x, y, theta) per unit (F_x, F_y, tau)
+    acc[2] = np.array([a[1], -a[0], 1.0]) / inertia  # (tau - a x F) / J, a x F = a_x F_y - a_y F_x
+    acc[:2] = np.eye(2, 3) / mass - np.outer(da, acc[2])
+    cont = np.zeros((9, 9))
+    cont[0:3, 3:6] = np.eye(3)
+    cont[3:6, 6:9] = acc
+    e = scipy.linalg.expm(cont * period_s)  # the held command is constant over the period
+    phi = np.zeros((9, 9))
+    phi[:6, :6] = e[:6, :6]
+    gamma = np.vstack([e[:6, 6:9], np.eye(3)])
+    h = np.zeros((LAYOUT.size, 9))
+    h[:3, :3] = np.eye(3)
+    h[3:6, 6:9] = np.eye(3)
+    return phi, gamma, h
+
+
+@pytest.mark.parametrize("theta", [0.0, 0.7])
+def test_about_an_offset_mass_centre_the_loop_has_the_poles_of_its_tuning(theta: float) -> None:
+    """A body whose mass centre is 0.3 m off the bus centre, under the PD about that centre:
+    the closed loop has exactly the eigenvalues of the same PD on a body with no offset
+    (decoupled double integrators, checked against theory above). Round-off of the 15 x 15
+    eigenproblem: 1e-9. Without the a x F torque the loop would be coupled and move them."""
+    offset, period_s = (0.3, -0.1), 1e-3
+    body = RigidBody(mass_kg=BODY.mass_kg, inertia_kgm2=BODY.inertia_kgm2, com_offset_m=offset)
+    gains = RigidPdGains.pole_placement(body, WN, ZETA)
+    ref0 = Reference((Constant(0.0), Constant(0.0), Constant(theta)))
+    pd = RigidPd(gains, ref0, com_offset_m=offset)
+    at = Observation(np.array([[0.0, 0.0, theta]]), np.zeros((1, 3)), np.zeros((1, 3)), np.zeros(1), np.zeros((1, 2)))
+    form = pd.linear_form(period_s, LAYOUT, at)
+    with_offset = np.linalg.eigvals(
+        close_loop(
+            *offset_rigid_plant(BODY.mass_kg, BODY.inertia_kgm2, offset, theta, period_s),
+            form.A,
+            form.B,
+            form.C,
+            form.D,
+        )
+    )
+    plain = RigidPd(RigidPdGains.pole_placement(BODY, WN, ZETA), ref0)
+    zero = plain.linear_form(period_s, LAYOUT)
+    without = np.linalg.eigvals(
+        close_loop(
+            *offset_rigid_plant(BODY.mass_kg, BODY.inertia_kgm2, (0.0, 0.0), theta, period_s),
+            zero.A,
+            zero.B,
+            zero.C,
+            zero.D,
+        )
+    )
+    assert np.allclose(np.sort_complex(with_offset), np.sort_complex(without), rtol=0, atol=1e-9)
+    naive = RigidPd(gains, ref0).linear_form(period_s, LAYOUT)  # the same gains, about the bus centre
+    coupled = np.linalg.eigvals(
+        close_loop(
+            *offset_rigid_plant(BODY.mass_kg, BODY.inertia_kgm2, offset, theta, period_s),
+            naive.A,
+            naive.B,
+            naive.C,
+            naive.D,
+        )
+    )
+    assert np.max(np.abs(np.sort_complex(coupled) - np.sort_complex(without))) > 1e-4  # what the test would catch
+
+
+def test_offset_law_runs_as_its_linear_form() -> None:
+    """Small motions about rest: the controller's own calls (rotations and cross products
+    included) against its linear form, on the offset body. Second-order terms of a 1e-6
+    motion: 1e-12 relative; 1e-9 allowed for 400 steps of round-off."""
+    offset, period_s, theta = (0.3, -0.1), 1e-3, 0.0
+    body = RigidBody(mass_kg=BODY.mass_kg, inertia_kgm2=BODY.inertia_kgm2, com_offset_m=offset)
+    pd = RigidPd(RigidPdGains.pole_placement(body, WN, ZETA), Reference((Constant(0.0),) * 3), com_offset_m=offset)
+    phi, gamma, h = offset_rigid_plant(BODY.mass_kg, BODY.inertia_kgm2, offset, theta, period_s)
+    at = Observation(np.zeros((1, 3)), np.zeros((1, 3)), np.zeros((1, 3)), np.zeros(1), np.zeros((1, 2)))
+    form = pd.linear_form(period_s, LAYOUT, at)
+    cl = close_loop(phi, gamma, h, form.A, form.B, form.C, form.D)
+    x = np.zeros(9)
+    x[:3] = [1e-6, -2e-6, 3e-6]
+    state = np.concatenate([x, np.zeros(6)])
+    xi = np.zeros(6)
+    xi[0::2] = pd._maps(at)[0] @ x[:3]  # xi_(-1) = (z, z' = 0) per axis, z = T_in q
+    state[9:] = xi
+    pd.reset()
+    worst = 0.0
+    for k in range(400):
+        obs = Observation(x[None, :3], x[None, 6:], np.zeros((1, 3)), np.zeros(1), np.zeros((1, 2)))
+        u = pd(k * period_s, obs)[0]
+        worst = max(worst, float(np.abs(x[:3] - state[:3]).max()))
+        x = phi @ x + gamma @ u
+        state = cl @ state
+    # e = z_r - z subtracts the 0.3 m offset from itself: 1e-16 m per sample, through the
+    # backward difference (1/T) and 400 steps: 1e-12 m; the motion's own 2nd order: 1e-12 m
+    assert worst < 1e-11

@@ -2,9 +2,12 @@
 
 The plant kind's plant is linearised over one control period at the equilibrium the final
 reference asks for (``linearise.py``): x_(k+1) = Phi x_k + Gamma u_k, x = (dq, qvel, held
-command). The held command only enters the sensors (its rows of Phi are zero and the next
-(dq, qvel) does not depend on it), so the design drops it: Phi_r, Gamma_r on (dq, qvel),
-and the oracle's gain on the held command is zero.
+command). A free-floating plant is the same wherever it is, so that equilibrium is taken
+at the origin, turned to the final attitude: there the finite differences of the command
+(1e-14 m of motion) are not lost in the round-off of a translated position (1e-16 of
+0.6 m, which costs Gamma's position rows 3 digits). The held command only enters the
+sensors (its rows of Phi are zero and the next (dq, qvel) does not depend on it), so the
+design drops it: Phi_r, Gamma_r on (dq, qvel), and the oracle's gain on it is zero.
 
 The weights follow Bryson's rule: Q = diag(1 / dq_max^2, 1 / v_max^2) over every coordinate
 (a hinge's with the angle scales), R = diag(1 / u_max^2) over the actuators (a hinge's
@@ -98,11 +101,13 @@ def design_lqr(
     ``track_rate`` is false)."""
     final = reference.final
     model = kind.compile(params, sim)
+    at = final.copy()
+    at[: min(2, at.size)] = 0.0  # the target's attitude, at the origin (module docstring)
     plant = LinearisedPlant(
         model,
         kind.reader(model).read,
         kind.layout,
-        kind.target_qpos(model, params, final),
+        kind.target_qpos(model, params, at),
         kind.command_at_rest(params, final),
         sim.control_period_steps,
         kind.actuator(params),

@@ -142,7 +142,10 @@ class OpenLoop:
         n = self.z.size
         if not cols:
             return np.zeros((n, 0)), np.zeros((0, n))
-        return np.array(cols).T, np.array(rows)
+        basis, dual = np.array(cols).T, np.array(rows)
+        # W = V^-1 carries V's conditioning (the rigid Jordan blocks: 1e8); the rows span the
+        # right left-invariant space, so re-normalise them against the basis: L E = I.
+        return basis, np.linalg.solve(dual @ basis, dual)
 
 
 def open_loop(kind: Any, params: Any, sim: SimulationParams, final: np.ndarray | None = None) -> OpenLoop:

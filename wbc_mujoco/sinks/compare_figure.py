@@ -31,8 +31,8 @@ MIN_WINDOW_S: Final = 5.0
 
 
 def figure_data(traj: Trajectory, points: int) -> dict[str, Any]:
-    """The furthest point's displacement (N, d), the reference (N, d), the attitude and the
-    commands, every ``ceil(N / points)``-th sample."""
+    """The furthest point's displacement (N, d), where the reference would put it (N, d: its
+    rigid target along r(t)), the attitude and the commands, every ``ceil(N / points)``-th sample."""
     s = max(1, math.ceil(len(traj.time_s) / points))
     t = traj.time_s[::s]
     out: dict[str, Any] = {"kind": traj.meta["kind"], "time_s": t, "diverged_at_s": traj.diverged_at_s}
@@ -48,7 +48,11 @@ def figure_data(traj: Trajectory, points: int) -> dict[str, Any]:
     name = max(tips, key=lambda n: float(np.linalg.norm(tips[n][0] - bus0)))
     p = tips[name]
     out["point"], out["label"] = (p - p[0])[::s], name.replace("_", " ")
-    out["reference"] = traj.reference[::s, :2]
+    ref = traj.reference[::s]  # the point's own rigid target along the reference
+    c, sn = np.cos(ref[:, 2]), np.sin(ref[:, 2])
+    rel = p[0] - bus0
+    target = np.stack([c * rel[0] - sn * rel[1], sn * rel[0] + c * rel[1]], axis=1) + bus0 + ref[:, :2]
+    out["reference"] = target - p[0]
     out["theta"], out["theta_reference"] = traj.truth["bus_qpos"][::s, 2], traj.reference[::s, 2]
     return out
 

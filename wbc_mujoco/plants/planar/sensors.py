@@ -99,7 +99,9 @@ class SpacecraftSensors:
         length = g[:, 8 : 8 + n]
         tension = self.stiffness * (length - self.rest_length) + self.damping * g[:, 8 + n : 8 + 2 * n]
         scale = -tension / length  # (B, n): force on the far end = scale * vector
-        forces = (g[:, 8 + 2 * n :].reshape(-1, n, 2) * scale[:, :, None]).reshape(-1, 2 * n)
+        forces = (g[:, 8 + 2 * n :].reshape(len(g), n, 2) * scale[:, :, None]).reshape(
+            len(g), 2 * n
+        )  # n = 0: a bare bus
         local = forces @ self._resultant  # (B, 3): fx, fy (bus frame), M0 about bus centre
         theta = g[:, 2]
         cos, sin = np.cos(theta), np.sin(theta)
