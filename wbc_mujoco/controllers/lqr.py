@@ -21,7 +21,6 @@ is installed through dm_control) is used only by the tests, as a cross-check.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Any, Final
 
@@ -29,11 +28,12 @@ import numpy as np
 
 from wbc_mujoco.config.checks import check_positive
 from wbc_mujoco.controllers.linear import Layout, LinearForm
+from wbc_mujoco.controllers.rigid_motion import RigidMotion, rotate_pairs
 from wbc_mujoco.errors import ParameterError, Problems, UsageError
 from wbc_mujoco.references import Reference
 from wbc_mujoco.sensing.observation import Observation
 
-__all__ = ["LqrOracle", "LqrWeights", "RigidMotion", "dare_residual", "lqr_gain", "solve_dare"]
+__all__ = ["LqrOracle", "LqrWeights", "dare_residual", "lqr_gain", "solve_dare"]
 
 DARE_TOL: Final = 1e-13  # relative change of H_k at which doubling stops (round-off level)
 DARE_MAX_DOUBLINGS: Final = 64  # 2^64 steps of the Riccati recursion: far past any convergence
@@ -145,82 +145,6 @@ def lqr_gain(phi: np.ndarray, gamma: np.ndarray, q: np.ndarray, r: np.ndarray) -
     return k, p
 
 
-@dataclass(frozen=True)
-class RigidMotion:
-    """Where every coordinate is when the plant has moved rigidly by r = (x, y, theta) or (x,).
-
-    The MuJoCo-free counterpart of a plant kind's ``target_qpos`` (the kind builds it and
-    the tests hold the two equal), for plants of slide and hinge joints (qpos = dq).
-
-    Attributes:
-        qpos0: (nq,) the rest configuration.
-        axes: index of each reference axis's own coordinate (bus x, y, theta; chain x).
-        points: (P, 2) indices of the x and y slides of each point mass (y = -1: none).
-        rest_xy: (P, 2) each point's rest position relative to the bus centre (m).
-    """
-
-    qpos0: np.ndarray
-    axes: tuple[int, ...]
-    points: np.ndarray
-    rest_xy: np.ndarray
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "qpos0", np.asarray(self.qpos0, dtype=float))
-        object.__setattr__(self, "points", np.asarray(self.points, dtype=int).reshape(-1, 2))
-        object.__setattr__(self, "rest_xy", np.asarray(self.rest_xy, dtype=float).reshape(-1, 2))
-        object.__setattr__(self, "_axes", np.array(self.axes, dtype=int))
-
-    @property
-    def planar(self) -> bool:
-        """(x, y, theta): the body also turns, about the bus centre."""
-        return len(self.axes) == 3
-
-    def qpos(self, r: np.ndarray) -> np.ndarray:
-        """(nq,) the configuration moved rigidly by r (rotation about the initial bus centre)."""
-        out = self.qpos0.copy()
-        out[self._axes] += r  # type: ignore[attr-defined]
-        px = self.points[:, 0]
-        if not self.planar:
-            out[px] += r[0]
-            return out
-        c, s = math.cos(r[2]), math.sin(r[2])
-        p = self.rest_xy
-        out[px] += (c - 1.0) * p[:, 0] - s * p[:, 1] + r[0]
-        out[self.points[:, 1]] += s * p[:, 0] + (c - 1.0) * p[:, 1] + r[1]
-        return out
-
-    def velocity(self, r: np.ndarray, rate: np.ndarray) -> np.ndarray:
-        """(nv,) d/dt qpos(r(t)) for r(t) = r, r'(t) = rate (slides and hinges: nv = nq)."""
-        out = np.zeros_like(self.qpos0)
-        out[self._axes] = rate  # type: ignore[attr-defined]
-        px = self.points[:, 0]
-        if not self.planar:
-            out[px] = rate[0]
-            return out
-        c, s = math.cos(r[2]), math.sin(r[2])
-        p = self.rest_xy
-        out[px] = rate[0] - rate[2] * (s * p[:, 0] + c * p[:, 1])
-        out[self.points[:, 1]] = rate[1] + rate[2] * (c * p[:, 0] - s * p[:, 1])
-        return out
-
-    @property
-    def pairs(self) -> np.ndarray:
-        """(K, 2) the (x, y) coordinate pairs that turn with the body: the bus, then each point."""
-        if not self.planar:
-            return np.zeros((0, 2), dtype=int)
-        return np.vstack([[self.axes[0], self.axes[1]], self.points]).astype(int)
-
-
-def _rotate_pairs(v: np.ndarray, pairs: np.ndarray, angle: float) -> np.ndarray:
-    """v (B, n) with each (x, y) column pair turned by angle (a copy)."""
-    out = v.copy()
-    c, s = math.cos(angle), math.sin(angle)
-    x, y = v[:, pairs[:, 0]], v[:, pairs[:, 1]]
-    out[:, pairs[:, 0]] = c * x - s * y
-    out[:, pairs[:, 1]] = s * x + c * y
-    return out
-
-
 class LqrOracle:
     """ORACLE full-state feedback u = u* - K (x - x*(t)), x = (qpos, qvel), batch-first.
 
@@ -314,8 +238,8 @@ class LqrOracle:
         angle = self._final_angle - float(self.reference(t)[2])
         if angle == 0.0:  # at the final attitude (and all along a translation)
             return self.command_target - x @ self.gain.T
-        u = -_rotate_pairs(x, self._pairs, angle) @ self.gain.T
-        return self.command_target + _rotate_pairs(u, self._force_pair, -angle)
+        u = -rotate_pairs(x, self._pairs, angle) @ self.gain.T
+        return self.command_target + rotate_pairs(u, self._force_pair, -angle)
 
     def linear_form(self, period_s: float, layout: Layout | None = None, at: object = None) -> LinearForm:
         """No state; u = -K (qpos, qvel) on the ground-truth entries of an ORACLE layout

@@ -20,7 +20,7 @@ from wbc_mujoco.actuators.motors import IdealMotors
 from wbc_mujoco.config.schema import construct, fields
 from wbc_mujoco.config.simulation import SimulationParams
 from wbc_mujoco.controllers.linear import Layout
-from wbc_mujoco.controllers.lqr import RigidMotion
+from wbc_mujoco.controllers.rigid_motion import RigidMotion
 from wbc_mujoco.controllers.rigid_pd import RigidBody
 from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.plants.base import Channel

@@ -19,6 +19,7 @@ from wbc_mujoco.controllers.force_wbc import (
     ForceWbcGains,
 )
 from wbc_mujoco.errors import Problems
+from wbc_mujoco.plants.planar.baselines import PlanarLqrOracleSpec, PlanarPidWbcSpec, PlanarRigidPdSpec
 from wbc_mujoco.plants.planar.params import (
     TABLE1_KD_N_PER_M,
     TABLE1_KX_N_PER_M,
@@ -114,15 +115,10 @@ class PlanarForceWbcSpec:
         return ForceWbc.batched([s.gains(p.bus) for s, p in zip(specs, plants, strict=True)], reference)
 
 
-def _registry() -> dict[str, type]:
-    from wbc_mujoco.plants.planar.baselines import PlanarLqrOracleSpec, PlanarPidWbcSpec, PlanarRigidPdSpec
-
-    return {
-        "force_wbc": PlanarForceWbcSpec,
-        "pid_wbc": PlanarPidWbcSpec,
-        "rigid_pd": PlanarRigidPdSpec,
-        "lqr_oracle": PlanarLqrOracleSpec,
-    }
-
-
-CONTROLLERS: Final[dict[str, type]] = _registry()
+# the baselines (plants/planar/baselines.py) beside the paper's controller
+CONTROLLERS: Final[dict[str, type]] = {
+    "force_wbc": PlanarForceWbcSpec,
+    "pid_wbc": PlanarPidWbcSpec,
+    "rigid_pd": PlanarRigidPdSpec,
+    "lqr_oracle": PlanarLqrOracleSpec,
+}

@@ -16,7 +16,7 @@ from dm_control import mjcf
 from wbc_mujoco.actuators.motors import IdealMotors
 from wbc_mujoco.config.simulation import SimulationParams
 from wbc_mujoco.controllers.linear import Layout
-from wbc_mujoco.controllers.lqr import RigidMotion
+from wbc_mujoco.controllers.rigid_motion import RigidMotion
 from wbc_mujoco.controllers.rigid_pd import RigidBody
 from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.plants.base import Channel

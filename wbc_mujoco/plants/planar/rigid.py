@@ -8,7 +8,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from wbc_mujoco.controllers.lqr import RigidMotion
+from wbc_mujoco.controllers.rigid_motion import RigidMotion
 from wbc_mujoco.controllers.rigid_pd import RigidBody, rigid_body_about_com
 from wbc_mujoco.plants.planar import naming as nm
 from wbc_mujoco.plants.planar.lattice import node_position
