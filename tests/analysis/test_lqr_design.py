@@ -55,7 +55,8 @@ def test_chain_gain_is_the_riccati_solutions() -> None:
 
 
 def test_table1_gain_on_the_controllable_modes() -> None:
-    """Table 1: 20 states no bus input reaches (symmetric in both mirrors). The DARE of the
+    """Table 1: 20 states no bus input reaches (10 modes, by the lattice's symmetry; the count
+    itself is checked against the independent lattice in test_modes.py). The DARE of the
     rest is solved to its own relative residual: 1e-8 (|P| ~ 4e13 over weakly controllable
     40-75 Hz modes; measured 7e-9). scipy's Schur method reaches only 2e-6 on this problem,
     and its gain agrees with ours to what that leaves (measured 1e-3; allowed 1e-2). The

@@ -17,8 +17,8 @@ PARTICIPATION_TOL. By symmetry many modes leave a bus axis alone (Table 1: the l
 x mode is at 10.2 Hz, y at 1.72 Hz, theta at 4.85 Hz); their residues are round-off.
 
 A mode is uncontrollable when ||w_j Gamma|| / (||w_j|| ||Gamma||) < UNCONTROLLABLE_TOL: no
-bus force or torque reaches it (Table 1: the panel modes symmetric in both mirrors, 9.87 Hz
-and up, measure 1e-11 to 1.7e-10; the weakest controllable mode 1.2e-7). Modes of one
+bus force or torque reaches it (Table 1, by its symmetry: 10 panel modes from 9.87 Hz up
+measure 1e-11 to 1.7e-10; the weakest controllable mode 1.2e-7). Modes of one
 frequency (a cluster closer than CLUSTER_TOL in z) are split by an SVD of their inputs, so
 a degenerate pair gives one controllable and one uncontrollable mode rather than two mixtures.
 """
