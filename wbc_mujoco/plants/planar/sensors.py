@@ -99,9 +99,8 @@ class SpacecraftSensors:
         length = g[:, 8 : 8 + n]
         tension = self.stiffness * (length - self.rest_length) + self.damping * g[:, 8 + n : 8 + 2 * n]
         scale = -tension / length  # (B, n): force on the far end = scale * vector
-        forces = (g[:, 8 + 2 * n :].reshape(len(g), n, 2) * scale[:, :, None]).reshape(
-            len(g), 2 * n
-        )  # n = 0: a bare bus
+        far = g[:, 8 + 2 * n :].reshape(len(g), n, 2)  # explicit sizes: n = 0 (a bare bus) reshapes too
+        forces = (far * scale[:, :, None]).reshape(len(g), 2 * n)
         local = forces @ self._resultant  # (B, 3): fx, fy (bus frame), M0 about bus centre
         theta = g[:, 2]
         cos, sin = np.cos(theta), np.sin(theta)
