@@ -66,7 +66,7 @@ def test_saturated_wbc_comes_to_rest_at_its_target_and_winds_up_on_the_request()
 @pytest.mark.slow
 def test_saturated_rigid_pd_settles_too():
     """A PD has no integrator: under the same limit it settles, without WBC's wave terms."""
-    pd = {"type": "rigid_pd", "omega_rad_s": 3.0, "omega_theta_rad_s": 3.0, "damping_ratio": 1.0}
+    pd = {"type": "rigid_pd", "natural_frequency_rad_s": 3.0, "attitude_frequency_rad_s": 3.0, "damping_ratio": 1.0}
     traj = run_scenario(_saturated(pd))
     assert np.abs(traj.command[:, :2]).max() > 5 * LIMIT_N
     for name, point in spacecraft_metrics(traj).points.items():

@@ -41,6 +41,7 @@ RINGING_FACTOR = 3.0
 # After a point settles its error is inside the 2 % band; it then decays at least as fast as the
 # least-damped mode. Up to three modes superposed at the band (chain: 2 masses + actuator).
 ENVELOPE_FACTOR = 3.0
+WAVE_BASED = ("WbcSpec",)  # the specs of the controllers (force, PID, ideal WBC) whose rest condition the bounds assume
 
 
 def _ringing_bound(metrics: dict, name: str) -> float:
@@ -162,6 +163,11 @@ def test_scenario_outcome(path: Path) -> None:
         # sampled loop is set by those (limit cycles, a noise floor, the attitude a wheel leaves),
         # not by the ideal loop's rest condition the bounds below come from: the file's tolerance
         # (asserted above) is the claim
+        return
+    if not type(scenario.controller).__name__.endswith(WAVE_BASED):
+        # the ringing bound's second term is WBC's rest condition (int f0 dt = momentum); a
+        # rigid PD or the LQR oracle comes to rest by its own law (the oracle's slow rigid
+        # mode is still closing at the horizon): the file's tolerance (asserted above) is the claim
         return
     assert error["bus"] <= _ringing_bound(metrics, "bus"), error["bus"]
     chords = _tip_chords(traj, metrics["attitude"]["final_error_rad"])

@@ -12,7 +12,7 @@ import pytest
 
 from wbc_mujoco.controllers.force_wbc import ForceWbc, ForceWbcGains
 from wbc_mujoco.controllers.linear import Layout
-from wbc_mujoco.controllers.rigid_pd import RigidPd
+from wbc_mujoco.controllers.rigid_pd import RigidPd, RigidPdGains
 from wbc_mujoco.plants.mjcf import compile_model
 from wbc_mujoco.plants.planar.build import build_spacecraft
 from wbc_mujoco.plants.planar.kind import KIND
@@ -105,7 +105,7 @@ def test_linear_forms_are_the_controllers(make):
             )
             ctl = ForceWbc(gains, ZERO)
         else:
-            ctl = RigidPd([54.0, 54.0, 3.0], [108.0, 108.0, 6.0], ZERO)
+            ctl = RigidPd(RigidPdGains(kp=(54.0, 54.0, 3.0), kd=(108.0, 108.0, 6.0)), ZERO)
         form = ctl.linear_form(period, LAYOUT, at)
         ys = eps * base
         ys[:, 2] += theta0  # the operating point's attitude; its position terms are linear anyway

@@ -44,8 +44,9 @@ from wbc_mujoco.analysis.modes import (
 )
 from wbc_mujoco.analysis.verdict import LoopMatrix, judge
 from wbc_mujoco.config.scenario import Scenario
-from wbc_mujoco.controllers.base import has_linear_form
+from wbc_mujoco.controllers.base import Controller, has_linear_form
 from wbc_mujoco.errors import ParameterError, UsageError
+from wbc_mujoco.sensing.oracle import is_oracle
 
 __all__ = [
     "DEADBEAT_TOL",
@@ -79,9 +80,12 @@ def close_loop(
     return np.vstack([top, bottom])
 
 
-def scenario_plant(scenario: Scenario, move: np.ndarray | None = None, fd_step: float = FD_STEP) -> LinearisedPlant:
+def scenario_plant(
+    scenario: Scenario, move: np.ndarray | None = None, fd_step: float = FD_STEP, oracle: bool = False
+) -> LinearisedPlant:
     """The linearisable plant of a scenario, at the target its kind gives (moved by
-    ``move`` along its axes: the same physics elsewhere, for the error estimate)."""
+    ``move`` along its axes: the same physics elsewhere, for the error estimate; ``oracle``:
+    its measurement also carries the full state, for an ORACLE controller)."""
     kind, sim = scenario.plant_kind, scenario.simulation
     model = kind.compile(scenario.plant, sim)
     final = scenario.reference.final if move is None else scenario.reference.final + move
@@ -96,19 +100,32 @@ def scenario_plant(scenario: Scenario, move: np.ndarray | None = None, fd_step: 
         actuator(scenario.plant),
         sim.computation_delay_steps,
         fd_step=fd_step,
+        oracle=oracle,
     )
 
 
-def closed_loop(scenario: Scenario, move: np.ndarray | None = None, fd_step: float = FD_STEP) -> LoopMatrix:
+def closed_loop(
+    scenario: Scenario,
+    move: np.ndarray | None = None,
+    fd_step: float = FD_STEP,
+    controller: Controller | None = None,
+) -> LoopMatrix:
     """The closed loop of a scenario: transition matrix, control period, measurements.
 
+    Args:
+        scenario: the plant, its target and the simulation settings.
+        move: the equilibrium moved along the kind's axes (``equivalent_loops``).
+        fd_step: the central-difference step.
+        controller: the controller to close the loop with (default: the scenario's own,
+            designed on its plant; give one designed elsewhere, e.g. on nominal values).
+
     Raises:
-        UsageError: the scenario's controller has no linear form.
+        UsageError: the controller has no linear form.
     """
-    controller = scenario.make_controller()
+    controller = scenario.make_controller() if controller is None else controller
     if not has_linear_form(controller):
         raise UsageError(f"{type(controller).__name__} has no linear form: its closed loop cannot be analysed")
-    plant = scenario_plant(scenario, move, fd_step)
+    plant = scenario_plant(scenario, move, fd_step, oracle=is_oracle(controller))
     period = scenario.simulation.control_period_s
     at = plant.measure_observation()
     form = controller.linear_form(period, plant.layout, at)  # type: ignore[attr-defined]
@@ -116,9 +133,9 @@ def closed_loop(scenario: Scenario, move: np.ndarray | None = None, fd_step: flo
     return LoopMatrix(close_loop(phi, gamma, h, form.A, form.B, form.C, form.D), period, h)
 
 
-def closed_loop_matrix(scenario: Scenario) -> tuple[np.ndarray, float]:
+def closed_loop_matrix(scenario: Scenario, controller: Controller | None = None) -> tuple[np.ndarray, float]:
     """The closed-loop transition matrix of a scenario and its control period."""
-    loop = closed_loop(scenario)
+    loop = closed_loop(scenario, controller=controller)
     return loop.matrix, loop.period_s
 
 
@@ -135,29 +152,35 @@ def equivalent_move(axes: tuple[str, ...]) -> np.ndarray:
     return move
 
 
-def equivalent_loops(scenario: Scenario) -> tuple[LoopMatrix, LoopMatrix, LoopMatrix | None]:
+def equivalent_loops(
+    scenario: Scenario, controller: Controller | None = None
+) -> tuple[LoopMatrix, LoopMatrix, LoopMatrix | None]:
     """The same closed loop analysed in physically equivalent ways (``verdict.py``): at the
     equilibrium moved by ``EQUIVALENT_MOVE``, with the FD step x10, and at half the physics
     step (None where the step cannot be halved)."""
     move = equivalent_move(scenario.plant_kind.axes)
-    moved, coarse = closed_loop(scenario, move=move), closed_loop(scenario, fd_step=FD_STEP * FD_STEP_FACTOR)
+    moved = closed_loop(scenario, move=move, controller=controller)
+    coarse = closed_loop(scenario, fd_step=FD_STEP * FD_STEP_FACTOR, controller=controller)
     try:
         sim = dataclasses.replace(scenario.simulation, timestep_s=0.5 * scenario.simulation.timestep_s)
     except ParameterError:  # already at the smallest step a scenario may have
         return moved, coarse, None
-    return moved, coarse, closed_loop(dataclasses.replace(scenario, simulation=sim))
+    return moved, coarse, closed_loop(dataclasses.replace(scenario, simulation=sim), controller=controller)
 
 
-def analysable(scenario: Scenario) -> bool:
+def analysable(scenario: Scenario, controller: Controller | None = None) -> bool:
     """The controller has a linear form and no sensor has its own sampling or delay."""
+    controller = scenario.make_controller() if controller is None else controller
     sensors = getattr(scenario.plant, "sensors", None)
-    return has_linear_form(scenario.make_controller()) and not (sensors is not None and sensors.timed)
+    return has_linear_form(controller) and not (sensors is not None and sensors.timed)
 
 
-def analyse(scenario: Scenario, verdict: bool = True) -> StabilityResult | None:
-    """Eigen-analysis of a scenario's closed loop at its target; None if the controller has
-    no linear form (the analysis is an option of controllers that have one) or a sensor
-    samples or delays on its own (module docstring).
+def analyse(
+    scenario: Scenario, *, verdict: bool = True, controller: Controller | None = None
+) -> StabilityResult | None:
+    """Eigen-analysis of a scenario's closed loop at its target (with ``controller``, or the
+    scenario's own); None if the controller has no linear form (the analysis is an option
+    of controllers that have one) or a sensor samples or delays on its own (module docstring).
 
     Args:
         scenario: the scenario.
@@ -165,10 +188,12 @@ def analyse(scenario: Scenario, verdict: bool = True) -> StabilityResult | None:
             rate's stated error, whether the bus sees the least-damped and marginal modes):
             three more analyses. Without it the result has ``stable`` and the growth rates
             only (sweeps, bisections, convergence runs).
+        controller: a controller designed elsewhere (e.g. on nominal values) to close the
+            loop with; default: the scenario's own.
     """
-    if not analysable(scenario):
+    if not analysable(scenario, controller):
         return None
-    loop = closed_loop(scenario)
+    loop = closed_loop(scenario, controller=controller)
     if not verdict:
         return modes_of(loop.matrix, loop.period_s)
-    return judge(loop, *equivalent_loops(scenario))
+    return judge(loop, *equivalent_loops(scenario, controller))

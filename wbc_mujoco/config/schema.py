@@ -116,7 +116,7 @@ def read_toml(path: Path, what: str) -> dict[str, Any]:
         raise ScenarioFileError(f"{path}: not valid TOML: {err}", path) from None
     if not doc:
         raise ScenarioFileError(f"{path}: empty {what} file (it needs at least horizon_s)", path)
-    found = file_kind(doc)
+    found = file_kind(doc, expected=what)
     if found != what:
         raise ScenarioFileError(f"{path}: this is a {found} file, not a {what} file: {COMMANDS[found]} {path}", path)
     return doc
@@ -129,15 +129,19 @@ COMMANDS: Final = {
 }
 
 
-_SWEEP_KEYS: Final = ("base", "grid", "montecarlo", "chunk_size")
+_SWEEP_KEYS: Final = ("grid", "montecarlo", "chunk_size")
 
 
-def file_kind(doc: dict[str, Any]) -> str:
+def file_kind(doc: dict[str, Any], expected: str | None = None) -> str:
     """What a parsed file is, by its top-level keys: a compare file lists ``controllers``; a
-    sweep file names a ``base`` scenario (or has a ``[grid]``, ``[montecarlo]``, ``chunk_size``);
-    anything else is a scenario (whose own checks then report what is wrong with it)."""
+    sweep file has a ``[grid]``, ``[montecarlo]`` or ``chunk_size``; a file that only names a
+    ``base`` scenario is either (the ``expected`` one, whose own checks then say what it
+    lacks; a sweep when nothing is expected); anything else is a scenario (whose own checks
+    then report what is wrong with it)."""
     if "controllers" in doc:
         return "compare"
     if any(key in doc for key in _SWEEP_KEYS):
         return "sweep"
+    if "base" in doc:
+        return expected if expected in ("sweep", "compare") else "sweep"
     return "scenario"

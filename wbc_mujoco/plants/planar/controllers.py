@@ -9,9 +9,8 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any, Final
 
-import numpy as np
-
-from wbc_mujoco.config.checks import check_bool, check_choice, check_positive
+from wbc_mujoco.config.checks import check_bool, check_choice
+from wbc_mujoco.config.simulation import SimulationParams
 from wbc_mujoco.controllers.base import Controller
 from wbc_mujoco.controllers.force_wbc import (
     DEFAULT_K0_N_PER_M,
@@ -20,14 +19,14 @@ from wbc_mujoco.controllers.force_wbc import (
     ForceWbc,
     ForceWbcGains,
 )
-from wbc_mujoco.controllers.rigid_pd import RigidPd
 from wbc_mujoco.errors import Problems
-from wbc_mujoco.plants.planar.lattice import design_mass_centre, mass_properties, rigid_mass_properties
+from wbc_mujoco.plants.planar.baselines import PlanarLqrOracleSpec, PlanarPidWbcSpec, PlanarRigidPdSpec
+from wbc_mujoco.plants.planar.lattice import design_mass_centre, mass_properties
 from wbc_mujoco.plants.planar.params import SpacecraftParams
 from wbc_mujoco.plants.specs import optional_positive
 from wbc_mujoco.references import Reference
 
-__all__ = ["CONTROLLERS", "DerivedGains", "PlanarForceWbcSpec", "PlanarRigidPdSpec"]
+__all__ = ["CONTROLLERS", "DerivedGains", "PlanarForceWbcSpec"]
 
 _GAINS: Final = ("k0x_n_per_m", "k0y_n_per_m", "kt_nm_per_rad")
 _DESIGN: Final = ("design_kx_n_per_m", "design_ky_n_per_m", "design_kd_n_per_m", "design_mass_kg")
@@ -165,7 +164,9 @@ class PlanarForceWbcSpec:
                 out.append((name, given, values[0]))
         return out
 
-    def make(self, plant: SpacecraftParams, reference: Reference) -> Controller:
+    def make(
+        self, plant: SpacecraftParams, reference: Reference, simulation: SimulationParams | None = None
+    ) -> Controller:
         return ForceWbc(self.gains(plant), reference)
 
     @classmethod
@@ -180,27 +181,10 @@ class PlanarForceWbcSpec:
         return ForceWbc.batched([s.gains(p) for s, p in zip(specs, plants, strict=True)], reference)
 
 
-@dataclass(frozen=True)
-class PlanarRigidPdSpec:
-    """A rigid-body PD of the bus (controllers/rigid_pd.py), tuned on the whole spacecraft as
-    if rigid: kp = M omega^2, kd = 2 zeta M omega per axis, M the total mass (x, y) or the
-    undeformed spacecraft's inertia about the bus centre (theta)."""
-
-    omega_rad_s: float = 1.0
-    omega_theta_rad_s: float = 1.0
-    damping_ratio: float = 1.0
-
-    def __post_init__(self) -> None:
-        p = Problems()
-        for name in ("omega_rad_s", "omega_theta_rad_s", "damping_ratio"):
-            p.check(check_positive, name, getattr(self, name))
-        p.raise_if_any()
-
-    def make(self, plant: SpacecraftParams, reference: Reference) -> Controller:
-        mass, inertia = rigid_mass_properties(plant)
-        omega = np.array([self.omega_rad_s, self.omega_rad_s, self.omega_theta_rad_s])
-        m = np.array([mass, mass, inertia])
-        return RigidPd(m * omega**2, 2.0 * self.damping_ratio * m * omega, reference)
-
-
-CONTROLLERS: Final[dict[str, type]] = {"force_wbc": PlanarForceWbcSpec, "rigid_pd": PlanarRigidPdSpec}
+# the baselines (plants/planar/baselines.py) beside the paper's controller
+CONTROLLERS: Final[dict[str, type]] = {
+    "force_wbc": PlanarForceWbcSpec,
+    "pid_wbc": PlanarPidWbcSpec,
+    "rigid_pd": PlanarRigidPdSpec,
+    "lqr_oracle": PlanarLqrOracleSpec,
+}

@@ -22,6 +22,8 @@ from wbc_mujoco.actuators.thruster_drive import ThrusterDrive
 from wbc_mujoco.actuators.wheel import WheelActuator, WheelParams
 from wbc_mujoco.config.simulation import SimulationParams
 from wbc_mujoco.controllers.linear import Layout
+from wbc_mujoco.controllers.rigid_motion import RigidMotion
+from wbc_mujoco.controllers.rigid_pd import RigidBody
 from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.plants.base import Channel
 from wbc_mujoco.plants.mjcf import compile_model, configure, sensor_slice
@@ -33,6 +35,7 @@ from wbc_mujoco.plants.planar.hardware import check_timing
 from wbc_mujoco.plants.planar.lattice import mass_names, tip_indices
 from wbc_mujoco.plants.planar.metrics import SpacecraftMetrics, spacecraft_metrics
 from wbc_mujoco.plants.planar.params import SpacecraftParams
+from wbc_mujoco.plants.planar.rigid import rigid_body, rigid_motion
 from wbc_mujoco.plants.planar.sanity import planar_sanity
 from wbc_mujoco.plants.planar.sensors import SpacecraftSensors
 from wbc_mujoco.plants.planar.targets import rigid_target
@@ -216,6 +219,13 @@ class PlanarSpacecraft:
 
     def command_at_rest(self, params: SpacecraftParams, final: np.ndarray) -> np.ndarray:
         return np.zeros(len(self.axes))  # no force is needed to hold a free body at rest
+
+    # --- the spacecraft frozen rigid (the baselines' designs, plants/baselines.py) -------
+    def rigid_body(self, params: SpacecraftParams) -> RigidBody:
+        return rigid_body(params)
+
+    def rigid_motion(self, model: mujoco.MjModel, params: SpacecraftParams) -> RigidMotion:
+        return rigid_motion(model, params)
 
     def metrics(self, traj: Trajectory) -> SpacecraftMetrics:
         return spacecraft_metrics(traj)

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from typing import Final
 
 from wbc_mujoco.config.checks import check_bool, check_choice, check_positive
+from wbc_mujoco.config.simulation import SimulationParams
 from wbc_mujoco.controllers.base import Controller
 from wbc_mujoco.controllers.force_wbc import DEFAULT_K0_N_PER_M, DEFAULT_KT_NM_PER_RAD, MOMENT_AXES
 from wbc_mujoco.controllers.force_wbc6 import ForceWbc6, ForceWbc6Gains
@@ -105,7 +106,9 @@ class ForceWbc6Spec:
         z0 = tuple(z if (o := getattr(self, f"z0{a}")) is None else o for a, z in zip(LOOPS, base.z0, strict=True))
         return dataclasses.replace(base, zc=zc, z0=z0)
 
-    def make(self, plant: Spacecraft6Params, reference: Reference) -> Controller:
+    def make(
+        self, plant: Spacecraft6Params, reference: Reference, simulation: SimulationParams | None = None
+    ) -> Controller:
         return ForceWbc6(self.gains(plant.bus), reference)
 
     @classmethod
