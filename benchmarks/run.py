@@ -1,20 +1,28 @@
-"""The benchmark figures of the README, measured in one run on the Table 1 model (Fig. 9).
+"""The README's benchmark figures, measured in one run on the Table 1 model (Fig. 9).
 
     python benchmarks/run.py [--json PATH] [--montecarlo-runs N] [--repeats R]
 
-* bare ``mj_step`` (RK4, 1 ms) in µs per step: the engine's floor on one core;
-* the closed-loop runner (sensors current, load-cell read, force WBC, record, ground truth)
-  in µs per step, and its ratio to the floor;
-* a whole Fig. 9 run with its Rerun recording written afterwards (default decimation,
-  50 frames per second), as (run + logging) / run;
-* the batched closed loop (``mujoco.batch.Batch`` of 64 dispersed variants, what a sweep
-  runs) in µs per simulated step per variant at 1 and 2 threads, and its throughput as a
-  fraction of the floor on that many threads: bare_us / (threads x batch_us);
-* the Monte Carlo of ``scenarios/sweeps/fig09_montecarlo.toml`` (its first N runs, 1000 by
-  default, 10 s each) through ``run_sweep`` with the default process pool: wall time.
+Keys (the issue's, all ratios from this one run):
 
-Timings interleave their cases and take medians over repeats, because a shared machine
-moves absolute numbers by up to 2x from one minute to the next (ratios much less).
+* ``bare_step_us``: bare ``mj_step`` (RK4, 1 ms) called from compiled code with nothing in
+  between, µs per step: the engine's floor on one core (``bare_step_python_us``: the same
+  called from a Python loop);
+* ``closed_loop_step_us`` / ``closed_loop_ratio``: the Fig. 9 closed loop in the compiled
+  engine (sense, load-cell read, force WBC, ideal motors, record with ground truth, the
+  health checks) per step, and over the floor (``closed_loop_python_*``: the Python loop);
+* ``batch_step_us_per_variant_{N}t`` for N = 1 .. cores: 64 dispersed Fig. 9 variants (what
+  a sweep chunk runs, its setup included) on N threads of the compiled engine, µs per
+  simulated step per variant; ``batch_fraction_of_floor`` = bare / (N x that) at N = cores
+  (``batch_fraction_of_floor_{N}t`` at each N); ``mujoco_batch_*``: the same variants in one
+  ``mujoco.batch.Batch`` with the Python loop, for comparison;
+* ``montecarlo_1000_wall_s``: ``scenarios/sweeps/fig09_montecarlo.toml`` (1000 runs x 10 s)
+  through ``run_sweep`` with the compiled engine and the default process pool;
+  ``montecarlo_floor_ratio`` = wall / (runs x steps x bare / cores); ``analysis_share``: the
+  eigen-analysis' share of the chunks' time (``montecarlo_timings_s`` has them all);
+* ``cores``, and the machine's load average before and after.
+
+Timings interleave their cases and take medians over repeats: a shared machine moves
+absolute numbers by up to 2x from one minute to the next, ratios much less.
 """
 
 from __future__ import annotations
@@ -32,25 +40,13 @@ from pathlib import Path
 os.environ.setdefault("MUJOCO_GL", "disable")
 
 import mujoco  # noqa: E402
-import mujoco.batch  # noqa: E402
 
-from wbc_mujoco.actuators.motors import IdealMotors  # noqa: E402
 from wbc_mujoco.config.scenario import load_scenario  # noqa: E402
 from wbc_mujoco.config.sweep import load_sweep  # noqa: E402
 from wbc_mujoco.io import write_json  # noqa: E402
-from wbc_mujoco.plants import plant_kind  # noqa: E402
-from wbc_mujoco.plants.mjcf import (
-    compile_model,  # noqa: E402
-    configure,  # noqa: E402
-)
-from wbc_mujoco.plants.planar.build import build_spacecraft  # noqa: E402
-from wbc_mujoco.plants.planar.lattice import mass_names  # noqa: E402
-from wbc_mujoco.plants.planar.sensors import SpacecraftSensors  # noqa: E402
 from wbc_mujoco.sim.batch import run_batch  # noqa: E402
-from wbc_mujoco.sim.loop import run_loop  # noqa: E402
-from wbc_mujoco.sim.plant import SinglePlant  # noqa: E402
+from wbc_mujoco.sim.compiled import unavailable  # noqa: E402
 from wbc_mujoco.sim.run import run_scenario  # noqa: E402
-from wbc_mujoco.sim.session import Session  # noqa: E402
 from wbc_mujoco.studies.sweep import run_sweep  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -83,140 +79,123 @@ def main() -> None:
     parser.add_argument("--json", type=Path, metavar="PATH", help="also write the figures here")
     parser.add_argument("--montecarlo-runs", type=int, default=1000, metavar="N", help="0 skips the Monte Carlo")
     parser.add_argument("--repeats", type=int, default=5)
-    parser.add_argument("--steps", type=int, default=3000, help="steps per timing of the single-run cases")
+    parser.add_argument("--steps", type=int, default=5000, help="steps per timing of the single-run cases")
     parser.add_argument("--batch-horizon", type=float, default=1.0, help="simulated s per batch timing")
     args = parser.parse_args()
+    missing = unavailable()
+    if missing is not None:
+        raise SystemExit(f"benchmarks/run.py measures the compiled engine: {missing}")
+    from wbc_mujoco.sim.compiled.capi import step_many
 
+    load_before = os.getloadavg()
+    cores = os.cpu_count() or 1
     fig09 = load_scenario(FIG09)
-    params = fig09.plant
-    assert params is not None
-    model = configure(compile_model(build_spacecraft(params)), fig09.simulation)
-    sensors = SpacecraftSensors(model)
-    names = mass_names(params)
+    model = fig09.plant_kind.compile(fig09.plant, fig09.simulation)
     n = args.steps
+    single = dataclasses.replace(fig09, horizon_s=n * fig09.simulation.timestep_s)
 
     def bare() -> float:
+        data = mujoco.MjData(model)
+        start = time.perf_counter()
+        step_many(model._address, data._address, n)
+        return (time.perf_counter() - start) / n * 1e6
+
+    def bare_python() -> float:
         data = mujoco.MjData(model)
         start = time.perf_counter()
         for _ in range(n):
             mujoco.mj_step(model, data)
         return (time.perf_counter() - start) / n * 1e6
 
-    def closed_loop() -> float:
-        plant = SinglePlant(model)
-        truth = plant_kind("spacecraft").truth(model, plant, params, names)
-        controller = fig09.make_controller()
-        session = Session(plant, sensors.read, IdealMotors(), n_periods=n, period_steps=1, period_s=1e-3, truth=truth)
-        start = time.perf_counter()
-        run_loop(session, controller)
-        return (time.perf_counter() - start) / n * 1e6
+    def closed_loop(engine: str) -> Callable[[], float]:
+        def case() -> float:
+            start = time.perf_counter()
+            traj = run_scenario(single, engine=engine)
+            assert traj.meta["engine"] == engine, traj.meta.get("engine_note")
+            return (time.perf_counter() - start) / n * 1e6
+
+        return case
 
     sweep = load_sweep(MONTECARLO)
     variants = [dataclasses.replace(sweep.scenario(i), horizon_s=args.batch_horizon) for i in range(BATCH_SIZE)]
     batch_steps = round(args.batch_horizon / fig09.simulation.timestep_s)
 
-    def batched(threads: int) -> Callable[[], float]:
+    def batched(threads: int, engine: str) -> Callable[[], float]:
         def case() -> float:
             start = time.perf_counter()
-            run_batch(variants, nthread=threads)
+            run_batch(variants, nthread=threads, engine=engine)
             return (time.perf_counter() - start) / (batch_steps * BATCH_SIZE) * 1e6
 
         return case
 
-    def physics_only(threads: int) -> Callable[[], float]:
-        """The same 64 simulations stepped open loop in C (no sensors, no Python per step)."""
-
-        def case() -> float:
-            batch = mujoco.batch.Batch(model, BATCH_SIZE, threads, persistent=True)
-            start = time.perf_counter()
-            batch.step(nstep=batch_steps)
-            return (time.perf_counter() - start) / (batch_steps * BATCH_SIZE) * 1e6
-
-        return case
-
+    closed_loop("compiled")()  # load (or compile) the kernel before timing anything
     print(
         f"Table 1 model (nv {model.nv}, {model.ntendon} springs), RK4 1 ms; mujoco {mujoco.__version__}; "
-        f"{cpu_name()}, {os.cpu_count()} cores; medians of {args.repeats}"
+        f"{cpu_name()}, {cores} cores, load average {load_before[0]:.1f}; medians of {args.repeats}"
     )
-    t = interleaved(
-        {
-            "bare": bare,
-            "closed": closed_loop,
-            "batch1": batched(1),
-            "batch2": batched(2),
-            "physics2": physics_only(2),
-        },
-        repeats=args.repeats,
-    )
+    threads = list(range(1, cores + 1))
+    cases: dict[str, Callable[[], float]] = {
+        "bare": bare,
+        "bare_python": bare_python,
+        "closed": closed_loop("compiled"),
+        "closed_python": closed_loop("python"),
+    }
+    for t in threads:
+        cases[f"batch{t}"] = batched(t, "compiled")
+        cases[f"mjbatch{t}"] = batched(t, "python")
+    m = interleaved(cases, repeats=args.repeats)
+    top = threads[-1]
     results: dict[str, object] = {
-        "bare_step_us": t["bare"],
-        "closed_loop_step_us": t["closed"],
-        "closed_loop_ratio": t["closed"] / t["bare"],
-        "batch_step_us_per_variant_1t": t["batch1"],
-        "batch_step_us_per_variant_2t": t["batch2"],
-        "batch_fraction_of_floor": t["bare"] / (2 * t["batch2"]),
-        "batch_fraction_of_floor_1t": t["bare"] / t["batch1"],
-        # what 2 threads give on this machine now, open loop: separates the closed loop's
-        # cost from a second core that is not free
-        "batch_physics_only_us_per_variant_2t": t["physics2"],
-        "batch_fraction_of_measured_2t_physics": t["physics2"] / t["batch2"],
+        "bare_step_us": m["bare"],
+        "closed_loop_step_us": m["closed"],
+        "closed_loop_ratio": m["closed"] / m["bare"],
+        **{f"batch_step_us_per_variant_{t}t": m[f"batch{t}"] for t in threads},
+        "batch_fraction_of_floor": m["bare"] / (top * m[f"batch{top}"]),
+        **{f"batch_fraction_of_floor_{t}t": m["bare"] / (t * m[f"batch{t}"]) for t in threads},
+        "bare_step_python_us": m["bare_python"],
+        "closed_loop_python_step_us": m["closed_python"],
+        "closed_loop_python_ratio": m["closed_python"] / m["bare"],
+        **{f"mujoco_batch_step_us_per_variant_{t}t": m[f"mjbatch{t}"] for t in threads},
+        **{f"mujoco_batch_fraction_of_floor_{t}t": m["bare"] / (t * m[f"mjbatch{t}"]) for t in threads},
+        "cores": cores,
     }
     rows = [
-        ("bare mj_step", t["bare"], ""),
-        ("closed-loop runner (WBC, sensors)", t["closed"], f"{t['closed'] / t['bare']:.2f} x bare"),
-        (f"batch of {BATCH_SIZE}, 1 thread, per variant", t["batch1"], f"{t['bare'] / t['batch1']:.2f} of the floor"),
-        (
-            f"batch of {BATCH_SIZE}, 2 threads, per variant",
-            t["batch2"],
-            f"{results['batch_fraction_of_floor']:.2f} of the 2-thread floor",
-        ),
+        ("bare mj_step, from compiled code (the floor)", m["bare"], ""),
+        ("bare mj_step, from a Python loop", m["bare_python"], f"{m['bare_python'] / m['bare']:.2f} x floor"),
+        ("closed loop, compiled engine", m["closed"], f"{m['closed'] / m['bare']:.2f} x floor"),
+        ("closed loop, Python engine", m["closed_python"], f"{m['closed_python'] / m['bare']:.2f} x floor"),
     ]
-    rows.append(
-        (
-            f"batch of {BATCH_SIZE}, 2 threads, open-loop physics only",
-            t["physics2"],
-            f"closed loop reaches {results['batch_fraction_of_measured_2t_physics']:.2f} of it",
-        )
-    )
+    for t in threads:
+        rows.append((f"{BATCH_SIZE} variants, {t} thread(s), compiled", m[f"batch{t}"], ""))
+        rows[-1] = (*rows[-1][:2], f"{results[f'batch_fraction_of_floor_{t}t']:.2f} of the {t}-thread floor")
+        frac = results[f"mujoco_batch_fraction_of_floor_{t}t"]
+        rows.append((f"{BATCH_SIZE} variants, {t} thread(s), mujoco.batch", m[f"mjbatch{t}"], f"{frac:.2f} of it"))
     for label, us, note in rows:
-        print(f"  {label:<40} {us:8.1f} us/step  {note}")
-
-    with tempfile.TemporaryDirectory() as tmp:
-        from wbc_mujoco.sinks.recording import write_recording
-
-        start = time.perf_counter()
-        traj = run_scenario(fig09)
-        run_s = time.perf_counter() - start
-        start = time.perf_counter()
-        write_recording(traj, params, Path(tmp) / "fig09.rrd")
-        log_s = time.perf_counter() - start
-    results["logging_ratio"] = (run_s + log_s) / run_s
-    results["logging_run_s"], results["logging_write_s"] = run_s, log_s
-    print(
-        f"  Fig. 9 run ({fig09.horizon_s:g} s) {run_s:.2f} s + Rerun recording {log_s:.2f} s: "
-        f"{results['logging_ratio']:.2f} x the run"
-    )
+        print(f"  {label:<46} {us:8.1f} us/step  {note}")
 
     if args.montecarlo_runs > 0:
         runs = min(args.montecarlo_runs, sweep.n_runs)
         subset = dataclasses.replace(sweep, values=sweep.values[:runs])
         with tempfile.TemporaryDirectory() as tmp:
             start = time.perf_counter()
-            outcome = run_sweep(subset, Path(tmp) / "mc")
+            outcome = run_sweep(subset, Path(tmp) / "mc", engine="compiled")
             wall = time.perf_counter() - start
-        settled = sum(bool(r["settled"]) for r in outcome.rows)
+        steps = round(sweep.base.horizon_s / sweep.base.simulation.timestep_s)
+        spent = outcome.timings
         results[f"montecarlo_{runs}_wall_s"] = wall
+        results["montecarlo_floor_ratio"] = wall / (runs * steps * m["bare"] * 1e-6 / cores)
+        results["analysis_share"] = spent["analysis_s"] / sum(spent.values())
+        results["montecarlo_timings_s"] = spent
         results["montecarlo_runs"], results["montecarlo_horizon_s"] = runs, sweep.base.horizon_s
+        settled = sum(bool(r["settled"]) for r in outcome.rows)
         print(
             f"  Monte Carlo of Fig. 9: {runs} runs x {sweep.base.horizon_s:g} s in {wall:.1f} s wall "
-            f"({os.cpu_count()} worker processes), {settled} settled"
+            f"({cores} worker processes, compiled), {settled} settled; "
+            f"{results['montecarlo_floor_ratio']:.2f} x the floor; eigen-analysis "
+            f"{100 * results['analysis_share']:.1f} % of the chunks' time"  # type: ignore[operator]
         )
-    results["machine"] = {
-        "cores": os.cpu_count(),
-        "cpu": cpu_name(),
-        "python": platform.python_version(),
-        "mujoco": mujoco.__version__,
-    }
+    results["load_average"] = {"before": load_before, "after": os.getloadavg()}
+    results["machine"] = {"cpu": cpu_name(), "python": platform.python_version(), "mujoco": mujoco.__version__}
     results["conditions"] = {
         "model": "Table 1 (43 DOF, 50 springs), RK4, 1 ms",
         "repeats": args.repeats,

@@ -9,6 +9,11 @@ vibrates     nothing grows, but a residual vibration outlasts the run: its frequ
              (20 %);
 unstable     the analysis finds a growing mode, and the simulated energy grows at twice its
              rate (energy ~ amplitude^2) within 20 %.
+
+Each scenario also runs in the compiled loop (``--engine compiled``): every recorded array
+agrees with the Python loop's to 1e-9 of its range (``tests/engines.py``), the divergence
+(when, what, why) and MuJoCo's warnings are the same. The Python run is made once per
+scenario and shared by both tests (a module-scoped fixture, one scenario at a time).
 """
 
 from __future__ import annotations
@@ -22,10 +27,12 @@ import pytest
 from baseline import differences
 from baseline import load as load_baseline
 from conftest import SCENARIOS, run_metrics
+from engines import run_differences
 
 from wbc_mujoco.analysis.stability import analyse
-from wbc_mujoco.config.scenario import load_scenario, scenario_files
+from wbc_mujoco.config.scenario import Scenario, load_scenario, scenario_files
 from wbc_mujoco.sim.run import run_scenario
+from wbc_mujoco.sim.trajectory import Trajectory
 
 FILES = scenario_files(SCENARIOS)
 BASELINE = load_baseline()
@@ -58,10 +65,25 @@ def _marks(path: Path) -> list[pytest.MarkDecorator]:
     return [pytest.mark.slow] if load_scenario(path).kind == "spacecraft" else []
 
 
-@pytest.mark.parametrize("path", [pytest.param(p, id=p.stem, marks=_marks(p)) for p in FILES])
-def test_scenario_outcome(path: Path) -> None:
-    scenario = load_scenario(path)
-    traj = run_scenario(scenario, allow_divergence=True)
+@pytest.fixture(scope="module", params=[pytest.param(p, id=p.stem, marks=_marks(p)) for p in FILES])
+def scenario_run(request: pytest.FixtureRequest) -> tuple[Scenario, Trajectory]:
+    """A scenario and its run in the Python loop (the reference)."""
+    scenario = load_scenario(request.param)
+    return scenario, run_scenario(scenario, allow_divergence=True)
+
+
+def test_compiled_loop_equals_python_loop(scenario_run: tuple[Scenario, Trajectory]) -> None:
+    pytest.importorskip("numba", reason="the compiled loop needs numba (the [compiled] extra)")
+    scenario, traj = scenario_run
+    compiled = run_scenario(scenario, allow_divergence=True, engine="compiled")
+    assert compiled.meta["engine"] == "compiled", compiled.meta.get("engine_note")
+    assert traj.meta["engine"] == "python"
+    moved = run_differences(traj, compiled)
+    assert not moved, "\n".join(moved)
+
+
+def test_scenario_outcome(scenario_run: tuple[Scenario, Trajectory]) -> None:
+    scenario, traj = scenario_run
     stability = analyse(scenario)
     metrics = run_metrics(traj)
     outcome, tol = scenario.expect.outcome, scenario.expect.target_tolerance_m

@@ -122,12 +122,12 @@ def test_an_interrupted_run_leaves_no_output(tmp_path: Path, monkeypatch: pytest
 
     real = cli_module.commands.run_scenario
 
-    def interrupted(scenario, progress=None):  # type: ignore[no-untyped-def]
+    def interrupted(scenario, progress=None, **options):  # type: ignore[no-untyped-def]
         def stop(fraction: float) -> None:
             if fraction >= 0.5:
                 raise KeyboardInterrupt
 
-        return real(scenario, progress=stop)
+        return real(scenario, progress=stop, **options)
 
     monkeypatch.setattr(cli_module.commands, "run_scenario", interrupted)
     outputs = [tmp_path / "s.json", tmp_path / "r.rrd", tmp_path / "f.png"]

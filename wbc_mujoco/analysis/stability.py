@@ -20,6 +20,7 @@ equilibria they select); they are reported and left out of the growth rate.
 from __future__ import annotations
 
 import math
+from collections.abc import Hashable
 from dataclasses import dataclass
 from typing import Any, Final
 
@@ -135,10 +136,14 @@ def close_loop(
     return np.vstack([top, bottom])
 
 
-def scenario_plant(scenario: Scenario) -> LinearisedPlant:
-    """The linearisable plant of a scenario, at the target its kind gives."""
+def scenario_plant(scenario: Scenario, model: Any = None) -> LinearisedPlant:
+    """The linearisable plant of a scenario, at the target its kind gives.
+
+    ``model``: the scenario's compiled model, where the caller already has it (a sweep
+    gives each run's from its batch's shared model, ``sim.batch.variant_model``).
+    """
     kind, sim = scenario.plant_kind, scenario.simulation
-    model = kind.compile(scenario.plant, sim)
+    model = kind.compile(scenario.plant, sim) if model is None else model
     final = scenario.reference.final
     return LinearisedPlant(
         model,
@@ -151,8 +156,18 @@ def scenario_plant(scenario: Scenario) -> LinearisedPlant:
     )
 
 
-def closed_loop_matrix(scenario: Scenario) -> tuple[np.ndarray, float]:
+def closed_loop_matrix(
+    scenario: Scenario, model: Any = None, shared: dict[Hashable, Any] | None = None, key: Hashable = None
+) -> tuple[np.ndarray, float]:
     """The closed-loop transition matrix of a scenario and its control period.
+
+    Args:
+        scenario: the scenario.
+        model: its compiled model, if the caller has it (see ``scenario_plant``).
+        shared: linearisations already made, by ``key``: variants whose plants are the same
+            (equal model fields, target and held command: a sweep over controller gains)
+            share one, and only the controller's part is redone.
+        key: what identifies this plant's linearisation in ``shared``.
 
     Raises:
         UsageError: the scenario's controller has no linear form.
@@ -160,18 +175,26 @@ def closed_loop_matrix(scenario: Scenario) -> tuple[np.ndarray, float]:
     controller = scenario.make_controller()
     if not has_linear_form(controller):
         raise UsageError(f"{type(controller).__name__} has no linear form: its closed loop cannot be analysed")
-    plant = scenario_plant(scenario)
     period = scenario.simulation.control_period_s
-    at = plant.measure_observation()
-    form = controller.linear_form(period, plant.layout, at)  # type: ignore[attr-defined]
-    phi, gamma, h = plant.jacobians()
+    if shared is not None and key in shared:
+        layout, at, (phi, gamma, h) = shared[key]
+    else:
+        plant = scenario_plant(scenario, model)
+        layout, at = plant.layout, plant.measure_observation()
+        phi, gamma, h = plant.jacobians()
+        if shared is not None:
+            shared[key] = (layout, at, (phi, gamma, h))
+    form = controller.linear_form(period, layout, at)  # type: ignore[attr-defined]
     return close_loop(phi, gamma, h, form.A, form.B, form.C, form.D), period
 
 
-def analyse(scenario: Scenario) -> StabilityResult | None:
+def analyse(
+    scenario: Scenario, model: Any = None, shared: dict[Hashable, Any] | None = None, key: Hashable = None
+) -> StabilityResult | None:
     """Eigen-analysis of a scenario's closed loop at its target; None if the controller has
-    no linear form (the analysis is an option of controllers that have one)."""
+    no linear form (the analysis is an option of controllers that have one). The optional
+    arguments are ``closed_loop_matrix``'s: they save work, never change the result."""
     if not has_linear_form(scenario.make_controller()):
         return None
-    matrix, period = closed_loop_matrix(scenario)
+    matrix, period = closed_loop_matrix(scenario, model, shared, key)
     return modes_of(matrix, period)

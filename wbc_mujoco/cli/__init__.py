@@ -21,6 +21,8 @@ from wbc_mujoco.cli.progress import add_progress
 from wbc_mujoco.cli.status import EXIT_BAD_INPUT, EXIT_DIVERGED, EXIT_INTERRUPTED, EXIT_OK, EXIT_STALE
 from wbc_mujoco.config.simulation import INTEGRATORS
 from wbc_mujoco.errors import SimulationDiverged, WbcError
+from wbc_mujoco.sim.loop import ENGINES
+from wbc_mujoco.studies.tables import TABLE_FORMATS
 
 __all__ = [
     "EXIT_BAD_INPUT",
@@ -32,6 +34,12 @@ __all__ = [
     "check_output_path",
     "main",
 ]
+
+
+ENGINE_HELP = (
+    "the closed loop in python (default, the reference) or compiled (numba, the extra [compiled]; "
+    "falls back to python, saying why, where a piece of the loop has no compiled form)"
+)
 
 
 class _ArgumentParser(argparse.ArgumentParser):
@@ -58,6 +66,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--timestep", type=float, metavar="S", help="override simulation.timestep_s")
     run.add_argument("--integrator", choices=INTEGRATORS, help="override simulation.integrator")
     run.add_argument("--horizon", type=float, metavar="S", help="override horizon_s")
+    run.add_argument("--engine", choices=ENGINES, default="python", help=ENGINE_HELP)
     add_progress(run)
     run.set_defaults(func=commands.run)
 
@@ -86,7 +95,11 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sweep.add_argument("--dask-timeout", type=float, default=30.0, metavar="S", help=argparse.SUPPRESS)
     sweep.add_argument("--workers", type=int, metavar="N", help="local worker processes (default: the cores)")
-    sweep.add_argument("--threads", type=int, metavar="T", help="C threads per batch (default 1)")
+    sweep.add_argument("--threads", type=int, metavar="T", help="threads per batch (default 1)")
+    sweep.add_argument("--engine", choices=ENGINES, default="python", help=ENGINE_HELP)
+    sweep.add_argument(
+        "--table-format", choices=TABLE_FORMATS, default="csv", help="results table: csv (default) or parquet"
+    )
     add_progress(sweep)
     sweep.set_defaults(func=commands.sweep)
 

@@ -93,10 +93,12 @@ def run(args: argparse.Namespace) -> int:
     start = time.perf_counter()
     diverged: SimulationDiverged | None = None
     try:
-        traj = run_scenario(scenario, progress=progress)
+        traj = run_scenario(scenario, progress=progress, engine=args.engine)
     except SimulationDiverged as err:
         diverged, traj = err, err.trajectory  # type: ignore[assignment]
     wall = time.perf_counter() - start
+    if traj.meta.get("engine_note"):
+        print(f"note: {scenario.id}: ran the Python loop: {traj.meta['engine_note']}", file=sys.stderr)
     summary = summarize(scenario, traj, analyse(scenario), wall)
     for name, count in traj.warnings.items():
         print(f"warning: {scenario.id}: MuJoCo raised {name} {count} time(s)", file=sys.stderr)
@@ -180,6 +182,12 @@ def sweep(args: argparse.Namespace) -> int:
         except OSError as err:
             raise ParameterError("--dask", args.dask, f"no Dask scheduler answered there ({err})") from None
         executor = client.get_executor()
+    if args.engine == "compiled":
+        from wbc_mujoco.sim.compiled import scenario_refusal
+
+        note = scenario_refusal(sweep.base)
+        if note is not None:
+            print(f"note: {sweep.id}: the runs use the Python loop: {note}", file=sys.stderr)
     start = time.perf_counter()
     try:
         outcome = run_sweep(
@@ -189,6 +197,8 @@ def sweep(args: argparse.Namespace) -> int:
             nthread=args.threads or 1,
             workers=args.workers,
             progress=None if bar is None else lambda done, total: bar(done / total),
+            engine=args.engine,
+            table_format=args.table_format,
         )
     finally:
         if client is not None:

@@ -25,7 +25,7 @@ from typing import Any, Final
 
 import numpy as np
 
-from wbc_mujoco.config.checks import check_count, check_positive
+from wbc_mujoco.config.checks import check_bool, check_count, check_positive
 from wbc_mujoco.config.parameters import apply_parameters, get_parameter, parameter_names
 from wbc_mujoco.config.scenario import Scenario, load_scenario
 from wbc_mujoco.config.schema import read_toml, suggest
@@ -38,7 +38,7 @@ __all__ = ["DISTRIBUTIONS", "Sweep", "load_sweep", "parse_sweep", "quantise"]
 DISTRIBUTIONS: Final = ("uniform", "normal")
 DEFAULT_CHUNK_SIZE: Final = 32
 MAX_RUNS: Final = 1_000_000
-TOP_LEVEL: Final = ["title", "base", "horizon_s", "chunk_size", "grid", "montecarlo"]
+TOP_LEVEL: Final = ["title", "base", "horizon_s", "chunk_size", "analysis", "grid", "montecarlo"]
 
 
 def quantise(value: float) -> float:
@@ -60,6 +60,8 @@ class Sweep:
         chunk_size: runs per chunk (the unit of work, of output and of resumption).
         seed: the Monte Carlo seed (None for a grid).
         source: the sweep file.
+        analysis: make each run's eigen-analysis (the table's ``stable`` and
+            ``max_growth_rate_per_s``); ``analysis = false`` in the file leaves them empty.
     """
 
     id: str
@@ -71,6 +73,7 @@ class Sweep:
     chunk_size: int
     seed: int | None = None
     source: Path | None = None
+    analysis: bool = True
 
     @property
     def n_runs(self) -> int:
@@ -93,6 +96,7 @@ class Sweep:
                 "values": [repr(v) for v in self.values],
                 "chunk": self.chunk_size,
             }
+            | ({} if self.analysis else {"analysis": False})  # absent when on: older sweeps keep their hash
         )
         return hashlib.sha256(payload.encode()).hexdigest()[:16]
 
@@ -217,6 +221,8 @@ def parse_sweep(doc: dict[str, Any], sweep_id: str, source: Path) -> Sweep:
         base = dataclasses.replace(base, horizon_s=float(doc["horizon_s"]))
     chunk_size = doc.get("chunk_size", DEFAULT_CHUNK_SIZE)
     check_count("chunk_size", chunk_size, 1, 4096)
+    analysis = doc.get("analysis", True)
+    check_bool("analysis", analysis)
     if ("grid" in doc) == ("montecarlo" in doc):
         raise ParameterError(
             "grid/montecarlo", sorted(k for k in doc if k in ("grid", "montecarlo")), "give exactly one"
@@ -245,6 +251,7 @@ def parse_sweep(doc: dict[str, Any], sweep_id: str, source: Path) -> Sweep:
         chunk_size=chunk_size,  # type: ignore[arg-type]
         seed=seed,
         source=source,
+        analysis=analysis,
     )
 
 

@@ -102,6 +102,11 @@ class IdealWbc:
     def int_f0(self) -> np.ndarray | None:
         return self._outer.int_f0
 
+    @property
+    def impedance_ns_per_m(self) -> float:
+        """Z of the outer wave loop (N s/m)."""
+        return self._outer.impedance
+
     def reset(self) -> None:
         self._outer.reset()
 
@@ -132,6 +137,11 @@ class PidWbc:
     @property
     def int_f0(self) -> np.ndarray | None:
         return self._outer.int_f0
+
+    @property
+    def impedance_ns_per_m(self) -> float:
+        """Z of the outer wave loop (N s/m)."""
+        return self._outer.impedance
 
     def reset(self) -> None:
         self._outer.reset()

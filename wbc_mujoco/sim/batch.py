@@ -9,10 +9,16 @@ model equals a freshly compiled model of its variant (tested field by field). Co
 gains are per-variant rows of the batch-first controller, and each variant's sensor
 calibration is its own. Everything else decides the structure: variants that differ there
 go to separate batches (``batch_key``).
+
+With ``engine="compiled"`` the variants are instead independent simulations, each with
+its own copy of the compiled model holding its fields (``variant_model``: the same values,
+and ``mj_setConst`` for what follows from the masses, as ``Batch.set_const`` does), run by
+the compiled loop on a pool of threads (``sim/compiled/threads.py``).
 """
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 from collections.abc import Sequence
 from typing import Any
@@ -22,13 +28,13 @@ import numpy as np
 
 from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.errors import ParameterError
-from wbc_mujoco.sim.loop import Progress, run_loop
-from wbc_mujoco.sim.plant import BatchPlant
+from wbc_mujoco.sim.loop import LoopRecord, Progress, check_engine, run_loop
+from wbc_mujoco.sim.plant import BatchPlant, SinglePlant
 from wbc_mujoco.sim.run import make_session, run_meta
 from wbc_mujoco.sim.taps import tapped
 from wbc_mujoco.sim.trajectory import Trajectory
 
-__all__ = ["batch_key", "run_batch", "set_variant_models"]
+__all__ = ["batch_key", "run_batch", "set_variant_models", "variant_model"]
 
 _BATCH_HOOKS = ("batch_structure", "batch_model_fields", "batch_reader", "recorded_masses")
 
@@ -72,6 +78,20 @@ def set_variant_models(
         batch.set_const()
 
 
+def variant_model(model: mujoco.MjModel, fields: dict[str, np.ndarray]) -> mujoco.MjModel:
+    """A copy of model holding one variant's model fields, its derived constants recomputed
+    (``mj_setConst``) where a mass or inertia changed, as ``set_variant_models`` does."""
+    out = copy.copy(model)
+    changed = set()
+    for name, value in fields.items():
+        if not np.array_equal(value, getattr(model, name)):
+            getattr(out, name)[...] = value
+            changed.add(name)
+    if changed & {"body_mass", "body_inertia"}:
+        mujoco.mj_setConst(out, mujoco.MjData(out))
+    return out
+
+
 def _field(batch: mujoco.batch.Batch, model: mujoco.MjModel, name: str) -> np.ndarray:
     expanded = batch.expanded(name)
     return (
@@ -86,15 +106,19 @@ def run_batch(
     nthread: int = 1,
     all_masses: bool = False,
     progress: Progress | None = None,
+    engine: str = "python",
 ) -> list[Trajectory]:
     """Run variants of one structure (equal ``batch_key``) in one Batch, from rest.
 
     Args:
         scenarios: the variants.
-        nthread: C threads that step the batch (0: MuJoCo's default).
+        nthread: C threads that step the batch (0: MuJoCo's default; compiled: 1).
         all_masses: record every point mass (as a single run does); by default only the
             tips' masses, which is all the metrics need and a fifth of the memory.
         progress: called with the completed fraction.
+        engine: ``python`` (one ``mujoco.batch.Batch``, the loop in numpy) or ``compiled``
+            (independent simulations on nthread threads; the python batch, saying why, if
+            a piece of the loop has no compiled form).
 
     Returns:
         One trajectory per variant, each cut where that variant diverged, with the meta a
@@ -109,6 +133,14 @@ def run_batch(
     kind = base.plant_kind
     sim = base.simulation
     model = kind.compile(base.plant, sim)
+    recorded = kind.recorded_masses(base.plant, all_masses)
+    meta = run_meta(kind, sim, kind.meta(base.plant, recorded))
+    note = ""
+    if check_engine(engine) == "compiled":
+        outcome = _run_compiled(scenarios, model, recorded, max(nthread, 1), progress)
+        if not isinstance(outcome, str):
+            return [_trajectory(record, tap, 0, s, meta) for s, (record, tap) in zip(scenarios, outcome, strict=True)]
+        note = outcome
     plant = BatchPlant(model, len(scenarios), nthread)
     set_variant_models(plant.batch, model, [kind.batch_model_fields(model, s.plant) for s in scenarios])
     fields = {name: _field(plant.batch, model, name) for name in ("tendon_stiffness", "tendon_damping")}
@@ -117,7 +149,6 @@ def run_batch(
         controller = spec.batched([s.controller for s in scenarios], [s.plant for s in scenarios], base.reference)
     else:  # no per-variant gains: batch_key keeps the specs identical
         controller = base.make_controller()
-    recorded = kind.recorded_masses(base.plant, all_masses)
     session = make_session(
         kind,
         base.plant,
@@ -133,6 +164,42 @@ def run_batch(
     # overflows are detected (non-finite or out-of-range readings), not warned about.
     with np.errstate(over="ignore", invalid="ignore"):
         record = run_loop(session, driven, progress=progress)
-    meta = run_meta(kind, sim, kind.meta(base.plant, recorded))
-    trajectories = [record.sim(i, s.reference, {**meta, "scenario": s.id}) for i, s in enumerate(scenarios)]
-    return trajectories if tap is None else [tap.attach(traj, i) for i, traj in enumerate(trajectories)]
+    record.engine_note = note
+    return [_trajectory(record, tap, i, s, meta) for i, s in enumerate(scenarios)]
+
+
+def _trajectory(record: LoopRecord, tap: Any, i: int, scenario: Scenario, meta: dict[str, Any]) -> Trajectory:
+    traj = record.sim(i, scenario.reference, {**meta, "scenario": scenario.id})
+    return traj if tap is None else tap.attach(traj, i)
+
+
+def _run_compiled(
+    scenarios: Sequence[Scenario], model: mujoco.MjModel, recorded: list[str], nthread: int, progress: Progress | None
+) -> list[tuple[LoopRecord, Any]] | str:
+    """Each variant compiled on its own model copy, on threads; or why that cannot be."""
+    from wbc_mujoco.sim.compiled import unavailable
+
+    reason = unavailable()
+    if reason is not None:
+        return reason
+    from wbc_mujoco.sim.compiled.parts import Refusal
+    from wbc_mujoco.sim.compiled.threads import run_many
+
+    base = scenarios[0]
+    kind = base.plant_kind
+    jobs, taps = [], []
+    for s in scenarios:
+        m = variant_model(model, kind.batch_model_fields(model, s.plant))
+        plant = SinglePlant(m)
+        session = make_session(
+            kind, s.plant, m, plant, base.horizon_s, base.simulation, truth=kind.truth(m, plant, base.plant, recorded)
+        )
+        driven, tap = tapped(s.make_controller())
+        jobs.append((session, driven))
+        taps.append(tap)
+    try:
+        with np.errstate(over="ignore", invalid="ignore"):
+            records = run_many(jobs, nthread, progress)
+    except Refusal as err:
+        return str(err)
+    return list(zip(records, taps, strict=True))

@@ -4,6 +4,12 @@ Each control period the controller gets the time and the observation the session
 and its command goes back into the session, which applies it through the actuator model,
 advances the physics, senses and checks (``session.py``). The loop records every sample
 with the ground-truth channels; ground truth goes to the record, never back into the loop.
+
+Two engines run it. ``python`` (the default, and the reference) is the loop below.
+``compiled`` runs the same session and controller in numba-compiled code that calls
+MuJoCo's C API directly (``sim/compiled``), where every piece has a compiled form; where
+one has none (or numba is not installed) it runs the Python loop and the record says why
+(``LoopRecord.engine_note``, and ``engine_note`` in the trajectory's meta).
 """
 
 from __future__ import annotations
@@ -15,14 +21,22 @@ from typing import Any, Final
 import numpy as np
 
 from wbc_mujoco.controllers.base import Controller
+from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.references import Reference
 from wbc_mujoco.sim.session import Session
 from wbc_mujoco.sim.trajectory import Trajectory
 
-__all__ = ["PROGRESS_UPDATES", "LoopRecord", "Progress", "run_loop"]
+__all__ = ["ENGINES", "PROGRESS_UPDATES", "LoopRecord", "Progress", "check_engine", "run_loop"]
 
 Progress = Callable[[float], None]
 PROGRESS_UPDATES: Final = 100
+ENGINES: Final = ("python", "compiled")
+
+
+def check_engine(engine: str, field: str = "engine") -> str:
+    if engine not in ENGINES:
+        raise ParameterError(field, engine, f"must be one of {', '.join(ENGINES)}")
+    return engine
 
 
 @dataclass
@@ -41,6 +55,8 @@ class LoopRecord:
     period_s: float
     divergence_quantity: list[str] | None = None
     warnings: list[dict[str, int]] | None = None  # per sim, MuJoCo warnings seen (name -> count)
+    engine: str = "python"  # which loop ran it (ENGINES)
+    engine_note: str = ""  # why the compiled loop was asked for and not used
 
     def sim(self, i: int, reference: Reference, meta: dict[str, Any]) -> Trajectory:
         """The trajectory of simulation i, cut before the sample where it diverged."""
@@ -58,7 +74,8 @@ class LoopRecord:
             command=self.command[: max(n - 1, 0), i],
             reference=reference.sample(time_s),
             truth=truth,
-            meta={**meta, "control_period_s": self.period_s},
+            meta={**meta, "control_period_s": self.period_s, "engine": self.engine}
+            | ({"engine_note": self.engine_note} if self.engine_note else {}),
             diverged_at_s=None if stop < 0 else float(self.time_s[stop]),
             divergence_reason=self.divergence_reason[i],
             divergence_quantity=self.divergence_quantity[i] if self.divergence_quantity else "",
@@ -66,17 +83,34 @@ class LoopRecord:
         )
 
 
-def run_loop(session: Session, controller: Controller, progress: Progress | None = None) -> LoopRecord:
+def run_loop(
+    session: Session, controller: Controller, progress: Progress | None = None, engine: str = "python"
+) -> LoopRecord:
     """Run the closed loop over the session's horizon.
 
     Args:
         session: the plant side, in its initial state (reset here).
         controller: maps (t, observation) to a (B, n) command; reset here.
         progress: called with the completed fraction, about PROGRESS_UPDATES times.
+        engine: ``python``, or ``compiled`` (falls back to python, saying why, where a
+            piece of the loop has no compiled form).
 
     Returns:
         The record; it ends early when every simulation has diverged.
     """
+    if check_engine(engine) == "compiled":
+        from wbc_mujoco.sim.compiled import run_or_refuse
+
+        outcome = run_or_refuse(session, controller, progress)
+        if isinstance(outcome, LoopRecord):
+            return outcome
+        record = _python_loop(session, controller, progress)
+        record.engine_note = outcome
+        return record
+    return _python_loop(session, controller, progress)
+
+
+def _python_loop(session: Session, controller: Controller, progress: Progress | None) -> LoopRecord:
     controller.reset()
     obs = session.reset()
     n_periods, period_s = session.n_periods, session.period_s

@@ -66,20 +66,26 @@ def simulate(
     sim: SimulationParams | None = None,
     progress: Progress | None = None,
     meta: dict[str, Any] | None = None,
+    engine: str = "python",
 ) -> Trajectory:
-    """Build the plant, run the closed loop from rest, return its trajectory."""
+    """Build the plant, run the closed loop from rest, return its trajectory.
+
+    ``engine``: ``python`` or ``compiled`` (see ``sim/loop.run_loop``).
+    """
     sim = sim or SimulationParams()
     model = kind.compile(params, sim)
     plant = SinglePlant(model)
     session = make_session(kind, params, model, plant, horizon_s, sim)
     driven, tap = tapped(controller)
-    record = run_loop(session, driven, progress=progress)
+    record = run_loop(session, driven, progress=progress, engine=engine)
     traj = record.sim(0, reference, run_meta(kind, sim, kind.meta(params), **(meta or {})))
     return traj if tap is None else tap.attach(traj)
 
 
-def run_scenario(scenario: Scenario, progress: Progress | None = None, allow_divergence: bool = False) -> Trajectory:
-    """Run a loaded ``Scenario`` from rest.
+def run_scenario(
+    scenario: Scenario, progress: Progress | None = None, allow_divergence: bool = False, engine: str = "python"
+) -> Trajectory:
+    """Run a loaded ``Scenario`` from rest (``engine``: see ``sim/loop.run_loop``).
 
     Raises:
         SimulationDiverged: the run diverged (time, quantity, and the trajectory up to
@@ -94,5 +100,6 @@ def run_scenario(scenario: Scenario, progress: Progress | None = None, allow_div
         scenario.simulation,
         progress=progress,
         meta={"scenario": scenario.id},
+        engine=engine,
     )
     return traj if allow_divergence else traj.raise_if_diverged()

@@ -128,6 +128,12 @@ class Session:
         self.k += 1
         return self._sense()
 
+    def advanced_to(self, k: int, obs: Observation) -> None:
+        """Another driver of this session's plant (the compiled loop, ``sim/compiled``) ran
+        the periods up to sample k, whose observation is obs; the session goes on from there."""
+        self.k = k
+        self._obs = obs
+
     def _sense(self) -> Observation:
         self.plant.sense()
         obs = self.read(self.sensors(self.time_s, self.plant.sensordata))

@@ -24,6 +24,7 @@ class WaveTap:
     def __init__(self, controller: Controller) -> None:
         self.controller = controller
         self.rows: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
+        self.stacked: np.ndarray | None = None  # (N, B, 3, n), from a loop that computed them all at once
 
     @staticmethod
     def wraps(controller: Controller) -> bool:
@@ -32,6 +33,11 @@ class WaveTap:
     def reset(self) -> None:
         self.controller.reset()
         self.rows = []
+        self.stacked = None
+
+    def keep(self, waves: np.ndarray) -> None:
+        """The (N, B, 3, n) waves of a whole run at once (the compiled loop computes them)."""
+        self.stacked = waves
 
     def __call__(self, t: float, obs: Observation) -> np.ndarray:
         u = self.controller(t, obs)
@@ -40,6 +46,10 @@ class WaveTap:
 
     def attach(self, traj: Trajectory, i: int = 0) -> Trajectory:
         """traj (simulation i of the batch) with its waves, (N, 3, n): one row per command."""
+        if self.stacked is not None:
+            if not len(self.stacked):
+                return traj
+            return dataclasses.replace(traj, waves=self.stacked[: len(traj.command), i].copy())
         if not self.rows:
             return traj
         rows = self.rows[: len(traj.command)]

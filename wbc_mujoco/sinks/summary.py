@@ -32,6 +32,7 @@ def run_record(scenario: Scenario, traj: Trajectory, wall_time_s: float) -> dict
         "trajectory_sha256": traj.digest(),
         "wall_time_s": wall_time_s,
         "mujoco_version": mujoco.__version__,
+        "engine": traj.meta.get("engine", "python"),  # the loop that ran it (python, compiled)
     }
 
 

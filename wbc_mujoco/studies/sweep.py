@@ -10,32 +10,58 @@ resumed sweep ends with byte for byte the table of an uninterrupted one.
 
 A run that diverges is a row with ``diverged = true``, the time it was detected and empty
 metrics; the other runs of its batch go on.
+
+The table is CSV or Parquet (``table_format``, ``studies/tables.py``). The loop runs in
+Python or compiled (``engine``, see ``sim/batch.run_batch``). Each run's eigen-analysis
+(``stable``, ``max_growth_rate_per_s``) is made from its batch's compiled model (no model
+is compiled per run) and shared between runs whose plants are the same (a sweep over
+controller gains linearises the plant once); a sweep file may switch it off
+(``analysis = false``). ``run_chunk_timed`` reports where a chunk's time went.
 """
 
 from __future__ import annotations
 
-import csv
-import io
 import json
-import math
 import multiprocessing
 import os
 import signal
+import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Final
 
 from wbc_mujoco.analysis.stability import StabilityResult, analyse
 from wbc_mujoco.config.parameters import apply_parameters
+from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.config.sweep import Sweep
-from wbc_mujoco.errors import ScenarioError
-from wbc_mujoco.io import atomic_write_text, write_json
-from wbc_mujoco.sim.batch import batch_key, run_batch
+from wbc_mujoco.errors import ParameterError, ScenarioError
+from wbc_mujoco.io import write_json
+from wbc_mujoco.sim.batch import batch_key, run_batch, variant_model
+from wbc_mujoco.sim.loop import check_engine
 from wbc_mujoco.sim.trajectory import Trajectory
+from wbc_mujoco.studies.tables import (
+    SUFFIXES,
+    TABLE_FORMATS,
+    format_rows,
+    merge_chunks,
+    read_table,
+    schema,
+    write_chunk,
+)
 
-__all__ = ["METRIC_COLUMNS", "STATUS_COLUMNS", "SweepOutcome", "read_table", "run_chunk", "run_sweep"]
+__all__ = [
+    "METRIC_COLUMNS",
+    "STATUS_COLUMNS",
+    "TIMING_KEYS",
+    "SweepOutcome",
+    "format_rows",
+    "read_table",
+    "run_chunk",
+    "run_chunk_timed",
+    "run_sweep",
+]
 
 POINTS: Final = ("bus", "tip_left", "tip_right")
 # (column, unit) of every metric in the table; see metrics.py for the definitions.
@@ -52,11 +78,14 @@ METRIC_COLUMNS: Final = (
     "energy_final_j",
 )
 # stable / max_growth_rate_per_s: the eigen-analysis of the run's own linearised closed
-# loop at its target (stability.analyse, as `wbc-mujoco run` reports it), about 0.07 s a run.
+# loop at its target (stability.analyse, as `wbc-mujoco run` reports it); empty with
+# `analysis = false` in the sweep file.
 STATUS_COLUMNS: Final = ("diverged", "diverged_at_s", "stable", "max_growth_rate_per_s", "settled")
-TABLE_NAME: Final = "results.csv"
+TABLE_STEM: Final = "results"
 MANIFEST_NAME: Final = "sweep.json"
 CHUNK_DIR: Final = "chunks"
+# where a chunk's time goes (seconds, summed over the chunks a sweep ran)
+TIMING_KEYS: Final = ("simulate_s", "analysis_s", "metrics_s")
 
 ChunkDone = Callable[[int, int], None]  # (runs done, runs in the sweep)
 
@@ -90,63 +119,55 @@ def _row(
     return row
 
 
-def run_chunk(sweep: Sweep, runs: Sequence[int], nthread: int = 1) -> list[dict[str, Any]]:
-    """The table rows of some runs: one batch per structure among them.
+def _analyses(scenarios: list[Scenario]) -> list[StabilityResult | None]:
+    """Each variant's eigen-analysis (variants of one batch), from the batch's compiled
+    model: equal to ``analyse(variant)``, without compiling a model per variant; variants
+    with the same model fields (and target) share one linearisation."""
+    base = scenarios[0]
+    kind = base.plant_kind
+    model = kind.compile(base.plant, base.simulation)
+    shared: dict[Any, Any] = {}
+    out = []
+    for s in scenarios:
+        fields = kind.batch_model_fields(model, s.plant)
+        key = (tuple((k, v.tobytes()) for k, v in sorted(fields.items())), s.reference.final.tobytes())
+        out.append(analyse(s, None if key in shared else variant_model(model, fields), shared, key))
+    return out
+
+
+def run_chunk_timed(
+    sweep: Sweep, runs: Sequence[int], nthread: int = 1, engine: str = "python"
+) -> tuple[list[dict[str, Any]], dict[str, float]]:
+    """The table rows of some runs (one batch per structure among them), and where the
+    time went (``TIMING_KEYS``, seconds).
 
     A module-level function of picklable arguments, so that any executor (a process pool,
     a Dask cluster) can run it.
     """
+    timings = dict.fromkeys(TIMING_KEYS, 0.0)
     scenarios = {run: apply_parameters(sweep.base, sweep.values[run]) for run in runs}
     groups: dict[str, list[int]] = {}
     for run, scenario in scenarios.items():
         groups.setdefault(batch_key(scenario), []).append(run)
     rows: dict[int, dict[str, Any]] = {}
     for members in groups.values():
-        trajectories = run_batch([scenarios[r] for r in members], nthread=nthread)
-        for run, traj in zip(members, trajectories, strict=True):
-            scenario = scenarios[run]
-            rows[run] = _row(run, sweep.values[run], traj, analyse(scenario), scenario.plant_kind)
-    return [rows[r] for r in sorted(rows)]
+        variants = [scenarios[r] for r in members]
+        start = time.perf_counter()
+        trajectories = run_batch(variants, nthread=nthread, engine=engine)
+        timings["simulate_s"] += time.perf_counter() - start
+        start = time.perf_counter()
+        stabilities = _analyses(variants) if sweep.analysis else [None] * len(variants)
+        timings["analysis_s"] += time.perf_counter() - start
+        start = time.perf_counter()
+        for run, traj, stability in zip(members, trajectories, stabilities, strict=True):
+            rows[run] = _row(run, sweep.values[run], traj, stability, scenarios[run].plant_kind)
+        timings["metrics_s"] += time.perf_counter() - start
+    return [rows[r] for r in sorted(rows)], timings
 
 
-def _cell(value: Any) -> str:
-    if value is None:
-        return ""
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, float):
-        return repr(value) if math.isfinite(value) else ""
-    return str(value)
-
-
-def format_rows(header: Sequence[str], rows: Sequence[dict[str, Any]], with_header: bool) -> str:
-    """CSV text; floats as repr (they read back bit for bit), None as an empty cell."""
-    buf = io.StringIO()
-    writer = csv.writer(buf, lineterminator="\n")
-    if with_header:
-        writer.writerow(header)
-    for row in rows:
-        writer.writerow([_cell(row.get(c)) for c in header])
-    return buf.getvalue()
-
-
-def read_table(path: str | Path) -> list[dict[str, Any]]:
-    """A results table back as rows: numbers as float (run as int), flags as bool, empty as None."""
-    out = []
-    with open(path, newline="", encoding="utf-8") as fh:
-        for raw in csv.DictReader(fh):
-            row: dict[str, Any] = {}
-            for key, text in raw.items():
-                if key == "run":
-                    row[key] = int(text)
-                elif text in ("true", "false"):
-                    row[key] = text == "true"
-                elif text == "":
-                    row[key] = None
-                else:
-                    row[key] = float(text)
-            out.append(row)
-    return out
+def run_chunk(sweep: Sweep, runs: Sequence[int], nthread: int = 1, engine: str = "python") -> list[dict[str, Any]]:
+    """The table rows of some runs (``run_chunk_timed`` without the timings)."""
+    return run_chunk_timed(sweep, runs, nthread, engine)[0]
 
 
 @dataclass(frozen=True)
@@ -155,11 +176,20 @@ class SweepOutcome:
     rows: list[dict[str, Any]]
     ran_chunks: int
     skipped_chunks: int
+    timings: dict[str, float] = field(default_factory=dict)  # TIMING_KEYS over the chunks run now
 
 
-def _check_manifest(out: Path, sweep: Sweep) -> None:
+def _check_manifest(out: Path, sweep: Sweep, engine: str, table_format: str) -> None:
+    """A directory holds one sweep, run one way: what decides its table's bytes must match."""
     path = out / MANIFEST_NAME
-    manifest = {"sweep": sweep.id, "fingerprint": sweep.fingerprint(), "runs": sweep.n_runs, "columns": columns(sweep)}
+    manifest = {
+        "sweep": sweep.id,
+        "fingerprint": sweep.fingerprint(),
+        "runs": sweep.n_runs,
+        "columns": columns(sweep),
+        "engine": engine,
+        "table_format": table_format,
+    }
     if path.exists():
         try:
             old = json.loads(path.read_text(encoding="utf-8"))
@@ -173,12 +203,18 @@ def _check_manifest(out: Path, sweep: Sweep) -> None:
                 f"{out}: holds the results of another sweep (or of another version of this one); "
                 "use another --out directory or remove this one"
             )
+        for key, default in (("engine", "python"), ("table_format", "csv")):
+            if old.get(key, default) != manifest[key]:
+                raise ScenarioError(
+                    f"{out}: this sweep was started with {key} {old.get(key, default)!r}; "
+                    f"resume it the same way, or use another --out directory"
+                )
         return
     write_json(path, manifest)
 
 
-def chunk_path(out: Path, chunk: int) -> Path:
-    return out / CHUNK_DIR / f"chunk_{chunk:05d}.csv"
+def chunk_path(out: Path, chunk: int, table_format: str = "csv") -> Path:
+    return out / CHUNK_DIR / f"chunk_{chunk:05d}{SUFFIXES[table_format]}"
 
 
 def _ignore_ctrl_c() -> None:
@@ -214,36 +250,51 @@ def run_sweep(
     nthread: int = 1,
     progress: ChunkDone | None = None,
     workers: int | None = None,
+    engine: str = "python",
+    table_format: str = "csv",
 ) -> SweepOutcome:
     """Run every chunk that has no file in out/chunks yet, then merge the table.
 
     Args:
         sweep: the sweep.
-        out: output directory (results.csv, sweep.json, chunks/).
+        out: output directory (results.csv or .parquet, sweep.json, chunks/).
         executor: where chunks run; by default a process pool over the cores (closed here).
-        nthread: C threads per batch (1: the executor's workers give the parallelism).
+        nthread: threads per batch (1: the executor's workers give the parallelism).
         progress: called with (runs done, runs in all) after each chunk, resumed ones included.
         workers: size of the default process pool (default: the number of cores).
+        engine: ``python`` or ``compiled`` (``sim/batch.run_batch``); a resume must use
+            the same (the two agree to round-off, not bit for bit).
+        table_format: ``csv`` or ``parquet`` (``studies/tables.py``).
     """
+    check_engine(engine, "--engine")
+    if table_format not in TABLE_FORMATS:
+        raise ParameterError("--table-format", table_format, f"must be one of {', '.join(TABLE_FORMATS)}")
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    _check_manifest(out, sweep)
+    _check_manifest(out, sweep, engine, table_format)
     header = columns(sweep)
+    table_schema = None
+    if table_format == "parquet":
+        table_schema = schema(header, {name: [v[name] for v in sweep.values] for name in sweep.names})
     chunks = sweep.chunks()
-    pending = [i for i in range(len(chunks)) if not chunk_path(out, i).exists()]
+    pending = [i for i in range(len(chunks)) if not chunk_path(out, i, table_format).exists()]
     done_runs = sum(len(chunks[i]) for i in range(len(chunks)) if i not in pending)
+    timings = dict.fromkeys(TIMING_KEYS, 0.0)
     if progress is not None:
         progress(done_runs, sweep.n_runs)
     if pending:
         own = executor is None
         pool = default_executor(len(pending), workers) if executor is None else executor
-        futures: dict[Future[list[dict[str, Any]]], int] = {}
+        futures: dict[Future[tuple[list[dict[str, Any]], dict[str, float]]], int] = {}
         interrupted = False
         try:
-            futures = {pool.submit(run_chunk, sweep, list(chunks[i]), nthread): i for i in pending}
+            futures = {pool.submit(run_chunk_timed, sweep, list(chunks[i]), nthread, engine): i for i in pending}
             for future in as_completed(futures):
                 i = futures[future]
-                atomic_write_text(chunk_path(out, i), format_rows(header, future.result(), with_header=True))
+                rows, spent = future.result()
+                write_chunk(chunk_path(out, i, table_format), header, rows, table_schema)
+                for key in TIMING_KEYS:
+                    timings[key] += spent[key]
                 done_runs += len(chunks[i])
                 if progress is not None:
                     progress(done_runs, sweep.n_runs)
@@ -257,8 +308,10 @@ def run_sweep(
                 _stop_now(pool)  # Ctrl-C: do not wait for the running chunks
             elif own:
                 pool.shutdown(wait=True, cancel_futures=True)
-    text = "".join(
-        chunk_path(out, i).read_text(encoding="utf-8").split("\n", 1)[1] for i in range(len(chunks))
-    )  # every chunk file starts with the same header
-    table = atomic_write_text(out / TABLE_NAME, format_rows(header, [], with_header=True) + text)
-    return SweepOutcome(table, read_table(table), ran_chunks=len(pending), skipped_chunks=len(chunks) - len(pending))
+    table = merge_chunks(
+        [chunk_path(out, i, table_format) for i in range(len(chunks))],
+        out / f"{TABLE_STEM}{SUFFIXES[table_format]}",
+        header,
+        table_schema,
+    )
+    return SweepOutcome(table, read_table(table), len(pending), len(chunks) - len(pending), timings)

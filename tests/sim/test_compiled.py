@@ -1,0 +1,271 @@
+"""The compiled loop (``sim/compiled``) is the Python loop: piece by piece, whole runs, batches.
+
+Every scenario file is run both ways in ``tests/test_scenarios.py``; here each compiled
+form is checked against the Python object it stands for on its own (readers on random
+states, controllers on random observation sequences, references at every period), then
+the driver's parts that only show in special runs (divergence, refusals and the fallback,
+the session afterwards, batches on threads). Expected values come from the Python code,
+which is the reference (its physics is tested in its own files).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import mujoco
+import numpy as np
+import pytest
+from conftest import quick_fig09
+from engines import bitwise, run_differences
+
+from wbc_mujoco.actuators.motors import IdealMotors
+from wbc_mujoco.config.parameters import apply_parameters
+from wbc_mujoco.config.scenario import Scenario, load_scenario
+from wbc_mujoco.controllers.base import ZeroController
+from wbc_mujoco.controllers.classic_wbc import IdealWbc, PidGains, PidWbc
+from wbc_mujoco.controllers.force_wbc import ForceWbc, ForceWbcGains
+from wbc_mujoco.errors import UsageError
+from wbc_mujoco.references import Constant, PiecewiseLinear, Ramp, Reference, path_through_waypoints
+from wbc_mujoco.sensing.models import IdentitySensors
+from wbc_mujoco.sensing.observation import Observation
+from wbc_mujoco.sim import compiled
+from wbc_mujoco.sim.batch import run_batch
+from wbc_mujoco.sim.loop import run_loop
+from wbc_mujoco.sim.plant import SinglePlant
+from wbc_mujoco.sim.run import run_scenario
+from wbc_mujoco.sim.session import Session
+
+numba = pytest.importorskip("numba", reason="the compiled loop needs numba (the [compiled] extra)")
+
+from wbc_mujoco.sim.compiled.controllers import control, controller_part, reference_table  # noqa: E402
+from wbc_mujoco.sim.compiled.parts import ObsLayout  # noqa: E402
+from wbc_mujoco.sim.compiled.readers import read, reader_part  # noqa: E402
+
+EPS = np.finfo(float).eps
+CHAIN = "fig05_force_wbc_k0_50.toml"
+
+
+def _vector(obs: Observation) -> np.ndarray:
+    moment = [obs.interface_moment_bus[0]] if obs.interface_moment_bus is not None else [0.0]
+    return np.concatenate([obs.position[0], obs.applied[0], obs.interface[0], moment, obs.system_com[0]])
+
+
+@pytest.mark.parametrize("name", ["fig09_xy_translation.toml", CHAIN, "fig01_ideal_actuator.toml"])
+def test_compiled_readers_read_what_the_kinds_readers_read(name: str) -> None:
+    """300 random states: position, applied and mass centre are copies (bitwise); the loads
+    are the same arithmetic except the planar 16-term resultant, which numpy sums through
+    BLAS in an order of its own: any order is within (n - 1) eps sum|terms| of any other
+    (we see bitwise equality)."""
+    scenario = load_scenario(f"scenarios/{name}")
+    kind = scenario.plant_kind
+    model = kind.compile(scenario.plant, scenario.simulation)
+    reader = kind.reader(model)
+    part, layout = reader_part(reader)
+    data = mujoco.MjData(model)
+    rng = np.random.default_rng(3)
+    for _ in range(300):
+        data.qpos[:] = model.qpos0 + rng.normal(scale=0.05, size=model.nq)
+        data.qvel[:] = rng.normal(size=model.nv)
+        data.ctrl[:] = rng.normal(scale=50.0, size=model.nu)
+        mujoco.mj_forward(model, data)
+        expected = _vector(reader.read(data.sensordata[None, :]))
+        got = np.empty(layout.size)
+        read(part.code, data.sensordata, part.f, part.i, got)
+        exact = np.r_[layout.position, layout.applied, layout.com]
+        np.testing.assert_array_equal(got[exact], expected[exact])
+        loads = np.r_[layout.interface, layout.moment]
+        bound = 15 * EPS * np.abs(expected[loads]).sum() * 16  # generous: |terms| <= 16 x |sum of them| here
+        assert np.all(np.abs(got[loads] - expected[loads]) <= bound)
+
+
+def _observations(n: int, moment: bool, count: int, seed: int) -> list[Observation]:
+    rng = np.random.default_rng(seed)
+    return [
+        Observation(
+            position=rng.normal(size=(1, n)),
+            applied=rng.normal(scale=30.0, size=(1, n)),
+            interface=rng.normal(scale=5.0, size=(1, n)),
+            interface_moment_bus=rng.normal(size=1) if moment else None,
+            system_com=rng.normal(size=(1, 2 if moment else 1)),
+        )
+        for _ in range(count)
+    ]
+
+
+PLANAR_REF = Reference((Ramp(0.6, 0.0, 1.0), Ramp(1.0, 0.0, 2.0), Constant(0.0)))
+CHAIN_REF = Reference((Ramp(1.0, 0.0, 2.0),))
+PLANAR_GAINS = ForceWbcGains(k0=(1000.0, 1000.0, 500.0), zc=(111.8, 111.8, 5.7), z0=(37.4, 40.0, 44.7))
+
+
+@pytest.mark.parametrize(
+    ("controller", "n"),
+    [
+        (ForceWbc(PLANAR_GAINS, PLANAR_REF), 3),
+        (ForceWbc(dataclasses.replace(PLANAR_GAINS, moment_axis="bus_centre"), PLANAR_REF), 3),
+        (ForceWbc(dataclasses.replace(PLANAR_GAINS, thrust_moment_in_torque_integral=True), PLANAR_REF), 3),
+        (ForceWbc(dataclasses.replace(PLANAR_GAINS, use_interface=False), PLANAR_REF), 3),
+        (ForceWbc(ForceWbcGains(k0=(50.0,), zc=(25.0,), z0=(3.16,)), CHAIN_REF), 1),
+        (IdealWbc(3.1623, CHAIN_REF), 1),
+        (PidWbc(3.1623, PidGains.triple_pole(1.0, 10.0), CHAIN_REF), 1),
+    ],
+    ids=["force_wbc", "bus_axis", "thrust_moment", "no_f0", "chain_force_wbc", "ideal_wbc", "pid_wbc"],
+)
+def test_compiled_controllers_command_what_the_controllers_command(controller: object, n: int) -> None:
+    """200 periods of random observations: every command (and wave) bitwise equal."""
+    period = 1e-3
+    layout = ObsLayout(n, 2 if n == 3 else 1, n == 3)
+    part, state, reference, waves = controller_part(controller, layout)
+    refs = reference_table(reference, 200, period)
+    controller.reset()  # type: ignore[attr-defined]
+    u, w = np.empty(n), np.empty(3 * n)
+    for k, obs in enumerate(_observations(n, n == 3, 200, seed=n)):
+        expected = controller(k * period, obs)  # type: ignore[operator]
+        control(part.code, k * period, _vector(obs), n, part.f, part.i, state, refs[k], u, w)
+        np.testing.assert_array_equal(u, expected[0])
+        if waves:
+            np.testing.assert_array_equal(w.reshape(3, n), controller.waves()[0])  # type: ignore[attr-defined]
+
+
+def test_reference_tables_are_the_signals_at_every_period() -> None:
+    """Each signal's scalar path (what a controller calls) at t = k T, bitwise, including a
+    ramp whose end is not a whole number of periods from a start that is not zero."""
+    x, y = path_through_waypoints([(0.0, 0.0), (0.5, 0.8), (1.2, -0.4)], 0.7, start_s=0.15)
+    reference = Reference(
+        (
+            Ramp(0.6, 0.3, 0.7),
+            Ramp(-1.0, 0.1, 0.0),
+            Constant(2.5),
+            PiecewiseLinear((0.0, 0.33, 1.1), (0.0, 1.0, -2.0)),
+            x,
+            y,
+        )
+    )
+    period, n = 1e-3, 2500
+    expected = np.array([reference(k * period) for k in range(n)])
+    np.testing.assert_array_equal(reference_table(reference, n, period), expected)
+
+
+def _quick(tmp_path, **values) -> Scenario:  # type: ignore[no-untyped-def]
+    return apply_parameters(load_scenario(quick_fig09(tmp_path)), values)
+
+
+@pytest.mark.parametrize(
+    ("values", "horizon_s", "quantity"),
+    [
+        ({"simulation.timestep_s": 0.006}, 2.4, "energy"),  # RK4 beyond omega dt = 2.83: the energy balance
+        ({"controller.k0x_n_per_m": 1e9}, 0.5, None),  # k0 T^2 / m0 = 20: the per-period test
+    ],
+    ids=["energy_balance", "blow_up"],
+)
+def test_a_diverging_run_stops_at_the_same_sample_for_the_same_reason(tmp_path, values, horizon_s, quantity) -> None:  # type: ignore[no-untyped-def]
+    scenario = dataclasses.replace(_quick(tmp_path, **values), horizon_s=horizon_s)
+    python = run_scenario(scenario, allow_divergence=True)
+    fast = run_scenario(scenario, allow_divergence=True, engine="compiled")
+    assert fast.meta["engine"] == "compiled"
+    assert python.diverged and 0 < python.diverged_at_s < horizon_s
+    if quantity is not None:
+        assert python.divergence_quantity == quantity
+    assert not run_differences(python, fast)
+
+
+class NoisySensors(IdentitySensors):
+    """A sensor model the compiled loop does not know (a subclass may compute differently)."""
+
+
+class CappedMotors(IdealMotors):
+    """An actuator model the compiled loop does not know."""
+
+
+def _session(scenario: Scenario, n_periods: int, **changes) -> Session:  # type: ignore[no-untyped-def]
+    kind = scenario.plant_kind
+    model = kind.compile(scenario.plant, scenario.simulation)
+    plant = SinglePlant(model)
+    reader = kind.reader(model)
+    options = {
+        "n_periods": n_periods,
+        "period_steps": 1,
+        "period_s": scenario.simulation.control_period_s,
+        "truth": kind.truth(model, plant, scenario.plant),
+    }
+    actuator = changes.pop("actuator", IdealMotors())
+    truth = changes.pop("truth", None)
+    if truth is not None:
+        options["truth"] = truth(plant)
+    return Session(plant, changes.pop("read", reader.read), actuator, **options, **changes)
+
+
+@pytest.mark.parametrize(
+    ("change", "named"),
+    [
+        ({"sensors": NoisySensors()}, "NoisySensors"),
+        ({"actuator": CappedMotors()}, "CappedMotors"),
+        ({"controller": ZeroController()}, "ZeroController"),
+        ({"truth": lambda plant: {"twice_qpos": lambda: 2.0 * plant.qpos}}, "twice_qpos"),
+        ({"read": lambda sensordata: None}, "reader"),
+    ],
+    ids=["sensor_model", "actuator_model", "controller", "truth_channel", "reader"],
+)
+def test_a_piece_without_a_compiled_form_runs_in_python_and_says_so(tmp_path, change, named) -> None:  # type: ignore[no-untyped-def]
+    scenario = _quick(tmp_path)
+    change = dict(change)
+    controller = change.pop("controller", None) or scenario.make_controller()
+    if "read" in change:  # a plain function as the reader: a real reader behind it, for the run
+        real = scenario.plant_kind.reader(scenario.plant_kind.compile(scenario.plant, scenario.simulation))
+        change["read"] = lambda sensordata: real.read(sensordata)
+    session = _session(scenario, 60, **change)
+    before = {f: getattr(session.plant.data, f).copy() for f in ("xpos", "qpos", "qvel", "qfrc_passive", "energy")}
+    note = compiled.refusal(session, controller)
+    assert note is not None and named in note
+    for field, value in before.items():  # the truth probe put the plant back as it was, bit for bit
+        np.testing.assert_array_equal(getattr(session.plant.data, field), value)
+    record = run_loop(session, controller, engine="compiled")
+    assert record.engine == "python" and named in record.engine_note
+    reference = run_loop(_session(scenario, 60, **change), controller)
+    np.testing.assert_array_equal(record.position, reference.position)
+    np.testing.assert_array_equal(record.command, reference.command)
+
+
+def test_without_numba_the_runs_fall_back_and_say_why(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    monkeypatch.setattr(compiled, "unavailable", lambda: "numba is not installed (test)")
+    scenario = dataclasses.replace(_quick(tmp_path), horizon_s=0.2)
+    single = run_scenario(scenario, engine="compiled")
+    assert single.meta["engine"] == "python" and single.meta["engine_note"] == "numba is not installed (test)"
+    assert bitwise(single, run_scenario(scenario))
+    batch = run_batch([scenario, scenario], engine="compiled")
+    assert all(t.meta["engine"] == "python" and "numba" in t.meta["engine_note"] for t in batch)
+
+
+def test_the_session_goes_on_from_where_the_compiled_loop_left_it(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    scenario = _quick(tmp_path)
+    session = _session(scenario, 120)
+    record = run_loop(session, scenario.make_controller(), engine="compiled")
+    assert record.engine == "compiled" and session.k == 120 and session.done
+    np.testing.assert_array_equal(session.observe().position, record.position[-1])
+    with pytest.raises(UsageError, match="the run is over"):
+        session.step(np.zeros((1, 3)))
+
+
+def test_a_batch_on_threads_is_the_python_batch(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    """Four dispersed variants and one that blows up, on two threads: each variant is the
+    Python Batch's (bitwise here, 1e-9 of the range asked), the diverging one stops alone.
+
+    A diverged variant of a Batch keeps stepping beside the others, so its MuJoCo warning
+    count goes on growing after its record ends; on threads it stops at its divergence,
+    as its single run does, and counts what its single run counts."""
+    base = dataclasses.replace(load_scenario(quick_fig09(tmp_path)), horizon_s=0.6)
+    variants = [
+        {},
+        {"spacecraft.appendages.left.kx_n_per_m": 8123.45678901234, "spacecraft.bus.mass_kg": 45.5},
+        {"spacecraft.appendages.right.mass_kg": 0.23, "controller.k0x_n_per_m": 1500.0},
+        {"spacecraft.bus.inertia_kgm2": 0.31, "controller.zct": 7.0},
+        {"controller.k0x_n_per_m": 1e9},
+    ]
+    scenarios = [apply_parameters(base, v) for v in variants]
+    python = run_batch(scenarios, nthread=1)
+    fast = run_batch(scenarios, nthread=2, engine="compiled")
+    assert [t.meta["engine"] for t in fast] == ["compiled"] * 5
+    assert python[-1].diverged and not any(t.diverged for t in python[:-1])
+    for a, b in zip(python[:-1], fast[:-1], strict=True):
+        assert not run_differences(a, b)
+    assert not run_differences(dataclasses.replace(python[-1], warnings=fast[-1].warnings), fast[-1])
+    assert fast[-1].warnings == run_scenario(scenarios[-1], allow_divergence=True).warnings

@@ -1,0 +1,161 @@
+"""Compiled forms of the controllers and of the reference signals they follow.
+
+Each form is its controller's ``__call__`` operation for operation, in the same order, so
+the commands are bitwise those of the Python controller given the same observation. Its
+state (integrals, previous samples, whether it has been called) lives in one float64
+array the kernel carries across calls. The reference is sampled once, before the run,
+by the signal's own scalar arithmetic (``reference_table``), for every control period.
+
+A controller of another type, or a subclass (it may compute differently), has no compiled
+form: ``controller_part`` refuses it and the run stays in Python.
+"""
+
+from __future__ import annotations
+
+from typing import Final
+
+import numpy as np
+from numba import njit
+
+from wbc_mujoco.controllers.classic_wbc import IdealWbc, PidWbc
+from wbc_mujoco.controllers.force_wbc import ForceWbc
+from wbc_mujoco.references import Constant, PiecewiseLinear, Ramp, Reference
+from wbc_mujoco.sim.compiled.parts import ObsLayout, Part, Refusal
+
+__all__ = ["FORCE_WBC", "IDEAL_WBC", "PID_WBC", "control", "controller_part", "reference_table"]
+
+FORCE_WBC: Final = 0
+IDEAL_WBC: Final = 1
+PID_WBC: Final = 2
+
+
+def _ramp(signal: Ramp, t: np.ndarray) -> np.ndarray:
+    """Ramp.__call__'s scalar path (the one a controller takes each period), elementwise."""
+    end = signal.start_s + signal.duration_s
+    out = np.full(t.shape, float(signal.amplitude))
+    moving = (t >= signal.start_s) & (t < end)
+    if signal.duration_s != 0.0:
+        out[moving] = signal.amplitude * ((t[moving] - signal.start_s) / signal.duration_s)
+    out[t < signal.start_s] = 0.0
+    return out
+
+
+def reference_table(reference: Reference, n_periods: int, period_s: float) -> np.ndarray:
+    """(n_periods, n_axes) r(k T), exactly as ``reference(k * T)`` gives it each period."""
+    t = np.arange(n_periods) * period_s  # float(k) * T, as the loop's k * period_s
+    columns = []
+    for axis, signal in enumerate(reference.axes):
+        if type(signal) is Ramp:
+            columns.append(_ramp(signal, t))
+        elif type(signal) is Constant:
+            columns.append(np.full(t.shape, float(signal.value)))
+        elif type(signal) is PiecewiseLinear:  # np.interp runs the same C loop for one x or many
+            columns.append(np.interp(t, signal.times_s, signal.values))
+        else:
+            raise Refusal(f"reference axis {axis}: the signal {type(signal).__name__} has no compiled form")
+    return np.ascontiguousarray(np.column_stack(columns), dtype=np.float64)
+
+
+def controller_part(controller: object, layout: ObsLayout) -> tuple[Part, np.ndarray, Reference, bool]:
+    """(the compiled form, its initial state, the reference it follows, whether it has waves)."""
+    n = layout.n
+    if type(controller) is ForceWbc:
+        g = controller.gains
+        if len(g.k0) != n:
+            raise Refusal(f"ForceWbc has {len(g.k0)} axes, the observation {n}")
+        # the constants exactly as ForceWbc.__init__ derives them from its gains
+        k0 = np.array(g.k0)
+        inv_zc = 1.0 / np.array(g.zc)
+        inv_z0 = 1.0 / np.array(g.z0) if g.use_interface else np.zeros(n)
+        switches = [int(g.moment_axis == "bus_centre" and layout.moment_bus), int(g.thrust_moment_in_torque_integral)]
+        if switches[1] and n != 3:
+            raise Refusal("the thrust-moment variant of ForceWbc needs the planar axes (x, y, theta)")
+        state = np.zeros(3 * n + 2)  # int f_c, int f_0, f_0 previous, t previous, called
+        return Part.of(FORCE_WBC, np.concatenate([k0, inv_zc, inv_z0]), switches), state, controller.reference, True
+    if type(controller) in (IdealWbc, PidWbc):
+        if n != 1:
+            raise Refusal(f"{type(controller).__name__} is a 1-D chain controller, the observation has {n} axes")
+        z = controller.impedance_ns_per_m
+        if type(controller) is IdealWbc:
+            return Part.of(IDEAL_WBC, [z], []), np.zeros(4), controller.reference, False
+        pid = controller.pid
+        return Part.of(PID_WBC, [z, pid.kp, pid.ki, pid.kd], []), np.zeros(8), controller.reference, False
+    raise Refusal(f"the controller {type(controller).__name__} has no compiled form")
+
+
+@njit(nogil=True, cache=True)
+def _force_wbc(t, obs, n, f, i, s, r, u, waves):  # type: ignore[no-untyped-def]
+    # s: int_fc [0, n), int_f0 [n, 2n), f0_prev [2n, 3n), t_prev 3n, called 3n + 1
+    bus_axis, thrust_moment = i[0], i[1]
+    dt = t - s[3 * n]
+    called = s[3 * n + 1] != 0.0
+    for q in range(n):
+        f0 = obs[2 * n + q]
+        if bus_axis and q == n - 1:
+            f0 = obs[3 * n]  # M0 about the bus centre
+        if called:
+            load = obs[n + q]
+            if thrust_moment and q == 2:
+                arm0 = obs[0] - obs[3 * n + 1]
+                arm1 = obs[1] - obs[3 * n + 2]
+                load = load + (arm0 * obs[n + 1] - arm1 * obs[n])
+            s[q] += load * dt
+            s[n + q] += 0.5 * dt * (f0 + s[2 * n + q])
+        else:
+            s[q] = 0.0
+            s[n + q] = 0.0
+        s[2 * n + q] = f0
+    s[3 * n] = t
+    s[3 * n + 1] = 1.0
+    for q in range(n):
+        q0 = obs[q]
+        b = 0.5 * (q0 - s[q] * f[n + q] + s[n + q] * f[2 * n + q])
+        c = 0.5 * r[q] + b
+        waves[q] = q0 - b
+        waves[n + q] = b
+        waves[2 * n + q] = c
+        u[q] = f[q] * (c - q0)
+
+
+@njit(nogil=True, cache=True)
+def _wave_outer(t, obs, z, r, s):  # type: ignore[no-untyped-def]
+    """c = r/2 + b, b = (x0 - int f0 dt / Z) / 2; s: int_f0, f0_prev, t_prev, called."""
+    f0 = obs[2]
+    if s[3] != 0.0:
+        s[0] += 0.5 * (t - s[2]) * (f0 + s[1])
+    else:
+        s[0] = 0.0
+    s[1] = f0
+    s[2] = t
+    s[3] = 1.0
+    b = 0.5 * (obs[0] - s[0] / z)
+    return 0.5 * r[0] + b
+
+
+@njit(nogil=True, cache=True)
+def _pid_wbc(t, obs, f, s, r, u):  # type: ignore[no-untyped-def]
+    # s: outer loop [0, 4), int_e 4, e_prev 5, t_prev 6, called 7
+    c = _wave_outer(t, obs, f[0], r, s)
+    e = c - obs[0]
+    if s[7] != 0.0:
+        dt = t - s[6]
+        s[4] += e * dt
+        de = (e - s[5]) / dt
+    else:
+        s[4] = 0.0
+        de = 0.0
+    s[5] = e
+    s[6] = t
+    s[7] = 1.0
+    u[0] = f[1] * e + f[2] * s[4] + f[3] * de
+
+
+@njit(nogil=True, cache=True)
+def control(code, t, obs, n, f, i, s, r, u, waves):  # type: ignore[no-untyped-def]
+    """The command u (n,) of controller ``code`` at time t; its state s is updated."""
+    if code == FORCE_WBC:
+        _force_wbc(t, obs, n, f, i, s, r, u, waves)
+    elif code == IDEAL_WBC:
+        u[0] = _wave_outer(t, obs, f[0], r, s)
+    else:
+        _pid_wbc(t, obs, f, s, r, u)

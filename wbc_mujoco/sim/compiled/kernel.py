@@ -1,0 +1,119 @@
+"""The compiled closed loop: control periods of one simulation, with no Python in between.
+
+``run_segment`` runs periods k .. k_end - 1 of one simulation exactly as
+``sim/loop.run_loop`` drives a ``Session`` of a ``SinglePlant``: the controller's command
+from the current observation, the actuator model writes it, the plant advances over the
+period, the sensors are made current and read, and the sample is recorded with the
+ground-truth channels. It stops early at the first sample that fails the health monitor's
+per-period test (a non-finite interface load or a bus coordinate at or beyond the
+divergence limit), so that the Python side (``loop.py``) can judge that sample with the
+very checks of ``sim/health.py``, as it does at every sample where those checks look at
+MuJoCo's warnings and the energy balance.
+
+Recorded per sample k (rows of arrays the caller owns): the observation vector, the
+truth columns and, for the energy balance, the actuator lengths; per period: the command,
+the waves (a, b, c of a wave controller) and the held ctrl.
+"""
+
+from __future__ import annotations
+
+from typing import Final
+
+import numpy as np
+from numba import njit
+
+from wbc_mujoco.sim.compiled.capi import advance, sense
+from wbc_mujoco.sim.compiled.controllers import control
+from wbc_mujoco.sim.compiled.readers import read
+
+__all__ = ["IDEAL_MOTORS", "KINEMATIC", "TRUTH_FIELDS", "run_segment"]
+
+IDEAL_MOTORS: Final = 0  # ctrl = command, held over the period
+KINEMATIC: Final = 1  # mocap body's x = command, held over the period
+# the MjData fields a truth column may be gathered from, by code; "energy_total" is the
+# sum of data.energy (potential + kinetic), as energy.sum(axis=1)
+TRUTH_FIELDS: Final = ("xpos", "qpos", "qvel", "qfrc_passive", "energy", "energy_total")
+
+# cfg: the loop's integers
+CFG_N, CFG_STEPS, CFG_INTEGRATOR, CFG_ENERGY, CFG_BALANCE, CFG_WAVES = range(6)
+CFG_SIZE: Final = 6
+
+
+@njit(nogil=True, cache=True)
+def _record(k, obs, obs_rec, xpos, qpos, qvel, qfrc, energy, tfield, tindex, truth_rec, balance, act_len, len_rec):  # type: ignore[no-untyped-def]
+    for j in range(obs.size):
+        obs_rec[k, j] = obs[j]
+    for j in range(tfield.size):
+        field = tfield[j]
+        idx = tindex[j]
+        if field == 0:
+            v = xpos[idx]
+        elif field == 1:
+            v = qpos[idx]
+        elif field == 2:
+            v = qvel[idx]
+        elif field == 3:
+            v = qfrc[idx]
+        elif field == 4:
+            v = energy[idx]
+        else:
+            v = 0.0
+            for e in range(energy.size):
+                v += energy[e]
+        truth_rec[k, j] = v
+    if balance:
+        for j in range(act_len.size):
+            len_rec[k, j] = act_len[j]
+
+
+@njit(nogil=True, cache=True)
+def _healthy(obs, n, limit):  # type: ignore[no-untyped-def]
+    """The health monitor's per-period test: max |q| < limit and a finite interface sum."""
+    total = 0.0
+    for q in range(n):
+        if not abs(obs[q]) < limit:  # NaN fails too
+            return False
+        total += obs[2 * n + q]
+    return np.isfinite(total)
+
+
+@njit(nogil=True, cache=True)
+def run_segment(  # type: ignore[no-untyped-def]
+    m, d, k, k_end, cfg, limit, period_s,
+    sd, ctrl, mocap, act_len, xpos, qpos, qvel, qfrc, energy,
+    rcode, rf, ri, ccode, cf, ci, cstate, refs, acode, ai, tfield, tindex,
+    obs_rec, cmd_rec, wave_rec, truth_rec, len_rec, held_rec,
+):  # fmt: skip
+    """Run periods k .. k_end - 1; returns the sample it stopped at (k_end, or the first
+    sample that failed the per-period health test). Sample k is (re)recorded first."""
+    n = cfg[CFG_N]
+    steps, integrator, energy_on = cfg[CFG_STEPS], cfg[CFG_INTEGRATOR], cfg[CFG_ENERGY] != 0
+    balance, waves_on = cfg[CFG_BALANCE] != 0, cfg[CFG_WAVES] != 0
+    obs = np.empty(obs_rec.shape[1])
+    u = np.empty(n)
+    w = np.empty(3 * n)
+    read(rcode, sd, rf, ri, obs)
+    _record(k, obs, obs_rec, xpos, qpos, qvel, qfrc, energy, tfield, tindex, truth_rec, balance, act_len, len_rec)
+    while k < k_end:
+        control(ccode, k * period_s, obs, n, cf, ci, cstate, refs[k], u, w)
+        for q in range(n):
+            cmd_rec[k, q] = u[q]
+        if waves_on:
+            for q in range(3 * n):
+                wave_rec[k, q] = w[q]
+        if acode == IDEAL_MOTORS:
+            for q in range(n):
+                ctrl[q] = u[q]
+        else:
+            mocap[3 * ai[0]] = u[0]
+        advance(m, d, steps, integrator)
+        if balance:
+            for j in range(ctrl.size):
+                held_rec[k, j] = ctrl[j]
+        k += 1
+        sense(m, d, energy_on)
+        read(rcode, sd, rf, ri, obs)
+        _record(k, obs, obs_rec, xpos, qpos, qvel, qfrc, energy, tfield, tindex, truth_rec, balance, act_len, len_rec)
+        if not _healthy(obs, n, limit):
+            return k
+    return k

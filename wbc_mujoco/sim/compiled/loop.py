@@ -1,0 +1,167 @@
+"""The compiled backend of ``run_loop``: the same session, controller and record, the
+control periods run by ``kernel.run_segment``.
+
+``plan`` checks that every piece of the session has a compiled form (the plant is one
+``SinglePlant``; the sensor model, the kind's reader, the actuator model, the controller,
+its reference signals and the truth channels are of types the kernel implements) and
+raises ``Refusal`` naming the first that has none; the caller then runs the Python loop.
+
+``run_compiled`` resets the session and the controller as ``run_loop`` does, then runs
+the kernel in segments that end where the health monitor looks at MuJoCo's warnings and
+the energy balance (every ``WARNING_CHECK_PERIODS`` periods and at the horizon), or at a
+sample that fails its per-period test. There the session's own ``HealthMonitor`` judges
+the sample, so divergence is detected at the same sample, with the same reason, as in
+Python. The kernel writes the samples the monitor keeps for the energy balance (actuator
+lengths, held ctrl) into the monitor's own arrays.
+
+The controller object is not advanced: its state lives in the kernel during the run (a
+``WaveTap`` gets the waves the kernel computed).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from wbc_mujoco.actuators.kinematic import KinematicActuator
+from wbc_mujoco.actuators.motors import IdealMotors
+from wbc_mujoco.controllers.base import Controller
+from wbc_mujoco.sensing.models import IdentitySensors
+from wbc_mujoco.sensing.observation import Observation
+from wbc_mujoco.sim.compiled import kernel as kn
+from wbc_mujoco.sim.compiled.controllers import controller_part, reference_table
+from wbc_mujoco.sim.compiled.parts import ObsLayout, Part, Refusal
+from wbc_mujoco.sim.compiled.readers import reader_part
+from wbc_mujoco.sim.compiled.truth import TruthGather, probe_truth
+from wbc_mujoco.sim.health import WARNING_CHECK_PERIODS
+from wbc_mujoco.sim.loop import PROGRESS_UPDATES, LoopRecord, Progress
+from wbc_mujoco.sim.plant import SinglePlant
+from wbc_mujoco.sim.session import Session
+from wbc_mujoco.sim.taps import WaveTap
+
+__all__ = ["Plan", "plan", "run_compiled"]
+
+
+@dataclass
+class Plan:
+    """Everything the kernel needs, checked (see ``plan``)."""
+
+    controller: Controller  # what to reset (the tap, if there is one)
+    tap: WaveTap | None
+    layout: ObsLayout
+    reader: Part
+    control: Part
+    state: np.ndarray
+    refs: np.ndarray
+    actuator: Part
+    truth: TruthGather
+    cfg: np.ndarray
+
+
+def _actuator(session: Session, n: int) -> Part:
+    actuator = session.actuator
+    if type(actuator) is IdealMotors:
+        if session.plant.ctrl.shape[1] != n:
+            raise Refusal(f"IdealMotors drives {session.plant.ctrl.shape[1]} ctrl with a {n}-axis command")
+        return Part.of(kn.IDEAL_MOTORS, [], [])
+    if type(actuator) is KinematicActuator:
+        if n != 1:
+            raise Refusal("the kinematic actuator takes a 1-axis command")
+        return Part.of(kn.KINEMATIC, [], [actuator.mocap_index])
+    raise Refusal(f"the actuator model {type(actuator).__name__} has no compiled form")
+
+
+def plan(session: Session, controller: Controller) -> Plan:
+    """The kernel's inputs for this session and controller, or ``Refusal`` with the reason."""
+    plant = session.plant
+    if type(plant) is not SinglePlant:
+        raise Refusal(f"the plant is a {type(plant).__name__}; the compiled loop runs one SinglePlant each")
+    if type(session.sensors) is not IdentitySensors:
+        raise Refusal(f"the sensor model {type(session.sensors).__name__} has no compiled form")
+    reader = getattr(session.read, "__self__", None)
+    if reader is None or getattr(session.read, "__func__", None) is not getattr(type(reader), "read", None):
+        raise Refusal("the session's reader is not a kind's reader object's read method")
+    reader_form, layout = reader_part(reader)
+    tap = controller if isinstance(controller, WaveTap) else None
+    inner = tap.controller if tap is not None else controller
+    control, state, reference, waves = controller_part(inner, layout)
+    refs = reference_table(reference, session.n_periods, session.period_s)
+    if refs.shape[1] != layout.n:
+        raise Refusal(f"the reference has {refs.shape[1]} axes, the controller {layout.n}")
+    actuator = _actuator(session, layout.n)
+    truth = probe_truth(plant.data, session.channels)
+    integrator = int(plant.model.opt.integrator)
+    energy = int(bool(plant.model.opt.enableflags & mujoco.mjtEnableBit.mjENBL_ENERGY))
+    cfg = np.array([layout.n, session.period_steps, integrator, energy, 0, int(waves)], np.int64)
+    return Plan(controller, tap, layout, reader_form, control, state, refs, actuator, truth, cfg)
+
+
+def _observation(row: np.ndarray, layout: ObsLayout) -> Observation:
+    return Observation(
+        position=row[None, layout.position].copy(),
+        applied=row[None, layout.applied].copy(),
+        interface=row[None, layout.interface].copy(),
+        interface_moment_bus=row[None, layout.moment].copy() if layout.moment_bus else None,
+        system_com=row[None, layout.com].copy(),
+    )
+
+
+def run_compiled(session: Session, controller: Controller, progress: Progress | None = None) -> LoopRecord:
+    """``run_loop`` with the periods in compiled code (``Refusal`` if a piece has none)."""
+    p = plan(session, controller)
+    p.controller.reset()
+    session.reset()
+    health = session.health
+    assert health is not None
+    plant: SinglePlant = session.plant  # type: ignore[assignment]
+    d, lay, n_periods = plant.data, p.layout, session.n_periods
+    n = lay.n
+    obs_rec = np.full((n_periods + 1, lay.size), np.nan)
+    cmd_rec = np.full((n_periods, n), np.nan)
+    wave_rec = np.full((n_periods, 3 * n) if p.cfg[kn.CFG_WAVES] else (1, 3 * n), np.nan)
+    truth_rec = np.full((n_periods + 1, p.truth.field.size), np.nan)
+    balance = health.balance is not None and health.held is not None
+    p.cfg[kn.CFG_BALANCE] = int(balance)
+    len_rec = health.balance.lengths[:, 0, :] if balance else np.zeros((1, 1))  # type: ignore[union-attr]
+    held_rec = health.held[:, 0, :] if balance else np.zeros((1, 1))  # type: ignore[index]
+    live = (d.sensordata, d.ctrl, d.mocap_pos.reshape(-1), d.actuator_length)
+    live += (d.xpos.reshape(-1), d.qpos, d.qvel, d.qfrc_passive, d.energy)
+    parts: tuple[Any, ...] = (p.reader.code, p.reader.f, p.reader.i, p.control.code, p.control.f, p.control.i)
+    parts += (p.state, p.refs, p.actuator.code, p.actuator.i, p.truth.field, p.truth.index)
+    records = (obs_rec, cmd_rec, wave_rec, truth_rec, len_rec, held_rec)
+    m_ptr, d_ptr, limit = plant.model._address, d._address, float(session.divergence_limit)
+    every = max(1, n_periods // PROGRESS_UPDATES)
+    k, last = 0, n_periods
+    while k < n_periods:
+        if health.all_diverged:
+            last = k
+            break
+        k_end = min(n_periods, (k // WARNING_CHECK_PERIODS + 1) * WARNING_CHECK_PERIODS)
+        stop = kn.run_segment(m_ptr, d_ptr, k, k_end, p.cfg, limit, session.period_s, *live, *parts, *records)
+        obs = _observation(obs_rec[stop], lay)
+        session.advanced_to(stop, obs)
+        health.check(stop, obs)
+        if progress is not None and stop // every > k // every:
+            progress(stop / n_periods)
+        k = stop
+    rows = last + 1
+    if p.tap is not None:
+        p.tap.keep(wave_rec[:last].reshape(last, 1, 3, n))
+    return LoopRecord(
+        time_s=np.arange(rows) * session.period_s,
+        position=obs_rec[:rows, None, lay.position],
+        applied=obs_rec[:rows, None, lay.applied],
+        interface=obs_rec[:rows, None, lay.interface],
+        interface_moment_bus=obs_rec[:rows, None, lay.moment] if lay.moment_bus else None,
+        command=cmd_rec[:last, None, :],
+        truth=p.truth.split(truth_rec[:rows]),
+        diverged_index=health.diverged_index,
+        divergence_reason=health.reasons,
+        period_s=session.period_s,
+        divergence_quantity=health.quantities,
+        warnings=session.warnings(),
+        engine="compiled",
+    )

@@ -1,0 +1,82 @@
+"""What the compiled kernel is given for each piece of the loop: a code and its numbers.
+
+The kernel (``kernel.py``) switches on small integer codes, one per compiled form of a
+reader, a controller or an actuator model, and each form takes its constants from a
+float64 and an int64 array. Keeping the kernel's signature fixed this way lets numba cache
+one compiled kernel on disk for every combination, instead of one per combination and per
+process.
+
+The observation travels through the kernel as one float64 vector, laid out as
+
+    [position (n) | applied (n) | interface (n) | moment about the bus centre (1) | system com (ncom)]
+
+``Layout`` gives the offsets; the moment slot is there for every kind, used where the
+kind's observation has one.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["ObsLayout", "Part", "Refusal"]
+
+
+class Refusal(Exception):
+    """A piece of the loop has no compiled form; the message says which and why."""
+
+
+@dataclass(frozen=True)
+class Part:
+    """One compiled form's selection and constants.
+
+    Attributes:
+        code: which compiled form the kernel runs.
+        f: its float64 constants.
+        i: its int64 constants.
+    """
+
+    code: int
+    f: np.ndarray
+    i: np.ndarray
+
+    @staticmethod
+    def of(code: int, f: list[float] | np.ndarray, i: list[int] | np.ndarray) -> Part:
+        f_arr = np.ascontiguousarray(f, dtype=np.float64).reshape(-1)
+        i_arr = np.ascontiguousarray(i, dtype=np.int64).reshape(-1)
+        # numba wants a non-empty array to type; a 1-element pad is never read
+        return Part(code, f_arr if f_arr.size else np.zeros(1), i_arr if i_arr.size else np.zeros(1, np.int64))
+
+
+@dataclass(frozen=True)
+class ObsLayout:
+    """Offsets of the observation vector for n axes and ncom mass-centre coordinates."""
+
+    n: int
+    ncom: int
+    moment_bus: bool
+
+    @property
+    def position(self) -> slice:
+        return slice(0, self.n)
+
+    @property
+    def applied(self) -> slice:
+        return slice(self.n, 2 * self.n)
+
+    @property
+    def interface(self) -> slice:
+        return slice(2 * self.n, 3 * self.n)
+
+    @property
+    def moment(self) -> int:
+        return 3 * self.n
+
+    @property
+    def com(self) -> slice:
+        return slice(3 * self.n + 1, 3 * self.n + 1 + self.ncom)
+
+    @property
+    def size(self) -> int:
+        return 3 * self.n + 1 + self.ncom
