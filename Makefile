@@ -6,7 +6,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 export MUJOCO_GL ?= disable
 
-.PHONY: run demo test lint format models bench step-cost bench-logging montecarlo convergence lock clean
+.PHONY: run demo test lint format models bench step-cost bench-logging montecarlo convergence accuracy lock clean
 
 # constraints.txt pins every package to the versions the suite was last run with (see the
 # README, "Dependencies"), so a fresh install next month gets the same, working set.
@@ -38,7 +38,7 @@ format: $(STAMP)
 models: $(STAMP)  ## regenerate models/*.xml from the scenario parameters
 	$(BIN)/wbc-mujoco models
 
-bench: $(STAMP)  ## the README benchmark figures (about 12 min on 2 cores, most of it the 1000-run Monte Carlo)
+bench: $(STAMP)  ## the README benchmark figures (compiled engine; about 10 min on 2 cores, most of it the 1000-run Monte Carlo)
 	$(BIN)/python benchmarks/run.py --json out/bench.json
 
 step-cost: $(STAMP)  ## where a closed-loop step's time goes
@@ -52,6 +52,9 @@ montecarlo: $(STAMP)  ## 1000-run Monte Carlo of Fig. 9 -> out/fig09_montecarlo/
 
 convergence: $(STAMP)  ## Fig. 9 metrics at 1, 0.5 and 0.25 ms
 	$(BIN)/python benchmarks/convergence.py
+
+accuracy: $(STAMP)  ## Fig. 9 metrics with Euler, implicitfast and RK4 at larger steps against RK4 at 1 ms
+	$(BIN)/python benchmarks/accuracy.py --json out/accuracy.json
 
 lock:  ## re-resolve the newest releases the pyproject ranges allow into constraints.txt (then run make test)
 	rm -rf .lock-venv

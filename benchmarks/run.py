@@ -19,6 +19,8 @@ Keys (the issue's, all ratios from this one run):
   through ``run_sweep`` with the compiled engine and the default process pool;
   ``montecarlo_floor_ratio`` = wall / (runs x steps x bare / cores); ``analysis_share``: the
   eigen-analysis' share of the chunks' time (``montecarlo_timings_s`` has them all);
+* ``dask_scaling``: the throughput of ``--dask-runs`` Monte Carlo runs on a Dask
+  ``LocalCluster`` of N = cores single-threaded workers over N x that of one worker;
 * ``cores``, and the machine's load average before and after.
 
 Timings interleave their cases and take medians over repeats: a shared machine moves
@@ -74,6 +76,21 @@ def interleaved(cases: dict[str, Callable[[], float]], repeats: int) -> dict[str
     return {name: statistics.median(v) for name, v in samples.items()}
 
 
+def dask_throughput(sweep: object, workers: int) -> float:
+    """Runs per second of a sweep on a LocalCluster of single-threaded worker processes
+    (the cluster's start-up is not counted)."""
+    from distributed import Client, LocalCluster
+
+    with (
+        LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster,
+        Client(cluster) as client,
+        tempfile.TemporaryDirectory() as tmp,
+    ):
+        start = time.perf_counter()
+        run_sweep(sweep, Path(tmp) / "mc", executor=client.get_executor(), engine="compiled")  # type: ignore[arg-type]
+        return sweep.n_runs / (time.perf_counter() - start)  # type: ignore[attr-defined]
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", type=Path, metavar="PATH", help="also write the figures here")
@@ -81,6 +98,7 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--steps", type=int, default=5000, help="steps per timing of the single-run cases")
     parser.add_argument("--batch-horizon", type=float, default=1.0, help="simulated s per batch timing")
+    parser.add_argument("--dask-runs", type=int, default=64, metavar="N", help="0 skips the Dask scaling")
     args = parser.parse_args()
     missing = unavailable()
     if missing is not None:
@@ -193,6 +211,15 @@ def main() -> None:
             f"({cores} worker processes, compiled), {settled} settled; "
             f"{results['montecarlo_floor_ratio']:.2f} x the floor; eigen-analysis "
             f"{100 * results['analysis_share']:.1f} % of the chunks' time"  # type: ignore[operator]
+        )
+    if args.dask_runs > 0:
+        subset = dataclasses.replace(sweep, values=sweep.values[: args.dask_runs], chunk_size=8)
+        per_s = {workers: dask_throughput(subset, workers) for workers in (1, cores)}
+        results["dask_scaling"] = per_s[cores] / (cores * per_s[1])
+        results["dask_runs_per_s"] = {f"{w}_workers": v for w, v in per_s.items()}
+        print(
+            f"  Dask LocalCluster, {subset.n_runs} runs: {per_s[1]:.2f} runs/s on 1 worker, {per_s[cores]:.2f} on "
+            f"{cores}: {results['dask_scaling']:.2f} of {cores} x one worker"
         )
     results["load_average"] = {"before": load_before, "after": os.getloadavg()}
     results["machine"] = {"cpu": cpu_name(), "python": platform.python_version(), "mujoco": mujoco.__version__}

@@ -250,3 +250,28 @@ def test_an_unsupported_rerun_is_named_with_its_version(
     err = capsys.readouterr().err.strip().splitlines()
     assert out.exists() and not rrd.exists()
     assert len(err) == 1 and "rerun-sdk 0.47.0 is installed" in err[0] and "rerun-sdk<0.47" in err[0]
+
+
+def test_run_engine_compiled_says_which_loop_ran(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """--engine compiled: the JSON's run.engine says "compiled" and the metrics are the
+    Python loop's; where the compiled loop cannot run, stderr says why and the Python loop runs."""
+    from wbc_mujoco import cli as cli_module
+    from wbc_mujoco.sim import compiled
+
+    outputs = {engine: tmp_path / f"{engine}.json" for engine in ("python", "compiled")}
+    for engine, out in outputs.items():
+        args = ["run", str(FIG09), "--horizon", "3", "--no-progress", "--engine", engine, "--json", str(out)]
+        assert cli_module.main(args) == 0
+    python, fast = (json.loads(p.read_text()) for p in outputs.values())
+    assert python["run"]["engine"] == "python"
+    assert fast["run"]["engine"] == ("compiled" if compiled.unavailable() is None else "python")
+    assert fast["metrics"] == python["metrics"]
+    capsys.readouterr()
+    monkeypatch.setattr(compiled, "unavailable", lambda: "numba is not installed (test)")
+    out = tmp_path / "fallback.json"
+    args = ["run", str(FIG09), "--horizon", "3", "--no-progress", "--engine", "compiled", "--json", str(out)]
+    assert cli_module.main(args) == 0
+    assert "note: fig09_xy_translation: ran the Python loop: numba is not installed (test)" in capsys.readouterr().err
+    assert json.loads(out.read_text())["run"]["engine"] == "python"

@@ -269,3 +269,19 @@ def test_a_batch_on_threads_is_the_python_batch(tmp_path) -> None:  # type: igno
         assert not run_differences(a, b)
     assert not run_differences(dataclasses.replace(python[-1], warnings=fast[-1].warnings), fast[-1])
     assert fast[-1].warnings == run_scenario(scenarios[-1], allow_divergence=True).warnings
+
+
+def test_an_edit_of_any_compiled_source_clears_the_kernel_cache(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    """numba keys a cached function on its own file; the kernel inlines other files' code."""
+    from wbc_mujoco.sim.compiled.parts import clear_stale_cache
+
+    (tmp_path / "kernel.py").write_text("x = 1\n")
+    (tmp_path / "readers.py").write_text("y = 1\n")
+    cache = tmp_path / "__pycache__"
+    cache.mkdir()
+    (cache / "kernel.run_segment-1.py311.nbi").write_bytes(b"old")
+    assert clear_stale_cache(tmp_path) and not list(cache.glob("*.nbi"))
+    (cache / "kernel.run_segment-1.py311.nbi").write_bytes(b"new")
+    assert not clear_stale_cache(tmp_path) and list(cache.glob("*.nbi"))  # nothing changed: kept
+    (tmp_path / "readers.py").write_text("y = 2\n")  # another file than the kernel's
+    assert clear_stale_cache(tmp_path) and not list(cache.glob("*.nbi"))

@@ -59,6 +59,7 @@ BAD = [
     ('[grid]\n"controller.k0x_n_per_m" = []\n', "must be a non-empty list"),
     ("chunk = 3\n", "chunk = 3: unknown field; did you mean 'chunk_size'? allowed: title, base, horizon_s"),
     ("", "grid/montecarlo = []: give exactly one"),
+    ('analysis = "yes"\n[grid]\n"controller.k0x_n_per_m" = [1.0]\n', "analysis = 'yes': must be true or false"),
 ]
 
 
@@ -151,3 +152,25 @@ def test_ctrl_c_stops_a_sweep_at_once_and_keeps_the_finished_chunks(tmp_path: Pa
     done = sorted((out / "chunks").glob("*.csv"))
     assert 1 <= len(done) < 12 and not (out / "results.csv").exists()
     assert all(p.read_text().count("\n") == 2 for p in done)  # header + one whole row each
+
+
+def test_sweep_to_parquet_with_the_compiled_engine(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """--table-format parquet writes results.parquet (and no CSV); --engine compiled runs the
+    compiled loop, or says on stderr why it could not (numba absent), and the table is the same."""
+    path = _sweep(tmp_path, 'horizon_s = 0.15\nchunk_size = 1\n[grid]\n"controller.k0y_n_per_m" = [900.0, 1100.0]\n')
+    out = tmp_path / "out"
+    args = ["sweep", str(path), "--out", str(out), "--workers", "1", "--no-progress"]
+    assert main([*args, "--engine", "compiled", "--table-format", "parquet"]) == EXIT_OK
+    assert (out / "results.parquet").is_file() and not (out / "results.csv").exists()
+    rows = read_table(out / "results.parquet")
+    assert [r["controller.k0y_n_per_m"] for r in rows] == [900.0, 1100.0]
+    err = capsys.readouterr().err
+    try:
+        import numba  # noqa: F401
+    except ImportError:
+        assert "the runs use the Python loop: numba is not installed" in err
+    else:
+        assert "Python loop" not in err
+    python = tmp_path / "python"
+    assert main(["sweep", str(path), "--out", str(python), "--workers", "1", "--no-progress"]) == EXIT_OK
+    assert rows == read_table(python / "results.csv")

@@ -155,9 +155,11 @@ def run_chunk_timed(
         start = time.perf_counter()
         trajectories = run_batch(variants, nthread=nthread, engine=engine)
         timings["simulate_s"] += time.perf_counter() - start
-        start = time.perf_counter()
-        stabilities = _analyses(variants) if sweep.analysis else [None] * len(variants)
-        timings["analysis_s"] += time.perf_counter() - start
+        stabilities: list[StabilityResult | None] = [None] * len(variants)
+        if sweep.analysis:
+            start = time.perf_counter()
+            stabilities = _analyses(variants)
+            timings["analysis_s"] += time.perf_counter() - start
         start = time.perf_counter()
         for run, traj, stability in zip(members, trajectories, stabilities, strict=True):
             rows[run] = _row(run, sweep.values[run], traj, stability, scenarios[run].plant_kind)

@@ -24,6 +24,8 @@ import llvmlite.binding as llvm
 import mujoco
 from numba import njit, types
 
+from wbc_mujoco.sim.compiled.parts import clear_stale_cache  # noqa: F401  (before any cached function loads)
+
 __all__ = ["INTEGRATOR_CODES", "advance", "library_path", "sense", "step_many"]
 
 _PTR = types.uintp

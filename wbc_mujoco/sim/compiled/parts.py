@@ -16,11 +16,46 @@ kind's observation has one.
 
 from __future__ import annotations
 
+import hashlib
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
-__all__ = ["ObsLayout", "Part", "Refusal"]
+__all__ = ["ObsLayout", "Part", "Refusal", "clear_stale_cache"]
+
+_HERE = Path(__file__).resolve().parent
+_STAMP = "wbc-compiled-sources.sha256"
+
+
+def clear_stale_cache(here: Path = _HERE) -> bool:
+    """Drop numba's on-disk cache of this package when any of its sources changed.
+
+    numba keys a cached function on its own file only, and the kernel inlines the readers
+    and controllers of other files: an edit there would leave a stale kernel in the cache.
+    A stamp of every source's hash beside the cache makes any edit clear it all (numba
+    then compiles afresh, once). Returns whether it cleared anything.
+    """
+    digest = hashlib.sha256(b"".join(p.read_bytes() for p in sorted(here.glob("*.py")))).hexdigest()
+    cache = here / "__pycache__"
+    stamp = cache / _STAMP
+    try:
+        if stamp.read_text(encoding="ascii") == digest:
+            return False
+    except OSError:
+        pass
+    try:
+        cache.mkdir(exist_ok=True)
+        stale = [*cache.glob("*.nbi"), *cache.glob("*.nbc")]
+        for path in stale:
+            path.unlink(missing_ok=True)
+        stamp.write_text(digest, encoding="ascii")
+    except OSError:  # a read-only install: numba caches elsewhere, and its sources do not change
+        return False
+    return bool(stale)
+
+
+clear_stale_cache()
 
 
 class Refusal(Exception):
