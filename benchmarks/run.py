@@ -79,10 +79,17 @@ def interleaved(cases: dict[str, Callable[[], float]], repeats: int) -> dict[str
 def dask_throughput(sweep: object, workers: int) -> float:
     """Runs per second of a sweep on a LocalCluster of single-threaded worker processes
     (the cluster's start-up is not counted)."""
+    import logging
+
     from distributed import Client, LocalCluster
 
+    from wbc_mujoco.studies.pool import single_threaded_blas
+
     with (
-        LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster,
+        single_threaded_blas(),  # as the default process pool's workers
+        LocalCluster(
+            n_workers=workers, threads_per_worker=1, dashboard_address=None, silence_logs=logging.ERROR
+        ) as cluster,
         Client(cluster) as client,
         tempfile.TemporaryDirectory() as tmp,
     ):

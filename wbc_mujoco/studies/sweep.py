@@ -22,9 +22,6 @@ controller gains linearises the plant once); a sweep file may switch it off
 from __future__ import annotations
 
 import json
-import multiprocessing
-import os
-import signal
 import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
@@ -41,6 +38,7 @@ from wbc_mujoco.io import write_json
 from wbc_mujoco.sim.batch import batch_key, run_batch, variant_model
 from wbc_mujoco.sim.loop import check_engine
 from wbc_mujoco.sim.trajectory import Trajectory
+from wbc_mujoco.studies.pool import default_executor, single_threaded_blas, stop_now
 from wbc_mujoco.studies.tables import (
     SUFFIXES,
     TABLE_FORMATS,
@@ -219,32 +217,6 @@ def chunk_path(out: Path, chunk: int, table_format: str = "csv") -> Path:
     return out / CHUNK_DIR / f"chunk_{chunk:05d}{SUFFIXES[table_format]}"
 
 
-def _ignore_ctrl_c() -> None:
-    """Worker initializer: Ctrl-C is the parent's to handle (it stops the workers itself)."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
-def default_executor(n_chunks: int, workers: int | None = None) -> ProcessPoolExecutor:
-    """A process pool over the cores (spawned: MuJoCo's threads and fork do not mix)."""
-    n = workers or os.cpu_count() or 1
-    return ProcessPoolExecutor(
-        max_workers=max(1, min(n, n_chunks)),
-        mp_context=multiprocessing.get_context("spawn"),
-        initializer=_ignore_ctrl_c,
-    )
-
-
-def _stop_now(pool: ProcessPoolExecutor) -> None:
-    """End a pool at once: queued chunks are cancelled, running ones killed. They have no
-    file yet, so a resumed sweep runs them again; finished chunks are already on disk."""
-    processes = list(getattr(pool, "_processes", {}).values())  # no public way to stop a running call
-    pool.shutdown(wait=False, cancel_futures=True)
-    for process in processes:
-        process.terminate()
-    for process in processes:
-        process.join()
-
-
 def run_sweep(
     sweep: Sweep,
     out: str | Path,
@@ -286,30 +258,31 @@ def run_sweep(
         progress(done_runs, sweep.n_runs)
     if pending:
         own = executor is None
-        pool = default_executor(len(pending), workers) if executor is None else executor
-        futures: dict[Future[tuple[list[dict[str, Any]], dict[str, float]]], int] = {}
-        interrupted = False
-        try:
-            futures = {pool.submit(run_chunk_timed, sweep, list(chunks[i]), nthread, engine): i for i in pending}
-            for future in as_completed(futures):
-                i = futures[future]
-                rows, spent = future.result()
-                write_chunk(chunk_path(out, i, table_format), header, rows, table_schema)
-                for key in TIMING_KEYS:
-                    timings[key] += spent[key]
-                done_runs += len(chunks[i])
-                if progress is not None:
-                    progress(done_runs, sweep.n_runs)
-        except KeyboardInterrupt:
-            interrupted = True
-            raise
-        finally:
-            for future in futures:
-                future.cancel()
-            if own and interrupted and isinstance(pool, ProcessPoolExecutor):
-                _stop_now(pool)  # Ctrl-C: do not wait for the running chunks
-            elif own:
-                pool.shutdown(wait=True, cancel_futures=True)
+        with single_threaded_blas(own):  # the workers' environment: they inherit it when they start
+            pool = default_executor(len(pending), workers) if executor is None else executor
+            futures: dict[Future[tuple[list[dict[str, Any]], dict[str, float]]], int] = {}
+            interrupted = False
+            try:
+                futures = {pool.submit(run_chunk_timed, sweep, list(chunks[i]), nthread, engine): i for i in pending}
+                for future in as_completed(futures):
+                    i = futures[future]
+                    rows, spent = future.result()
+                    write_chunk(chunk_path(out, i, table_format), header, rows, table_schema)
+                    for key in TIMING_KEYS:
+                        timings[key] += spent[key]
+                    done_runs += len(chunks[i])
+                    if progress is not None:
+                        progress(done_runs, sweep.n_runs)
+            except KeyboardInterrupt:
+                interrupted = True
+                raise
+            finally:
+                for future in futures:
+                    future.cancel()
+                if own and interrupted and isinstance(pool, ProcessPoolExecutor):
+                    stop_now(pool)  # Ctrl-C: do not wait for the running chunks
+                elif own:
+                    pool.shutdown(wait=True, cancel_futures=True)
     table = merge_chunks(
         [chunk_path(out, i, table_format) for i in range(len(chunks))],
         out / f"{TABLE_STEM}{SUFFIXES[table_format]}",
