@@ -34,6 +34,7 @@ import dataclasses
 import os
 import platform
 import statistics
+import sys
 import tempfile
 import time
 from collections.abc import Callable
@@ -48,7 +49,10 @@ from wbc_mujoco.config.sweep import load_sweep  # noqa: E402
 from wbc_mujoco.io import write_json  # noqa: E402
 from wbc_mujoco.sim.batch import run_batch  # noqa: E402
 from wbc_mujoco.sim.compiled import unavailable  # noqa: E402
-from wbc_mujoco.sim.run import run_scenario  # noqa: E402
+from wbc_mujoco.sim.loop import run_loop  # noqa: E402
+from wbc_mujoco.sim.plant import SinglePlant  # noqa: E402
+from wbc_mujoco.sim.run import make_session  # noqa: E402
+from wbc_mujoco.sim.taps import tapped  # noqa: E402
 from wbc_mujoco.studies.sweep import run_sweep  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -107,6 +111,7 @@ def main() -> None:
     parser.add_argument("--batch-horizon", type=float, default=1.0, help="simulated s per batch timing")
     parser.add_argument("--dask-runs", type=int, default=64, metavar="N", help="0 skips the Dask scaling")
     args = parser.parse_args()
+    sys.stdout.reconfigure(line_buffering=True)  # type: ignore[attr-defined]  # progress as it goes, into a log too
     missing = unavailable()
     if missing is not None:
         raise SystemExit(f"benchmarks/run.py measures the compiled engine: {missing}")
@@ -117,7 +122,7 @@ def main() -> None:
     fig09 = load_scenario(FIG09)
     model = fig09.plant_kind.compile(fig09.plant, fig09.simulation)
     n = args.steps
-    single = dataclasses.replace(fig09, horizon_s=n * fig09.simulation.timestep_s)
+    horizon_s = n * fig09.simulation.timestep_s
 
     def bare() -> float:
         data = mujoco.MjData(model)
@@ -133,11 +138,18 @@ def main() -> None:
         return (time.perf_counter() - start) / n * 1e6
 
     def closed_loop(engine: str) -> Callable[[], float]:
+        """The loop of a Fig. 9 run on an already compiled model (what run_loop does: for the
+        compiled engine its plan, truth probe and reference table included)."""
+
         def case() -> float:
+            plant = SinglePlant(model)
+            session = make_session(fig09.plant_kind, fig09.plant, model, plant, horizon_s, fig09.simulation)
+            driven, _ = tapped(fig09.make_controller())
             start = time.perf_counter()
-            traj = run_scenario(single, engine=engine)
-            assert traj.meta["engine"] == engine, traj.meta.get("engine_note")
-            return (time.perf_counter() - start) / n * 1e6
+            record = run_loop(session, driven, engine=engine)
+            elapsed = time.perf_counter() - start
+            assert record.engine == engine and len(record.command) == n, record.engine_note
+            return elapsed / n * 1e6
 
         return case
 

@@ -82,7 +82,7 @@ class SinglePlant:
         mujoco.mj_resetData(self.model, self.data)
 
     def warning_counts(self) -> np.ndarray:
-        return np.array([[self.data.warning[i].number for i in range(len(self.data.warning))]])
+        return self.data.warning.number[None, :].astype(np.int64)  # a live view of the counts: no loop over them
 
     def sense(self) -> None:
         m, d = self.model, self.data

@@ -100,12 +100,14 @@ def plan(session: Session, controller: Controller) -> Plan:
 
 
 def _observation(row: np.ndarray, layout: ObsLayout) -> Observation:
+    """Views of a recorded sample (a row is written once: the next segment rewrites its
+    first row with the same values)."""
     return Observation(
-        position=row[None, layout.position].copy(),
-        applied=row[None, layout.applied].copy(),
-        interface=row[None, layout.interface].copy(),
-        interface_moment_bus=row[None, layout.moment].copy() if layout.moment_bus else None,
-        system_com=row[None, layout.com].copy(),
+        position=row[None, layout.position],
+        applied=row[None, layout.applied],
+        interface=row[None, layout.interface],
+        interface_moment_bus=row[None, layout.moment] if layout.moment_bus else None,
+        system_com=row[None, layout.com],
     )
 
 
@@ -119,10 +121,11 @@ def run_compiled(session: Session, controller: Controller, progress: Progress | 
     plant: SinglePlant = session.plant  # type: ignore[assignment]
     d, lay, n_periods = plant.data, p.layout, session.n_periods
     n = lay.n
-    obs_rec = np.full((n_periods + 1, lay.size), np.nan)
-    cmd_rec = np.full((n_periods, n), np.nan)
-    wave_rec = np.full((n_periods, 3 * n) if p.cfg[kn.CFG_WAVES] else (1, 3 * n), np.nan)
-    truth_rec = np.full((n_periods + 1, p.truth.field.size), np.nan)
+    # every row that is returned is written by the kernel (rows past a divergence are cut)
+    obs_rec = np.empty((n_periods + 1, lay.size))
+    cmd_rec = np.empty((n_periods, n))
+    wave_rec = np.empty((n_periods, 3 * n) if p.cfg[kn.CFG_WAVES] else (1, 3 * n))
+    truth_rec = np.empty((n_periods + 1, p.truth.field.size))
     balance = health.balance is not None and health.held is not None
     p.cfg[kn.CFG_BALANCE] = int(balance)
     len_rec = health.balance.lengths[:, 0, :] if balance else np.zeros((1, 1))  # type: ignore[union-attr]
