@@ -57,9 +57,9 @@ def _tips(m: dict[str, Any], key: str) -> float:
 COLUMNS = [
     ("settling (furthest point)", _settling, 1.0, "s"),
     ("bus overshoot", lambda m: m["bus"]["overshoot_pct"], 1.0, "%"),
-    ("tip residual (last 5 s)", lambda m: _tips(m, "residual_m"), 1e3, "mm"),
+    ("tip residual (last 5 s)", lambda m: _tips(m, "residual_m"), 1e6, "µm"),
     ("peak force", lambda m: m["force_peak_n"], 1.0, "N"),
-    ("tip final error", lambda m: _tips(m, "final_error_m"), 1e6, "µm"),
+    ("tip final error", lambda m: _tips(m, "final_error_m"), 1e3, "mm"),
 ]
 
 

@@ -14,7 +14,9 @@ Keys (the issue's, all ratios from this one run):
   a sweep chunk runs, its setup included) on N threads of the compiled engine, µs per
   simulated step per variant; ``batch_fraction_of_floor`` = bare / (N x that) at N = cores
   (``batch_fraction_of_floor_{N}t`` at each N); ``mujoco_batch_*``: the same variants in one
-  ``mujoco.batch.Batch`` with the Python loop, for comparison;
+  ``mujoco.batch.Batch`` with the Python loop, for comparison; ``open_loop_*``: the same
+  number of simulations stepped open loop in C threads (what N threads give now, on a
+  shared machine), and ``batch_fraction_of_open_loop_{N}t`` the closed loop's share of it;
 * ``montecarlo_1000_wall_s``: ``scenarios/sweeps/fig09_montecarlo.toml`` (1000 runs x 10 s)
   through ``run_sweep`` with the compiled engine and the default process pool;
   ``montecarlo_floor_ratio`` = wall / (runs x steps x bare / cores); ``analysis_share``: the
@@ -43,6 +45,7 @@ from pathlib import Path
 os.environ.setdefault("MUJOCO_GL", "disable")
 
 import mujoco  # noqa: E402
+import mujoco.batch  # noqa: E402
 
 from wbc_mujoco.config.scenario import load_scenario  # noqa: E402
 from wbc_mujoco.config.sweep import load_sweep  # noqa: E402
@@ -89,6 +92,7 @@ def dask_throughput(sweep: object, workers: int) -> float:
 
     from wbc_mujoco.studies.pool import single_threaded_blas
 
+    logging.getLogger("distributed").setLevel(logging.ERROR)  # the in-process scheduler's chatter
     with (
         single_threaded_blas(),  # as the default process pool's workers
         LocalCluster(
@@ -165,6 +169,18 @@ def main() -> None:
 
         return case
 
+    def open_loop(threads: int) -> Callable[[], float]:
+        """The same number of simulations stepped open loop in C threads (``Batch.step``, no
+        sensors, no controller, no Python per step): what N threads give on this machine now."""
+
+        def case() -> float:
+            batch = mujoco.batch.Batch(model, BATCH_SIZE, threads, persistent=True)
+            start = time.perf_counter()
+            batch.step(nstep=batch_steps)
+            return (time.perf_counter() - start) / (batch_steps * BATCH_SIZE) * 1e6
+
+        return case
+
     closed_loop("compiled")()  # load (or compile) the kernel before timing anything
     print(
         f"Table 1 model (nv {model.nv}, {model.ntendon} springs), RK4 1 ms; mujoco {mujoco.__version__}; "
@@ -180,6 +196,7 @@ def main() -> None:
     for t in threads:
         cases[f"batch{t}"] = batched(t, "compiled")
         cases[f"mjbatch{t}"] = batched(t, "python")
+        cases[f"open{t}"] = open_loop(t)
     m = interleaved(cases, repeats=args.repeats)
     top = threads[-1]
     results: dict[str, object] = {
@@ -194,6 +211,8 @@ def main() -> None:
         "closed_loop_python_ratio": m["closed_python"] / m["bare"],
         **{f"mujoco_batch_step_us_per_variant_{t}t": m[f"mjbatch{t}"] for t in threads},
         **{f"mujoco_batch_fraction_of_floor_{t}t": m["bare"] / (t * m[f"mjbatch{t}"]) for t in threads},
+        **{f"open_loop_step_us_per_variant_{t}t": m[f"open{t}"] for t in threads},
+        **{f"batch_fraction_of_open_loop_{t}t": m[f"open{t}"] / m[f"batch{t}"] for t in threads},
         "cores": cores,
     }
     rows = [
@@ -207,6 +226,9 @@ def main() -> None:
         rows[-1] = (*rows[-1][:2], f"{results[f'batch_fraction_of_floor_{t}t']:.2f} of the {t}-thread floor")
         frac = results[f"mujoco_batch_fraction_of_floor_{t}t"]
         rows.append((f"{BATCH_SIZE} variants, {t} thread(s), mujoco.batch", m[f"mjbatch{t}"], f"{frac:.2f} of it"))
+        frac = results[f"batch_fraction_of_open_loop_{t}t"]
+        note = f"compiled closed loop reaches {frac:.2f} of it"
+        rows.append((f"{BATCH_SIZE} sims open loop in C, {t} thread(s)", m[f"open{t}"], note))
     for label, us, note in rows:
         print(f"  {label:<46} {us:8.1f} us/step  {note}")
 

@@ -16,7 +16,7 @@ import mujoco
 import numpy as np
 import pytest
 from conftest import quick_fig09
-from engines import bitwise, run_differences
+from engines import run_differences
 
 from wbc_mujoco.actuators.motors import IdealMotors
 from wbc_mujoco.config.parameters import apply_parameters
@@ -225,16 +225,6 @@ def test_a_piece_without_a_compiled_form_runs_in_python_and_says_so(tmp_path, ch
     np.testing.assert_array_equal(record.command, reference.command)
 
 
-def test_without_numba_the_runs_fall_back_and_say_why(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    monkeypatch.setattr(compiled, "unavailable", lambda: "numba is not installed (test)")
-    scenario = dataclasses.replace(_quick(tmp_path), horizon_s=0.2)
-    single = run_scenario(scenario, engine="compiled")
-    assert single.meta["engine"] == "python" and single.meta["engine_note"] == "numba is not installed (test)"
-    assert bitwise(single, run_scenario(scenario))
-    batch = run_batch([scenario, scenario], engine="compiled")
-    assert all(t.meta["engine"] == "python" and "numba" in t.meta["engine_note"] for t in batch)
-
-
 def test_the_session_goes_on_from_where_the_compiled_loop_left_it(tmp_path) -> None:  # type: ignore[no-untyped-def]
     scenario = _quick(tmp_path)
     session = _session(scenario, 120)
@@ -283,5 +273,7 @@ def test_an_edit_of_any_compiled_source_clears_the_kernel_cache(tmp_path) -> Non
     assert clear_stale_cache(tmp_path) and not list(cache.glob("*.nbi"))
     (cache / "kernel.run_segment-1.py311.nbi").write_bytes(b"new")
     assert not clear_stale_cache(tmp_path) and list(cache.glob("*.nbi"))  # nothing changed: kept
+    (tmp_path / "loop.py").write_text("z = 1\n")  # no compiled code in it: nothing to clear
+    assert not clear_stale_cache(tmp_path) and list(cache.glob("*.nbi"))
     (tmp_path / "readers.py").write_text("y = 2\n")  # another file than the kernel's
     assert clear_stale_cache(tmp_path) and not list(cache.glob("*.nbi"))

@@ -137,13 +137,15 @@ def run_compiled(session: Session, controller: Controller, progress: Progress | 
     records = (obs_rec, cmd_rec, wave_rec, truth_rec, len_rec, held_rec)
     m_ptr, d_ptr, limit = plant.model._address, d._address, float(session.divergence_limit)
     every = max(1, n_periods // PROGRESS_UPDATES)
+    segment = (m_ptr, d_ptr)
+    kn.run_segment(*segment, 0, 0, p.cfg, limit, session.period_s, *live, *parts, *records)  # records sample 0
     k, last = 0, n_periods
     while k < n_periods:
         if health.all_diverged:
             last = k
             break
         k_end = min(n_periods, (k // WARNING_CHECK_PERIODS + 1) * WARNING_CHECK_PERIODS)
-        stop = kn.run_segment(m_ptr, d_ptr, k, k_end, p.cfg, limit, session.period_s, *live, *parts, *records)
+        stop = kn.run_segment(*segment, k, k_end, p.cfg, limit, session.period_s, *live, *parts, *records)
         obs = _observation(obs_rec[stop], lay)
         session.advanced_to(stop, obs)
         health.check(stop, obs)

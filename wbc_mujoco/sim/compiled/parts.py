@@ -22,21 +22,24 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["ObsLayout", "Part", "Refusal", "clear_stale_cache"]
+__all__ = ["COMPILED_SOURCES", "ObsLayout", "Part", "Refusal", "clear_stale_cache"]
 
 _HERE = Path(__file__).resolve().parent
 _STAMP = "wbc-compiled-sources.sha256"
+# the files that hold compiled functions (the kernel inlines them all)
+COMPILED_SOURCES = ("capi.py", "controllers.py", "kernel.py", "readers.py")
 
 
-def clear_stale_cache(here: Path = _HERE) -> bool:
-    """Drop numba's on-disk cache of this package when any of its sources changed.
+def clear_stale_cache(here: Path = _HERE, sources: tuple[str, ...] = COMPILED_SOURCES) -> bool:
+    """Drop numba's on-disk cache of this package when any of its compiled sources changed.
 
     numba keys a cached function on its own file only, and the kernel inlines the readers
     and controllers of other files: an edit there would leave a stale kernel in the cache.
-    A stamp of every source's hash beside the cache makes any edit clear it all (numba
-    then compiles afresh, once). Returns whether it cleared anything.
+    A stamp of every compiled source's hash beside the cache makes any edit clear it all
+    (numba then compiles afresh, once). Returns whether it cleared anything.
     """
-    digest = hashlib.sha256(b"".join(p.read_bytes() for p in sorted(here.glob("*.py")))).hexdigest()
+    files = sorted(p for p in here.glob("*.py") if p.name in sources)
+    digest = hashlib.sha256(b"".join(p.read_bytes() for p in files)).hexdigest()
     cache = here / "__pycache__"
     stamp = cache / _STAMP
     try:
