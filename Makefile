@@ -6,7 +6,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 export MUJOCO_GL ?= disable
 
-.PHONY: run demo test lint format models bench step-cost bench-logging bench-hardware oracle-worth montecarlo convergence lock clean browser viewer-picture
+.PHONY: run demo test lint format models bench step-cost bench-logging bench-hardware oracle-worth montecarlo convergence accuracy lock clean browser viewer-picture
 
 # constraints.txt pins every package to the versions the suite was last run with (see the
 # README, "Dependencies"), so a fresh install next month gets the same, working set.
@@ -50,7 +50,7 @@ viewer-picture: browser  ## the README's pictures of the recordings, from the re
 models: $(STAMP)  ## regenerate models/*.xml from the scenario parameters
 	$(BIN)/wbc-mujoco models
 
-bench: $(STAMP)  ## the README benchmark figures (about 12 min on 2 cores, most of it the 1000-run Monte Carlo)
+bench: $(STAMP)  ## the README benchmark figures (compiled engine; about 10 min on 2 cores, most of it the 1000-run Monte Carlo)
 	$(BIN)/python benchmarks/run.py --json out/bench.json
 
 step-cost: $(STAMP)  ## where a closed-loop step's time goes
@@ -70,6 +70,9 @@ montecarlo: $(STAMP)  ## 1000-run Monte Carlo of Fig. 9 -> out/fig09_montecarlo/
 
 convergence: $(STAMP)  ## every controller type (Figs. 9, 5, 1 and every Fig. 3 case): metrics at the step, /2, /4
 	$(BIN)/python benchmarks/convergence.py
+
+accuracy: $(STAMP)  ## Fig. 9 metrics with Euler, implicitfast and RK4 at larger steps against RK4 at 1 ms
+	$(BIN)/python benchmarks/accuracy.py --json out/accuracy.json
 
 lock:  ## re-resolve the newest releases the pyproject ranges allow into constraints.txt (then run make test)
 	rm -rf .lock-venv

@@ -13,10 +13,16 @@ vibrates     nothing grows, but a residual vibration outlasts the run: its frequ
              (20 %);
 unstable     the analysis finds a growing mode, and the simulated energy grows at twice its
              rate (energy ~ amplitude^2) within 20 %.
+
+Each scenario also runs in the compiled loop (``--engine compiled``): every recorded array
+agrees with the Python loop's to 1e-9 of its range (``tests/engines.py``), the divergence
+(when, what, why) and MuJoCo's warnings are the same. The Python run is made once per
+scenario and shared by both tests (a module-scoped fixture, one scenario at a time).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 from pathlib import Path
@@ -26,8 +32,10 @@ import pytest
 from baseline import differences
 from baseline import load as load_baseline
 from conftest import SCENARIOS, run_metrics, scenario_analysis, scenario_run
+from engines import run_differences
 
 from wbc_mujoco.config.scenario import load_scenario, scenario_files
+from wbc_mujoco.sim.run import run_scenario
 
 FILES = scenario_files(SCENARIOS)
 BASELINE = load_baseline()
@@ -102,6 +110,32 @@ def _tip_levers(traj) -> dict[str, float]:  # type: ignore[no-untyped-def]
 
 def _marks(path: Path) -> list[pytest.MarkDecorator]:
     return [pytest.mark.slow] if load_scenario(path).kind in ("spacecraft", "spacecraft6") else []
+
+
+def _compiled_form(scenario) -> bool:  # type: ignore[no-untyped-def]
+    """The pieces the compiled loop implements (sim/compiled): a wave-based controller of the
+    paper (force WBC; on the chain also the PID and ideal WBC) on the chain or the planar
+    spacecraft with the paper's ideal actuators and sensors. Anything else is refused by name and runs in Python."""
+    name = type(scenario.controller).__name__
+    wave = name.endswith("ForceWbcSpec") or (scenario.kind == "chain" and name.endswith(WAVE_BASED))
+    return scenario.kind in ("chain", "spacecraft") and wave and _ideal_hardware(scenario)
+
+
+@pytest.mark.parametrize("path", [pytest.param(p, id=p.stem, marks=_marks(p)) for p in FILES])
+def test_compiled_loop_equals_python_loop(path: Path) -> None:
+    """Every scenario the compiled loop can run gives the Python loop's run (engines.py's
+    bound); a scenario it refuses must be one with a piece it has no compiled form of."""
+    pytest.importorskip("numba", reason="the compiled loop needs numba (the [compiled] extra)")
+    scenario = load_scenario(path)
+    compiled = run_scenario(scenario, allow_divergence=True, engine="compiled")
+    if compiled.meta["engine"] != "compiled":
+        assert not _compiled_form(scenario), compiled.meta.get("engine_note")
+        pytest.skip(f"no compiled form: {compiled.meta.get('engine_note')}")
+    traj = scenario_run(path)
+    assert traj.meta["engine"] == "python"
+    compiled = dataclasses.replace(compiled, truth={k: v for k, v in compiled.truth.items() if k in traj.truth})
+    moved = run_differences(traj, compiled)
+    assert not moved, "\n".join(moved)
 
 
 @pytest.mark.parametrize("path", [pytest.param(p, id=p.stem, marks=_marks(p)) for p in FILES])

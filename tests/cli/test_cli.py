@@ -149,12 +149,12 @@ def test_an_interrupted_run_leaves_no_output(tmp_path: Path, monkeypatch: pytest
 
     real = cli_module.commands.run_scenario
 
-    def interrupted(scenario, progress=None):  # type: ignore[no-untyped-def]
+    def interrupted(scenario, progress=None, **options):  # type: ignore[no-untyped-def]
         def stop(fraction: float) -> None:
             if fraction >= 0.5:
                 raise KeyboardInterrupt
 
-        return real(scenario, progress=stop)
+        return real(scenario, progress=stop, **options)
 
     monkeypatch.setattr(cli_module.commands, "run_scenario", interrupted)
     outputs = [tmp_path / "s.json", tmp_path / "r.rrd", tmp_path / "f.png"]
@@ -299,3 +299,28 @@ def test_the_summary_shows_the_gains_used_and_the_warnings(tmp_path: Path) -> No
     warned = [line for line in result.stderr.splitlines() if line.startswith(f"warning: {case}: ")]
     assert any("one panel only" in line for line in warned)
     assert summary["run"]["warnings"] == [line.split(": ", 2)[2] for line in warned]
+
+
+def test_run_engine_compiled_says_which_loop_ran(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """--engine compiled: the JSON's run.engine says "compiled" and the metrics are the
+    Python loop's; where the compiled loop cannot run, stderr says why and the Python loop runs."""
+    from wbc_mujoco import cli as cli_module
+    from wbc_mujoco.sim import compiled
+
+    outputs = {engine: tmp_path / f"{engine}.json" for engine in ("python", "compiled")}
+    for engine, out in outputs.items():
+        args = ["run", str(FIG09), "--horizon", "3", "--no-progress", "--engine", engine, "--json", str(out)]
+        assert cli_module.main(args) == 0
+    python, fast = (json.loads(p.read_text()) for p in outputs.values())
+    assert python["run"]["engine"] == "python"
+    assert fast["run"]["engine"] == ("compiled" if compiled.unavailable() is None else "python")
+    assert fast["metrics"] == python["metrics"]
+    capsys.readouterr()
+    monkeypatch.setattr(compiled, "unavailable", lambda: "numba is not installed (test)")
+    out = tmp_path / "fallback.json"
+    args = ["run", str(FIG09), "--horizon", "3", "--no-progress", "--engine", "compiled", "--json", str(out)]
+    assert cli_module.main(args) == 0
+    assert "note: fig09_xy_translation: ran the Python loop: numba is not installed (test)" in capsys.readouterr().err
+    assert json.loads(out.read_text())["run"]["engine"] == "python"

@@ -59,6 +59,7 @@ BAD = [
     ('[grid]\n"controller.k0x_n_per_m" = []\n', "must be a non-empty list"),
     ("chunk = 3\n", "chunk = 3: unknown field; did you mean 'chunk_size'? allowed: title, base, horizon_s"),
     ("", "grid/montecarlo = []: give exactly one"),
+    ('analysis = "yes"\n[grid]\n"controller.k0x_n_per_m" = [1.0]\n', "analysis = 'yes': must be true or false"),
 ]
 
 
@@ -190,3 +191,25 @@ def test_a_sweep_stopped_by_a_real_ctrl_c_resumes_through_the_cli(
     assert f"{6 - done} chunks run, {done} already done" in capsys.readouterr().out
     assert main(["sweep", str(path), "--out", str(tmp_path / "whole"), "--workers", "1", "--no-progress"]) == EXIT_OK
     assert (out / "results.csv").read_bytes() == (tmp_path / "whole" / "results.csv").read_bytes()
+
+
+def test_sweep_to_parquet_with_the_compiled_engine(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """--table-format parquet writes results.parquet (and no CSV); --engine compiled runs the
+    compiled loop, or says on stderr why it could not (numba absent), and the table is the same."""
+    path = _sweep(tmp_path, 'horizon_s = 0.15\nchunk_size = 1\n[grid]\n"controller.k0y_n_per_m" = [900.0, 1100.0]\n')
+    out = tmp_path / "out"
+    args = ["sweep", str(path), "--out", str(out), "--workers", "1", "--no-progress"]
+    assert main([*args, "--engine", "compiled", "--table-format", "parquet"]) == EXIT_OK
+    assert (out / "results.parquet").is_file() and not (out / "results.csv").exists()
+    rows = read_table(out / "results.parquet")
+    assert [r["controller.k0y_n_per_m"] for r in rows] == [900.0, 1100.0]
+    err = capsys.readouterr().err
+    try:
+        import numba  # noqa: F401
+    except ImportError:
+        assert "the runs use the Python loop: numba is not installed" in err
+    else:
+        assert "Python loop" not in err
+    python = tmp_path / "python"
+    assert main(["sweep", str(path), "--out", str(python), "--workers", "1", "--no-progress"]) == EXIT_OK
+    assert rows == read_table(python / "results.csv")

@@ -28,7 +28,8 @@ the period, and such a scenario is not analysed (``analyse`` gives None).
 from __future__ import annotations
 
 import dataclasses
-from typing import Final
+from collections.abc import Hashable
+from typing import Any, Final
 
 import numpy as np
 
@@ -81,13 +82,21 @@ def close_loop(
 
 
 def scenario_plant(
-    scenario: Scenario, move: np.ndarray | None = None, fd_step: float = FD_STEP, oracle: bool = False
+    scenario: Scenario,
+    move: np.ndarray | None = None,
+    fd_step: float = FD_STEP,
+    oracle: bool = False,
+    model: Any = None,
 ) -> LinearisedPlant:
     """The linearisable plant of a scenario, at the target its kind gives (moved by
     ``move`` along its axes: the same physics elsewhere, for the error estimate; ``oracle``:
-    its measurement also carries the full state, for an ORACLE controller)."""
+    its measurement also carries the full state, for an ORACLE controller).
+
+    ``model``: the scenario's compiled model, where the caller already has it (a sweep
+    gives each run's from its batch's shared model, ``sim.batch.variant_model``).
+    """
     kind, sim = scenario.plant_kind, scenario.simulation
-    model = kind.compile(scenario.plant, sim)
+    model = kind.compile(scenario.plant, sim) if model is None else model
     final = scenario.reference.final if move is None else scenario.reference.final + move
     actuator = getattr(kind, "analysis_actuator", kind.actuator)
     return LinearisedPlant(
@@ -109,6 +118,10 @@ def closed_loop(
     move: np.ndarray | None = None,
     fd_step: float = FD_STEP,
     controller: Controller | None = None,
+    *,
+    model: Any = None,
+    shared: dict[Hashable, Any] | None = None,
+    key: Hashable = None,
 ) -> LoopMatrix:
     """The closed loop of a scenario: transition matrix, control period, measurements.
 
@@ -118,6 +131,11 @@ def closed_loop(
         fd_step: the central-difference step.
         controller: the controller to close the loop with (default: the scenario's own,
             designed on its plant; give one designed elsewhere, e.g. on nominal values).
+        model: its compiled model, if the caller has it (see ``scenario_plant``).
+        shared: linearisations already made, by ``key``: variants whose plants are the same
+            (equal model fields, target and held command: a sweep over controller gains)
+            share one, and only the controller's part is redone.
+        key: what identifies this plant's linearisation in ``shared``.
 
     Raises:
         UsageError: the controller has no linear form.
@@ -125,11 +143,16 @@ def closed_loop(
     controller = scenario.make_controller() if controller is None else controller
     if not has_linear_form(controller):
         raise UsageError(f"{type(controller).__name__} has no linear form: its closed loop cannot be analysed")
-    plant = scenario_plant(scenario, move, fd_step, oracle=is_oracle(controller))
     period = scenario.simulation.control_period_s
-    at = plant.measure_observation()
-    form = controller.linear_form(period, plant.layout, at)  # type: ignore[attr-defined]
-    phi, gamma, h = plant.jacobians()
+    if shared is not None and key in shared:
+        layout, at, (phi, gamma, h) = shared[key]
+    else:
+        plant = scenario_plant(scenario, move, fd_step, oracle=is_oracle(controller), model=model)
+        layout, at = plant.layout, plant.measure_observation()
+        phi, gamma, h = plant.jacobians()
+        if shared is not None:
+            shared[key] = (layout, at, (phi, gamma, h))
+    form = controller.linear_form(period, layout, at)  # type: ignore[attr-defined]
     return LoopMatrix(close_loop(phi, gamma, h, form.A, form.B, form.C, form.D), period, h)
 
 
@@ -176,7 +199,13 @@ def analysable(scenario: Scenario, controller: Controller | None = None) -> bool
 
 
 def analyse(
-    scenario: Scenario, *, verdict: bool = True, controller: Controller | None = None
+    scenario: Scenario,
+    *,
+    verdict: bool = True,
+    controller: Controller | None = None,
+    model: Any = None,
+    shared: dict[Hashable, Any] | None = None,
+    key: Hashable = None,
 ) -> StabilityResult | None:
     """Eigen-analysis of a scenario's closed loop at its target (with ``controller``, or the
     scenario's own); None if the controller has no linear form (the analysis is an option
@@ -190,10 +219,15 @@ def analyse(
             only (sweeps, bisections, convergence runs).
         controller: a controller designed elsewhere (e.g. on nominal values) to close the
             loop with; default: the scenario's own.
+        model, shared, key: ``closed_loop``'s, for the nominal loop: they save work, never
+            change the result.
     """
-    if not analysable(scenario, controller):
+    own = scenario.make_controller() if controller is None else controller
+    if not analysable(scenario, own):
         return None
-    loop = closed_loop(scenario, controller=controller)
+    loop = closed_loop(scenario, controller=own, model=model, shared=shared, key=key)
     if not verdict:
         return modes_of(loop.matrix, loop.period_s)
+    # the scenario's own controller is designed again for each equivalent loop (a discrete
+    # design follows the halved step); a given one is kept as given
     return judge(loop, *equivalent_loops(scenario, controller))

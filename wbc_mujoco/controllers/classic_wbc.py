@@ -117,6 +117,11 @@ class IdealWbc:
     def int_f0(self) -> np.ndarray | None:
         return self._outer.int_f0
 
+    @property
+    def impedance_ns_per_m(self) -> float:
+        """Z of the outer wave loop (N s/m)."""
+        return self._outer.impedance
+
     def reset(self) -> None:
         self._outer.reset()
 
@@ -163,6 +168,16 @@ class PidWbc:
     @property
     def int_f0(self) -> np.ndarray | None:
         return self._outer.int_f0
+
+    @property
+    def impedance_ns_per_m(self) -> float:
+        """Z of the outer wave loop (N s/m)."""
+        return self._outer.impedance
+
+    @property
+    def pid_gains(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(kp, ki, kd), each (n,): the PID of each axis."""
+        return self._kp, self._ki, self._kd
 
     def reset(self) -> None:
         self._outer.reset()

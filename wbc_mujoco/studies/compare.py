@@ -42,7 +42,7 @@ from wbc_mujoco.sim.batch import run_batch
 from wbc_mujoco.sim.run import simulate
 from wbc_mujoco.sim.trajectory import Trajectory
 from wbc_mujoco.sinks.compare_figure import figure_data
-from wbc_mujoco.studies.sweep import default_executor, stop_now
+from wbc_mujoco.studies.pool import default_executor, stop_now
 
 __all__ = [
     "CHUNK_RUNS",

@@ -1,0 +1,120 @@
+"""What the compiled kernel is given for each piece of the loop: a code and its numbers.
+
+The kernel (``kernel.py``) switches on small integer codes, one per compiled form of a
+reader, a controller or an actuator model, and each form takes its constants from a
+float64 and an int64 array. Keeping the kernel's signature fixed this way lets numba cache
+one compiled kernel on disk for every combination, instead of one per combination and per
+process.
+
+The observation travels through the kernel as one float64 vector, laid out as
+
+    [position (n) | applied (n) | interface (n) | moment about the bus centre (1) | system com (ncom)]
+
+``Layout`` gives the offsets; the moment slot is there for every kind, used where the
+kind's observation has one.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["COMPILED_SOURCES", "ObsLayout", "Part", "Refusal", "clear_stale_cache"]
+
+_HERE = Path(__file__).resolve().parent
+_STAMP = "wbc-compiled-sources.sha256"
+# the files that hold compiled functions (the kernel inlines them all)
+COMPILED_SOURCES = ("capi.py", "controllers.py", "kernel.py", "readers.py")
+
+
+def clear_stale_cache(here: Path = _HERE, sources: tuple[str, ...] = COMPILED_SOURCES) -> bool:
+    """Drop numba's on-disk cache of this package when any of its compiled sources changed.
+
+    numba keys a cached function on its own file only, and the kernel inlines the readers
+    and controllers of other files: an edit there would leave a stale kernel in the cache.
+    A stamp of every compiled source's hash beside the cache makes any edit clear it all
+    (numba then compiles afresh, once). Returns whether it cleared anything.
+    """
+    files = sorted(p for p in here.glob("*.py") if p.name in sources)
+    digest = hashlib.sha256(b"".join(p.read_bytes() for p in files)).hexdigest()
+    cache = here / "__pycache__"
+    stamp = cache / _STAMP
+    try:
+        if stamp.read_text(encoding="ascii") == digest:
+            return False
+    except OSError:
+        pass
+    try:
+        cache.mkdir(exist_ok=True)
+        stale = [*cache.glob("*.nbi"), *cache.glob("*.nbc")]
+        for path in stale:
+            path.unlink(missing_ok=True)
+        stamp.write_text(digest, encoding="ascii")
+    except OSError:  # a read-only install: numba caches elsewhere, and its sources do not change
+        return False
+    return bool(stale)
+
+
+clear_stale_cache()
+
+
+class Refusal(Exception):
+    """A piece of the loop has no compiled form; the message says which and why."""
+
+
+@dataclass(frozen=True)
+class Part:
+    """One compiled form's selection and constants.
+
+    Attributes:
+        code: which compiled form the kernel runs.
+        f: its float64 constants.
+        i: its int64 constants.
+    """
+
+    code: int
+    f: np.ndarray
+    i: np.ndarray
+
+    @staticmethod
+    def of(code: int, f: list[float] | np.ndarray, i: list[int] | np.ndarray) -> Part:
+        f_arr = np.ascontiguousarray(f, dtype=np.float64).reshape(-1)
+        i_arr = np.ascontiguousarray(i, dtype=np.int64).reshape(-1)
+        # numba wants a non-empty array to type; a 1-element pad is never read
+        return Part(code, f_arr if f_arr.size else np.zeros(1), i_arr if i_arr.size else np.zeros(1, np.int64))
+
+
+@dataclass(frozen=True)
+class ObsLayout:
+    """Offsets of the observation vector for n axes and ncom mass-centre coordinates."""
+
+    n: int
+    ncom: int
+    moment_bus: bool
+
+    @property
+    def position(self) -> slice:
+        return slice(0, self.n)
+
+    @property
+    def applied(self) -> slice:
+        return slice(self.n, 2 * self.n)
+
+    @property
+    def interface(self) -> slice:
+        return slice(2 * self.n, 3 * self.n)
+
+    @property
+    def moment(self) -> int:
+        return 3 * self.n
+
+    @property
+    def com(self) -> slice:
+        return slice(3 * self.n + 1, 3 * self.n + 1 + self.ncom)
+
+    @property
+    def size(self) -> int:
+        return 3 * self.n + 1 + self.ncom
