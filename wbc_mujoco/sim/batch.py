@@ -25,10 +25,11 @@ from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.sim.loop import Progress, run_loop
 from wbc_mujoco.sim.plant import BatchPlant
 from wbc_mujoco.sim.run import make_session, run_meta
+from wbc_mujoco.sim.session import Session
 from wbc_mujoco.sim.taps import tapped
 from wbc_mujoco.sim.trajectory import Trajectory
 
-__all__ = ["batch_key", "run_batch", "set_variant_models"]
+__all__ = ["batch_key", "batch_session", "run_batch", "set_variant_models"]
 
 _BATCH_HOOKS = ("batch_structure", "batch_model_fields", "batch_reader", "recorded_masses")
 
@@ -81,6 +82,41 @@ def _field(batch: mujoco.batch.Batch, model: mujoco.MjModel, name: str) -> np.nd
     )
 
 
+def batch_session(
+    scenarios: Sequence[Scenario], nthread: int = 1, all_masses: bool = False
+) -> tuple[Session, list[str]]:
+    """The session of variants of one structure (equal ``batch_key``) in one Batch.
+
+    Returns:
+        The session (its plant a ``BatchPlant``, each simulation with its variant's model
+        fields and load-cell calibration) and the masses its truth channels record.
+    """
+    if not scenarios:
+        raise ParameterError("scenarios", [], "needs at least one variant")
+    keys = {batch_key(s) for s in scenarios}
+    if len(keys) != 1:
+        raise ParameterError("scenarios", len(keys), "variants of one batch must share their structure (batch_key)")
+    base = scenarios[0]
+    kind = base.plant_kind
+    sim = base.simulation
+    model = kind.compile(base.plant, sim)
+    plant = BatchPlant(model, len(scenarios), nthread)
+    set_variant_models(plant.batch, model, [kind.batch_model_fields(model, s.plant) for s in scenarios])
+    fields = {name: _field(plant.batch, model, name) for name in ("tendon_stiffness", "tendon_damping")}
+    recorded = kind.recorded_masses(base.plant, all_masses)
+    session = make_session(
+        kind,
+        base.plant,
+        model,
+        plant,
+        base.horizon_s,
+        sim,
+        truth=kind.truth(model, plant, base.plant, recorded),
+        reader=kind.batch_reader(model, fields),
+    )
+    return session, recorded
+
+
 def run_batch(
     scenarios: Sequence[Scenario],
     nthread: int = 1,
@@ -102,32 +138,13 @@ def run_batch(
     """
     if not scenarios:
         return []
-    keys = {batch_key(s) for s in scenarios}
-    if len(keys) != 1:
-        raise ParameterError("scenarios", len(keys), "variants of one batch must share their structure (batch_key)")
+    session, recorded = batch_session(scenarios, nthread, all_masses)
     base = scenarios[0]
-    kind = base.plant_kind
-    sim = base.simulation
-    model = kind.compile(base.plant, sim)
-    plant = BatchPlant(model, len(scenarios), nthread)
-    set_variant_models(plant.batch, model, [kind.batch_model_fields(model, s.plant) for s in scenarios])
-    fields = {name: _field(plant.batch, model, name) for name in ("tendon_stiffness", "tendon_damping")}
-    spec = base.controller
+    kind, sim, spec = base.plant_kind, base.simulation, base.controller
     if hasattr(spec, "batched"):
         controller = spec.batched([s.controller for s in scenarios], [s.plant for s in scenarios], base.reference)
     else:  # no per-variant gains: batch_key keeps the specs identical
         controller = base.make_controller()
-    recorded = kind.recorded_masses(base.plant, all_masses)
-    session = make_session(
-        kind,
-        base.plant,
-        model,
-        plant,
-        base.horizon_s,
-        sim,
-        truth=kind.truth(model, plant, base.plant, recorded),
-        reader=kind.batch_reader(model, fields),
-    )
     driven, tap = tapped(controller)
     # A diverging variant keeps stepping beside the others until the batch ends: its
     # overflows are detected (non-finite or out-of-range readings), not warned about.

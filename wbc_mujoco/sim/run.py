@@ -3,6 +3,7 @@ session, the controller and the loop."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import mujoco
@@ -18,7 +19,9 @@ from wbc_mujoco.sim.session import Session
 from wbc_mujoco.sim.taps import tapped
 from wbc_mujoco.sim.trajectory import Trajectory
 
-__all__ = ["make_session", "run_meta", "run_scenario", "simulate"]
+__all__ = ["Wrap", "make_session", "run_meta", "run_scenario", "simulate"]
+
+Wrap = Callable[[Controller, Session], Controller]
 
 
 def run_meta(kind: PlantKind, sim: SimulationParams, plant_meta: dict[str, Any], **extra: Any) -> dict[str, Any]:
@@ -66,20 +69,33 @@ def simulate(
     sim: SimulationParams | None = None,
     progress: Progress | None = None,
     meta: dict[str, Any] | None = None,
+    wrap: Wrap | None = None,
 ) -> Trajectory:
-    """Build the plant, run the closed loop from rest, return its trajectory."""
+    """Build the plant, run the closed loop from rest, return its trajectory.
+
+    ``wrap(controller, session)`` may put something around the controller that the loop
+    calls instead (pacing to the wall clock, a live stream); it must not change commands.
+    """
     sim = sim or SimulationParams()
     model = kind.compile(params, sim)
     plant = SinglePlant(model)
     session = make_session(kind, params, model, plant, horizon_s, sim)
-    driven, tap = tapped(controller)
+    driven, tap = tapped(controller if wrap is None else wrap(controller, session))
     record = run_loop(session, driven, progress=progress)
     traj = record.sim(0, reference, run_meta(kind, sim, kind.meta(params), **(meta or {})))
     return traj if tap is None else tap.attach(traj)
 
 
-def run_scenario(scenario: Scenario, progress: Progress | None = None, allow_divergence: bool = False) -> Trajectory:
-    """Run a loaded ``Scenario`` from rest.
+def run_scenario(
+    scenario: Scenario,
+    progress: Progress | None = None,
+    allow_divergence: bool = False,
+    *,
+    controller: Controller | None = None,
+    wrap: Wrap | None = None,
+) -> Trajectory:
+    """Run a loaded ``Scenario`` from rest (with its own controller, or ``controller``:
+    e.g. one over a socket; ``wrap`` as in ``simulate``).
 
     Raises:
         SimulationDiverged: the run diverged (time, quantity, and the trajectory up to
@@ -88,11 +104,12 @@ def run_scenario(scenario: Scenario, progress: Progress | None = None, allow_div
     traj = simulate(
         scenario.plant_kind,
         scenario.plant,
-        scenario.make_controller(),
+        scenario.make_controller() if controller is None else controller,
         scenario.reference,
         scenario.horizon_s,
         scenario.simulation,
         progress=progress,
         meta={"scenario": scenario.id},
+        wrap=wrap,
     )
     return traj if allow_divergence else traj.raise_if_diverged()
