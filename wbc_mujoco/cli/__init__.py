@@ -3,8 +3,10 @@
 Exit status: 0 success, 1 stale model files under ``models --check``, 2 bad input (one
 line per problem on stderr; an output that cannot be written counts too: the other outputs
 of the run and its metrics table are still written), 3 the
-simulation diverged (reported with its time and the quantity that failed), 130
-interrupted (Ctrl-C). ``--debug`` shows the traceback instead of the one-line message.
+simulation diverged (reported with its time and the quantity that failed), 4 the
+external controller (``run --controller``) failed: it did not connect or answer in time, or
+broke the protocol; the partial run is reported and nothing is written, 5 ``view`` found no
+display, 130 interrupted (Ctrl-C). ``--debug`` shows the traceback instead of the one-line message.
 """
 
 from __future__ import annotations
@@ -15,17 +17,28 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from wbc_mujoco.cli import commands
+from wbc_mujoco.cli import commands, drive, viewer
 from wbc_mujoco.cli.commands import check_output_path
 from wbc_mujoco.cli.progress import add_progress
-from wbc_mujoco.cli.status import EXIT_BAD_INPUT, EXIT_DIVERGED, EXIT_INTERRUPTED, EXIT_OK, EXIT_STALE
+from wbc_mujoco.cli.status import (
+    EXIT_BAD_INPUT,
+    EXIT_CONTROLLER,
+    EXIT_DIVERGED,
+    EXIT_INTERRUPTED,
+    EXIT_NO_DISPLAY,
+    EXIT_OK,
+    EXIT_STALE,
+)
 from wbc_mujoco.config.simulation import INTEGRATORS
 from wbc_mujoco.errors import SimulationDiverged, WbcError
+from wbc_mujoco.remote.server import ControllerError
 
 __all__ = [
     "EXIT_BAD_INPUT",
+    "EXIT_CONTROLLER",
     "EXIT_DIVERGED",
     "EXIT_INTERRUPTED",
+    "EXIT_NO_DISPLAY",
     "EXIT_OK",
     "EXIT_STALE",
     "build_parser",
@@ -59,7 +72,14 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--integrator", choices=INTEGRATORS, help="override simulation.integrator")
     run.add_argument("--horizon", type=float, metavar="S", help="override horizon_s")
     add_progress(run)
+    drive.add_arguments(run)
     run.set_defaults(func=commands.run)
+
+    view = sub.add_parser("view", help="run a scenario in MuJoCo's viewer (needs a display; exit 5 without one)")
+    view.add_argument("scenario", type=Path)
+    view.add_argument("--horizon", type=float, metavar="S", help="override horizon_s")
+    view.add_argument("--speed", type=float, default=1.0, metavar="X", help="simulated seconds per wall second")
+    view.set_defaults(func=viewer.view)
 
     stability = sub.add_parser("stability", help="eigen-analysis of a scenario's closed loop at its target")
     stability.add_argument("scenario", type=Path)
@@ -95,7 +115,7 @@ def build_parser() -> argparse.ArgumentParser:
     models.add_argument("--scenarios", type=Path, default=Path("scenarios"), help="scenario directory")
     models.add_argument("--models", type=Path, default=Path("models"), help="model directory")
     models.set_defaults(func=commands.models)
-    for command in (run, stability, report, models):  # accepted after the command too
+    for command in (run, view, stability, report, models):  # accepted after the command too
         command.add_argument("--debug", action="store_true", default=argparse.SUPPRESS, help=argparse.SUPPRESS)
     return parser
 
@@ -115,6 +135,12 @@ def main(argv: Sequence[str] | None = None) -> int:
             raise
         print(f"error: {err} [{err.quantity}]", file=sys.stderr)
         return EXIT_DIVERGED
+    except ControllerError as err:  # the external controller failed: a partial run, nothing written
+        if args.debug:
+            raise
+        for line in err.lines():
+            print(f"error: {line}", file=sys.stderr)
+        return EXIT_CONTROLLER
     except WbcError as err:
         if args.debug:
             raise

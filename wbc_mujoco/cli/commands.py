@@ -11,6 +11,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from wbc_mujoco.analysis.stability import analyse
+from wbc_mujoco.cli import drive
 from wbc_mujoco.cli.progress import progress_bar
 from wbc_mujoco.cli.status import EXIT_BAD_INPUT, EXIT_DIVERGED, EXIT_OK, EXIT_STALE
 from wbc_mujoco.config.scenario import Scenario, load_scenario
@@ -92,12 +93,19 @@ def run(args: argparse.Namespace) -> int:
     progress = progress_bar(args, scenario.id)
     start = time.perf_counter()
     diverged: SimulationDiverged | None = None
+    extra, lines = {}, []
     try:
-        traj = run_scenario(scenario, progress=progress)
+        if drive.requested(args):  # --controller, --realtime, --live
+            traj, extra, lines = drive.run_driven(scenario, args, progress)
+            traj.raise_if_diverged()
+        else:
+            traj = run_scenario(scenario, progress=progress)
     except SimulationDiverged as err:
         diverged, traj = err, err.trajectory  # type: ignore[assignment]
     wall = time.perf_counter() - start
-    summary = summarize(scenario, traj, analyse(scenario), wall)
+    # an external controller is not the scenario's: the eigen-analysis of the latter says nothing about it
+    summary = summarize(scenario, traj, None if args.controller else analyse(scenario), wall)
+    summary["run"].update(extra)
     for name, count in traj.warnings.items():
         print(f"warning: {scenario.id}: MuJoCo raised {name} {count} time(s)", file=sys.stderr)
     sinks: list[tuple[str, Path, Callable[[], object]]] = []
@@ -124,7 +132,12 @@ def run(args: argparse.Namespace) -> int:
 
         sinks.append(("--rrd", args.rrd, record))
     failed = _write_sinks(sinks, args.debug)
-    print(format_table(summary))
+    table = format_table(summary)
+    print(
+        table.replace("(the controller has no linear form)", "(an external controller)") if args.controller else table
+    )
+    for line in lines:
+        print(f"  {line}")
     if diverged is not None:
         print(f"error: {scenario.id}: {diverged} [{diverged.quantity}]", file=sys.stderr)
         return EXIT_DIVERGED

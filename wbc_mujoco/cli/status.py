@@ -2,10 +2,20 @@
 
 from typing import Final
 
-__all__ = ["EXIT_BAD_INPUT", "EXIT_DIVERGED", "EXIT_INTERRUPTED", "EXIT_OK", "EXIT_STALE"]
+__all__ = [
+    "EXIT_BAD_INPUT",
+    "EXIT_CONTROLLER",
+    "EXIT_DIVERGED",
+    "EXIT_INTERRUPTED",
+    "EXIT_NO_DISPLAY",
+    "EXIT_OK",
+    "EXIT_STALE",
+]
 
 EXIT_OK: Final = 0
 EXIT_STALE: Final = 1  # models --check: a committed model file is stale
 EXIT_BAD_INPUT: Final = 2  # bad input, or an output that cannot be written
 EXIT_DIVERGED: Final = 3
+EXIT_CONTROLLER: Final = 4  # run --controller: the external controller failed (a partial run, nothing written)
+EXIT_NO_DISPLAY: Final = 5  # view: no display to open MuJoCo's viewer on
 EXIT_INTERRUPTED: Final = 130

@@ -1,0 +1,198 @@
+"""Streaming a spacecraft run to a Rerun viewer while it runs (``wbc-mujoco run --live``).
+
+The stream uses the recording's entity paths, blueprint, spring colouring and styles
+(``sinks/recording.py``), so the viewer shows the same layout as for an ``.rrd``. It is
+fed by a wrapper around the controller (``LiveTap``): each control period it keeps the
+time, the sensed bus pose and interface load, the command, the reference, the waves (for a
+controller that exposes them) and the energy; about ``fps`` times per second of simulated
+time it sends the kept series (``send_columns``) and one frame of the scene (bus, masses,
+springs coloured by tension, target, force arrow). Differences from the file: the tips'
+displacement series are left out, and the spring colours and the arrow are scaled by the
+largest tension and force seen *so far* (the file knows the whole run).
+
+``target`` is ``spawn`` (start a native viewer, which needs a display) or a viewer's gRPC
+address, ``rerun+http://HOST:PORT/proxy`` (e.g. of ``rerun --serve-web`` or a viewer on
+another machine).
+"""
+
+from __future__ import annotations
+
+from typing import Any, Final
+
+import numpy as np
+import rerun as rr
+
+from wbc_mujoco.config.scenario import Scenario
+from wbc_mujoco.controllers.base import Controller
+from wbc_mujoco.dependencies import check_supported
+from wbc_mujoco.errors import ParameterError
+from wbc_mujoco.plants.mjcf import BUS_HALF_WIDTH_M
+from wbc_mujoco.plants.planar.lattice import mass_names, node_position
+from wbc_mujoco.sensing.observation import Observation
+from wbc_mujoco.sim.session import Session
+from wbc_mujoco.sim.trajectory import Trajectory
+from wbc_mujoco.sinks import recording as rec_sink
+from wbc_mujoco.sinks.recording import APP_ID, TIMELINE, blueprint, spring_tensions, tension_colours
+
+__all__ = ["LiveStream", "LiveTap"]
+
+SPAWN: Final = "spawn"
+
+
+class LiveStream:
+    """A Rerun stream to a viewer for one spacecraft scenario (see the module docstring)."""
+
+    def __init__(self, target: str, scenario: Scenario, fps: float = rec_sink.DEFAULT_FPS) -> None:
+        check_supported("rerun-sdk")
+        if scenario.plant_kind.drawing != "planar":
+            raise ParameterError("--live", target, f"live views are made for planar spacecraft, not a {scenario.kind}")
+        self.scenario, self.fps = scenario, fps
+        self.tap: LiveTap | None = None
+        self.rec = rr.RecordingStream(APP_ID)
+        try:
+            if target == SPAWN:
+                self.rec.spawn(default_blueprint=blueprint())
+            else:
+                if not target.startswith(("rerun://", "rerun+http://", "rerun+https://")):
+                    raise ParameterError("--live", target, "must be 'spawn' or a viewer's rerun+http://HOST:PORT/proxy")
+                self.rec.connect_grpc(target, default_blueprint=blueprint())
+        except (RuntimeError, OSError) as err:
+            raise ParameterError("--live", target, f"no Rerun viewer could be reached ({err})") from None
+        self.rec.send_recording_name(f"{scenario.id} (live)")
+        self._statics()
+
+    def _statics(self) -> None:
+        params, rec = self.scenario.plant, self.rec
+        hx, hy = params.bus.attach_offset_x_m + BUS_HALF_WIDTH_M, params.bus.bar_height_m / 2
+        outline = [[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy], [-hx, -hy]]
+        colour = [rec_sink._COLOURS["bus"]]
+        rec.log(
+            "world/bus/outline", rr.LineStrips2D([outline], radii=rec_sink.OUTLINE_RADIUS_M, colors=colour), static=True
+        )
+        bars = [
+            [node_position(params, a.side, 0, "top"), node_position(params, a.side, 0, "bottom")]
+            for a in params.appendages
+        ]
+        rec.log("world/bus/bar", rr.LineStrips2D(bars, radii=rec_sink.BAR_RADIUS_M, colors=colour), static=True)
+        rec.log("world/springs", rr.LineStrips2D.from_fields(radii=rec_sink.SPRING_RADIUS_M), static=True)
+        mass = [rec_sink._COLOURS["mass"]]
+        rec.log("world/masses", rr.Points2D.from_fields(radii=rec_sink.MASS_RADIUS_M, colors=mass), static=True)
+        target = [rec_sink._COLOURS["target"]]
+        rec.log("world/target", rr.Points2D.from_fields(radii=rec_sink.MASS_RADIUS_M, colors=target), static=True)
+        force = [rec_sink._COLOURS["force"]]
+        rec.log("world/force", rr.Arrows2D.from_fields(radii=rec_sink.ARROW_RADIUS_M, colors=force), static=True)
+        for i, axis in enumerate(rec_sink.AXES):
+            base = f"plots/displacement/{axis}"
+            rec_sink._style(rec, f"{base}/bus", "bus_series", "bus")
+            rec_sink._style(rec, f"{base}/reference", "reference", "reference")
+            for leaf in ("a", "b", "half_reference"):
+                rec_sink._style(rec, f"plots/waves/{axis}/{leaf}", leaf)
+            group, leaf = (("force", "f_cx"), ("force", "f_cy"), ("torque", "M_c"))[i]
+            rec_sink._style(rec, f"plots/{group}/{leaf}", axis, leaf)
+            group, leaf = (("interface", "f_0x"), ("interface", "f_0y"), ("interface_moment", "M_0"))[i]
+            rec_sink._style(rec, f"plots/{group}/{leaf}", axis, leaf)
+        rec_sink._style(rec, "plots/energy", "energy", "energy")
+
+    def wrap(self, controller: Controller, session: Session) -> LiveTap:
+        """The wrapper ``run_scenario(wrap=...)`` puts around the controller."""
+        self.tap = LiveTap(controller, session, self)
+        return self.tap
+
+    def close(self) -> None:
+        if self.tap is not None:
+            self.tap.flush()
+        self.rec.flush()
+        self.rec.disconnect()
+
+
+class LiveTap:
+    """Calls the controller unchanged and streams what it saw and did (see the module docstring)."""
+
+    def __init__(self, controller: Controller, session: Session, stream: LiveStream) -> None:
+        self.controller, self.session, self.stream = controller, session, stream
+        scenario = stream.scenario
+        self.reference = scenario.reference
+        self.every = max(1, round(1.0 / (stream.fps * session.period_s)))
+        self.masses = mass_names(scenario.plant)
+        self.rows: list[list[float]] = []
+        self.waves: list[np.ndarray] = []
+        self.tension_max, self.force_max = 0.0, 0.0
+
+    def __getattr__(self, name: str) -> Any:  # wave_parts etc. of the wrapped controller
+        if name == "controller":
+            raise AttributeError(name)
+        return getattr(self.controller, name)
+
+    def reset(self) -> None:
+        self.controller.reset()
+        self.rows, self.waves = [], []
+
+    def __call__(self, t: float, obs: Observation) -> np.ndarray:
+        u = self.controller(t, obs)
+        truth = self.session.truth()
+        r = self.reference(t)
+        self.rows.append([t, *obs.position[0], *r, *obs.interface[0], *u[0], float(truth["energy_j"][0])])
+        if callable(getattr(self.controller, "wave_parts", None)):
+            a, b, _ = self.controller.wave_parts()  # type: ignore[attr-defined]
+            self.waves.append(np.concatenate([a[0], b[0], 0.5 * r]))
+        if len(self.rows) % self.every == 1 or self.every == 1:
+            self._frame(t, truth, u[0], r)
+        if len(self.rows) >= 4 * self.every:
+            self.flush()
+        return u
+
+    def _frame(self, t: float, truth: dict[str, np.ndarray], u: np.ndarray, r: np.ndarray) -> None:
+        rec, params = self.stream.rec, self.stream.scenario.plant
+        one = Trajectory(
+            time_s=np.array([t]),
+            position=truth["bus_qpos"][:1],
+            applied=np.zeros((1, 3)),
+            interface=np.zeros((1, 3)),
+            command=np.zeros((0, 3)),
+            reference=r[None, :],
+            truth={"bus_qpos": truth["bus_qpos"][:1], "mass_xy": truth["mass_xy"][:1]},
+            meta={"mass_names": self.masses},
+        )
+        strips, tension = spring_tensions(params, one, np.array([0]))
+        self.tension_max = max(self.tension_max, float(np.abs(tension).max()))
+        self.force_max = max(self.force_max, float(np.linalg.norm(u[:2])))
+        bus = truth["bus_qpos"][0]
+        rec.set_time(TIMELINE, duration=t)
+        rec.log(
+            "world/bus",
+            rr.Transform3D(
+                translation=[bus[0], bus[1], 0.0], quaternion=[0, 0, np.sin(bus[2] / 2), np.cos(bus[2] / 2)]
+            ),
+        )
+        rec.log(
+            "world/springs", rr.LineStrips2D(strips[0], colors=tension_colours(tension[0], self.tension_max or 1.0))
+        )
+        rec.log("world/masses", rr.Points2D(truth["mass_xy"][0]))
+        rec.log("world/target", rr.Points2D([r[:2]]))
+        scale = rec_sink.ARROW_PEAK_LENGTH_M / (self.force_max or 1.0)
+        rec.log("world/force", rr.Arrows2D(origins=[bus[:2]], vectors=[u[:2] * scale]))
+
+    def flush(self) -> None:
+        """Send the kept series (one ``send_columns`` per series)."""
+        if not self.rows:
+            return
+        rec, data = self.stream.rec, np.array(self.rows)
+        times = [rr.TimeColumn(TIMELINE, duration=data[:, 0])]
+
+        def send(path: str, values: np.ndarray) -> None:
+            rec.send_columns(path, indexes=times, columns=rr.Scalars.columns(scalars=values))
+
+        for i, axis in enumerate(rec_sink.AXES):
+            send(f"plots/displacement/{axis}/bus", data[:, 1 + i])
+            send(f"plots/displacement/{axis}/reference", data[:, 4 + i])
+        for i, (group, leaf) in enumerate((("interface", "f_0x"), ("interface", "f_0y"), ("interface_moment", "M_0"))):
+            send(f"plots/{group}/{leaf}", data[:, 7 + i])
+        for i, (group, leaf) in enumerate((("force", "f_cx"), ("force", "f_cy"), ("torque", "M_c"))):
+            send(f"plots/{group}/{leaf}", data[:, 10 + i])
+        send("plots/energy", data[:, 13])
+        if self.waves:
+            waves = np.array(self.waves)
+            for i, axis in enumerate(rec_sink.AXES):
+                for j, leaf in enumerate(("a", "b", "half_reference")):
+                    send(f"plots/waves/{axis}/{leaf}", waves[:, 3 * j + i])
+        self.rows, self.waves = [], []
