@@ -6,7 +6,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 export MUJOCO_GL ?= disable
 
-.PHONY: run demo test lint format models bench step-cost bench-logging montecarlo convergence lock clean
+.PHONY: run demo test lint format models bench step-cost bench-logging socket-cost readme-picture montecarlo convergence lock clean
 
 # constraints.txt pins every package to the versions the suite was last run with (see the
 # README, "Dependencies"), so a fresh install next month gets the same, working set.
@@ -46,6 +46,15 @@ step-cost: $(STAMP)  ## where a closed-loop step's time goes
 
 bench-logging: $(STAMP)  ## cost of the Rerun recording against the Fig. 9 run
 	$(BIN)/python benchmarks/logging_cost.py
+
+socket-cost: $(STAMP)  ## round-trip cost of the external-controller socket per control period (localhost)
+	$(BIN)/python benchmarks/socket_cost.py
+
+# The README's picture of the recording, drawn by the real Rerun web viewer in headless
+# Chromium (apt-get install chromium; the browser extra is in .[dev]), never a mock-up.
+readme-picture: $(STAMP)  ## re-render docs/rerun_fig11.png from out/fig11.rrd in the web viewer
+	$(BIN)/wbc-mujoco run scenarios/fig11_translate_and_slew.toml --rrd out/fig11.rrd
+	$(BIN)/python tools/view_rrd.py out/fig11.rrd --png docs/rerun_fig11.png --at 1.4 --json out/rerun_fig11.json
 
 montecarlo: $(STAMP)  ## 1000-run Monte Carlo of Fig. 9 -> out/fig09_montecarlo/ (table, summary.md, settling.png)
 	$(BIN)/wbc-mujoco sweep scenarios/sweeps/fig09_montecarlo.toml --out out/fig09_montecarlo

@@ -38,7 +38,7 @@ def test_realtime_paces_the_run_and_changes_no_result(tmp_path):
     paced = cli("run", str(CHAIN), "--horizon", "2.5", "--realtime", "--json", str(tmp_path / "rt.json"))
     wall = time.monotonic() - start
     assert paced.returncode == 0, paced.stderr
-    plain = cli("run", str(CHAIN), "--horizon", "2.5", "--json", str(tmp_path / "plain.json"))
+    assert cli("run", str(CHAIN), "--horizon", "2.5", "--json", str(tmp_path / "plain.json")).returncode == 0
     a, b = json.loads((tmp_path / "rt.json").read_text()), json.loads((tmp_path / "plain.json").read_text())
     assert a["metrics"] == b["metrics"]
     report = a["run"]["realtime"]

@@ -43,6 +43,8 @@ class Pacer:
         self.reset()
 
     def __getattr__(self, name: str) -> Any:  # wave_parts etc. of the wrapped controller
+        if name == "controller":
+            raise AttributeError(name)
         return getattr(self.controller, name)
 
     def reset(self) -> None:
