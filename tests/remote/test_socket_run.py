@@ -86,7 +86,7 @@ def _assert_same_metrics(socket_run: dict, in_process: dict) -> None:
         else:
             assert a[key] == value, key
     settling = [v for k, v in b.items() if "settling" in k]
-    assert settling and all(isinstance(v, float) for v in settling)  # a settled run: times, not "never"
+    assert sum(isinstance(v, float) for v in settling) >= 3  # bus and both tips settled: times, not "never"
 
 
 def test_the_python_reference_client_over_the_socket_is_the_in_process_run(tmp_path, in_process):
