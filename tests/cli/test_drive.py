@@ -7,6 +7,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import os
+import shutil
 import socket
 import subprocess
 import sys
@@ -14,6 +15,7 @@ import time
 import warnings
 
 import numpy as np
+import pytest
 from conftest import FIG09, ROOT, SCENARIOS
 from rerun.chunk import RrdReader
 
@@ -112,3 +114,18 @@ def test_view_without_a_display_is_one_line_and_exit_5():
     assert len(lines) == 1 and "needs a display" in lines[0] and "DISPLAY" in lines[0]
     bad = cli("view", str(FIG09), "--speed", "0", env=env)
     assert bad.returncode == 2 and "--speed" in bad.stderr
+
+
+@pytest.mark.skipif(shutil.which("xvfb-run") is None, reason="no xvfb-run (apt-get install xvfb) for a virtual display")
+def test_view_runs_the_loop_in_mujocos_viewer_on_a_virtual_display():
+    """Under Xvfb the passive viewer opens, the loop runs to the horizon (2.5 s at 5x:
+    at least 0.5 s of wall time) and the process ends cleanly (exit 0, no crash on exit)."""
+    start = time.monotonic()
+    done = subprocess.run(
+        ["xvfb-run", "-a", "-s", "-screen 0 1280x720x24", sys.executable, "-m", "wbc_mujoco.cli", "view",
+         str(CHAIN), "--horizon", "2.5", "--speed", "5"],
+        capture_output=True, text=True, cwd=ROOT, env=ENV, timeout=300,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    assert "fig07_force_wbc_components: viewed 2.5 of 2.5 s" in done.stdout
+    assert time.monotonic() - start >= 0.5

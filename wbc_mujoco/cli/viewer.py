@@ -85,5 +85,17 @@ def view(args: argparse.Namespace) -> int:
             if ahead > 0:
                 time.sleep(ahead)
         handle.sync()
+    _wait_closed(handle)
     print(f"{scenario.id}: viewed {session.time_s:g} of {scenario.horizon_s:g} s")
     return EXIT_OK
+
+
+def _wait_closed(handle: object, timeout_s: float = 10.0) -> None:
+    """Let the viewer's render thread tear its window down before Python exits: GLFW's
+    exit hook running under a live render loop crashes the process (seen with MuJoCo 4.0.1)."""
+    import threading
+
+    deadline = time.monotonic() + timeout_s
+    for thread in threading.enumerate():
+        if thread is not threading.current_thread() and thread.daemon and thread.is_alive():
+            thread.join(max(0.0, deadline - time.monotonic()))
