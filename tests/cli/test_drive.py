@@ -114,6 +114,10 @@ def test_view_without_a_display_is_one_line_and_exit_5():
     assert len(lines) == 1 and "needs a display" in lines[0] and "DISPLAY" in lines[0]
     bad = cli("view", str(FIG09), "--speed", "0", env=env)
     assert bad.returncode == 2 and "--speed" in bad.stderr
+    live = cli("run", str(FIG09), "--live", env=env)  # spawning a native viewer needs a display too
+    assert live.returncode == 2 and "--live = 'spawn': a native viewer needs a display" in live.stderr
+    chain = cli("run", str(CHAIN), "--live", "rerun+http://127.0.0.1:9/proxy", env=env)
+    assert chain.returncode == 2 and "live views are made for planar spacecraft, not a chain" in chain.stderr
 
 
 @pytest.mark.skipif(shutil.which("xvfb-run") is None, reason="no xvfb-run (apt-get install xvfb) for a virtual display")

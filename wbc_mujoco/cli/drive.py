@@ -79,10 +79,16 @@ def run_driven(
         ControllerError: the external controller failed (a partial run; nothing is written).
         ParameterError: a bad option (an endpoint, a viewer that cannot be reached).
     """
+    from wbc_mujoco.cli.viewer import display_missing
     from wbc_mujoco.sim.realtime import Pacer
 
     if args.live and scenario.plant_kind.drawing != "planar":
         raise ParameterError("--live", args.live, f"live views are made for planar spacecraft, not a {scenario.kind}")
+    if args.live == "spawn" and (missing := display_missing()):
+        raise ParameterError(
+            "--live", "spawn", f"a native viewer needs a display ({missing}); give a viewer's "
+            "rerun+http://HOST:PORT/proxy instead, e.g. of '.venv/bin/rerun --serve-web --bind 127.0.0.1'"
+        )  # fmt: skip
     extra: dict[str, Any] = {}
     lines: list[str] = []
     server, live, controller, pacer = None, None, None, None
