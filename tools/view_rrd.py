@@ -45,6 +45,9 @@ ENVIRONMENT = (  # console lines about this machine (offline, no GPU), not about
     "Unhandled egui viewport command",
     "using deprecated parameters for the initialization function",
     "No available adapters",
+    # a slow machine: the blueprint (its time panel names sim_time) can arrive before the first
+    # data chunk, and the viewer says so once; the timeline is there once the data is
+    'Timeline "sim_time" not found',
 )
 
 
@@ -99,6 +102,8 @@ def serve(rrd: Path, timeout_s: float = 30.0) -> Iterator[str]:
         except subprocess.TimeoutExpired:
             proc.kill()
             proc.wait()
+        if proc.stderr is not None:
+            proc.stderr.close()
 
 
 # -- the viewer's state: protobuf (rerun.viewer_control.v1alpha1), decoded by hand -------------

@@ -27,8 +27,6 @@ missing = view_rrd.browser_missing()
 pytestmark = [
     pytest.mark.slow,
     pytest.mark.skipif(missing is not None, reason=str(missing)),
-    # the harness leaves the rerun server's stderr pipe to the garbage collector (tools/view_rrd.py)
-    pytest.mark.filterwarnings("ignore::ResourceWarning", "ignore::pytest.PytestUnraisableExceptionWarning"),
 ]
 
 
@@ -46,12 +44,10 @@ def test_the_web_viewer_plays_a_recording_back_with_every_view_drawn(tmp_path):
     png = tmp_path / "viewer.png"
     report = view_rrd.look(rrd, png, at_s=0.3, size=(1280, 720), timeout_s=240)
 
-    # No console error or warning about the recording. One is a race, not a fault: on a busy
-    # machine the blueprint (whose time panel names sim_time) can arrive before the first
-    # data chunk, and the viewer says so once; the timeline is checked below to be there.
-    race = 'Timeline "sim_time" not found'
-    problems = [line for line in report.problems if race not in line]
-    assert problems == [], problems
+    # no console error or warning about the recording (the harness sets apart the lines about
+    # this machine, and the one-off 'Timeline "sim_time" not found' of a slow start: the
+    # timeline is checked below to be there)
+    assert report.problems == [], report.problems
     assert all(request.startswith("https://") for request in report.blocked_requests)  # only the web, never data
     expected = sorted(_views(blueprint().root_container))
     shown = sorted((v["name"], v["origin"]) for v in report.views)
