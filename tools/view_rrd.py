@@ -49,6 +49,9 @@ ENVIRONMENT = (  # console lines about this machine (offline, no GPU), not about
     "Unhandled egui viewport command",
     "using deprecated parameters for the initialization function",
     "No available adapters",
+    # a slow machine: the blueprint (its time panel names sim_time) can arrive before the first
+    # data chunk, and the viewer says so once; the timeline is there once the data is
+    'Timeline "sim_time" not found',
 )
 
 

@@ -36,10 +36,11 @@ from wbc_mujoco.sensing.oracle import is_oracle
 from wbc_mujoco.sim.loop import LoopRecord, Progress, check_engine, run_loop
 from wbc_mujoco.sim.plant import BatchPlant, SinglePlant
 from wbc_mujoco.sim.run import make_session, run_meta
+from wbc_mujoco.sim.session import Session
 from wbc_mujoco.sim.taps import tapped
 from wbc_mujoco.sim.trajectory import Trajectory
 
-__all__ = ["batch_key", "run_batch", "set_variant_models", "variant_model"]
+__all__ = ["batch_key", "batch_session", "run_batch", "set_variant_models", "variant_model"]
 
 _BATCH_HOOKS = ("batch_structure", "batch_model_fields", "batch_reader", "recorded_masses")
 
@@ -105,6 +106,44 @@ def _field(batch: mujoco.batch.Batch, model: mujoco.MjModel, name: str) -> np.nd
     )
 
 
+def batch_session(
+    scenarios: Sequence[Scenario], nthread: int = 1, all_masses: bool = False, oracle: bool = False
+) -> tuple[Session, list[str]]:
+    """The session of variants of one structure (equal ``batch_key``) in one Batch, each
+    simulation with its variant's seed (``oracle``: for a controller that reads the full state).
+
+    Returns:
+        The session (its plant a ``BatchPlant``, each simulation with its variant's model
+        fields and load-cell calibration) and the masses its truth channels record.
+    """
+    if not scenarios:
+        raise ParameterError("scenarios", [], "needs at least one variant")
+    keys = {batch_key(s) for s in scenarios}
+    if len(keys) != 1:
+        raise ParameterError("scenarios", len(keys), "variants of one batch must share their structure (batch_key)")
+    base = scenarios[0]
+    kind = base.plant_kind
+    sim = base.simulation
+    model = kind.compile(base.plant, sim)
+    plant = BatchPlant(model, len(scenarios), nthread)
+    set_variant_models(plant.batch, model, [kind.batch_model_fields(model, s.plant) for s in scenarios])
+    fields = {name: _field(plant.batch, model, name) for name in ("tendon_stiffness", "tendon_damping")}
+    recorded = kind.recorded_masses(base.plant, all_masses)
+    session = make_session(
+        kind,
+        base.plant,
+        model,
+        plant,
+        base.horizon_s,
+        sim,
+        truth=kind.truth(model, plant, base.plant, recorded),
+        reader=kind.batch_reader(model, fields),
+        seeds=[s.simulation.seed for s in scenarios],
+        oracle=oracle,
+    )
+    return session, recorded
+
+
 def run_batch(
     scenarios: Sequence[Scenario],
     nthread: int = 1,
@@ -137,39 +176,23 @@ def run_batch(
     if len(keys) != 1:
         raise ParameterError("scenarios", len(keys), "variants of one batch must share their structure (batch_key)")
     base = scenarios[0]
-    kind = base.plant_kind
-    sim = base.simulation
-    model = kind.compile(base.plant, sim)
+    kind, sim, spec = base.plant_kind, base.simulation, base.controller
     recorded = kind.recorded_masses(base.plant, all_masses)
     meta = run_meta(kind, sim, kind.meta(base.plant, recorded))
     note = ""
     if check_engine(engine) == "compiled" and controller is not None:
         note = "one controller shared by the variants has no compiled form (each compiled run has its own)"
     elif engine == "compiled":
+        model = kind.compile(base.plant, sim)
         outcome = _run_compiled(scenarios, model, recorded, max(nthread, 1), progress)
         if not isinstance(outcome, str):
             return [_trajectory(record, tap, 0, s, meta) for s, (record, tap) in zip(scenarios, outcome, strict=True)]
         note = outcome
-    plant = BatchPlant(model, len(scenarios), nthread)
-    set_variant_models(plant.batch, model, [kind.batch_model_fields(model, s.plant) for s in scenarios])
-    fields = {name: _field(plant.batch, model, name) for name in ("tendon_stiffness", "tendon_damping")}
-    spec = base.controller
     if controller is None and hasattr(spec, "batched"):
         controller = spec.batched([s.controller for s in scenarios], [s.plant for s in scenarios], base.reference)
     elif controller is None:  # no per-variant gains: batch_key keeps the specs identical
         controller = base.make_controller()
-    session = make_session(
-        kind,
-        base.plant,
-        model,
-        plant,
-        base.horizon_s,
-        sim,
-        truth=kind.truth(model, plant, base.plant, recorded),
-        reader=kind.batch_reader(model, fields),
-        seeds=[s.simulation.seed for s in scenarios],
-        oracle=is_oracle(controller),
-    )
+    session, _ = batch_session(scenarios, nthread, all_masses, oracle=is_oracle(controller))
     driven, tap = tapped(controller)
     # A diverging variant keeps stepping beside the others until the batch ends: its
     # overflows are detected (non-finite or out-of-range readings), not warned about.
