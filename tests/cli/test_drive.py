@@ -8,6 +8,7 @@ import dataclasses
 import json
 import os
 import shutil
+import signal
 import socket
 import subprocess
 import sys
@@ -69,6 +70,7 @@ def test_live_streams_the_recordings_entities_and_the_runs_values_to_a_rerun_ser
     server = subprocess.Popen(
         [str(rerun), "--serve-grpc", "--bind", "127.0.0.1", "--port", str(port), "--save", str(rrd)],
         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env={**ENV, "RERUN_ANALYTICS": "0"},
+        start_new_session=True,  # the console script runs the real binary as a child: end both
     )  # fmt: skip
     try:
         deadline = time.monotonic() + 20
@@ -86,7 +88,7 @@ def test_live_streams_the_recordings_entities_and_the_runs_values_to_a_rerun_ser
         assert done.returncode == 0, done.stderr
         time.sleep(1.0)
     finally:
-        server.terminate()
+        os.killpg(server.pid, signal.SIGTERM)
         server.wait(timeout=20)
     with warnings.catch_warnings():  # a file saved by a stopped server has no footer: read it as a stream
         warnings.simplefilter("ignore")
