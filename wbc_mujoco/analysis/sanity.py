@@ -23,7 +23,7 @@ import numpy as np
 from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.references import Constant
 
-__all__ = ["STEP_ACCURACY", "SanityWarning", "natural_frequencies", "scenario_warnings"]
+__all__ = ["STEP_ACCURACY", "SanityWarning", "natural_frequencies", "scenario_warnings", "settling_warning"]
 
 # omega dt above which RK4 damps a mode fast: its amplitude gain per step is about
 # 1 - (omega dt)^6 / 144, so at 1.0 (6.3 steps per period) the mode loses 1.4 % of its
@@ -124,6 +124,29 @@ def _mode_warnings(scenario: Scenario) -> list[SanityWarning]:
             )
         )
     return out
+
+
+def settling_warning(scenario: Scenario) -> list[SanityWarning]:
+    """The horizon shorter than the slowest settling the analysis predicts: ln(50) / |sigma| of
+    the least-damped mode the controller damps and the bus moves with (``analysis.damped``).
+    Empty where the loop has no linear form, or does not decay (its verdict says so)."""
+    from wbc_mujoco.analysis.damped import least_damped_controlled, predicted_settling_s
+    from wbc_mujoco.analysis.stability import analysable
+
+    if not analysable(scenario):
+        return []
+    mode = least_damped_controlled(scenario)
+    predicted = predicted_settling_s(mode)
+    if mode is None or not math.isfinite(predicted) or predicted <= scenario.horizon_s:
+        return []
+    return [
+        SanityWarning(
+            ("horizon_s",),
+            f"= {scenario.horizon_s:g} s is shorter than the slowest settling the analysis predicts: "
+            f"{predicted:.3g} s (the {mode.frequency_hz:.3g} Hz mode decays at {mode.growth_rate_per_s:.3g} 1/s; "
+            "ln 50 / |sigma| to the 2 % band from the full move)",
+        )
+    ]
 
 
 def scenario_warnings(scenario: Scenario) -> list[SanityWarning]:

@@ -3,8 +3,9 @@
 Exit status: 0 success, 1 stale model files under ``models --check``, 2 bad input (one
 line per problem on stderr; an output that cannot be written counts too: the other outputs
 of the run and its metrics table are still written), 3 the
-simulation diverged (reported with its time and the quantity that failed), 130
-interrupted (Ctrl-C). ``--debug`` shows the traceback instead of the one-line message.
+simulation diverged (reported with its time and the quantity that failed), 6 the analysis
+calls the closed loop unstable and ``--fail-on-unstable`` was given (``run``, ``stability``;
+a marginal loop exits 0), 130 interrupted (Ctrl-C). ``--debug`` shows the traceback instead of the one-line message.
 """
 
 from __future__ import annotations
@@ -19,7 +20,14 @@ from wbc_mujoco.cli import commands
 from wbc_mujoco.cli import compare as compare_command
 from wbc_mujoco.cli.commands import check_output_path
 from wbc_mujoco.cli.progress import add_progress
-from wbc_mujoco.cli.status import EXIT_BAD_INPUT, EXIT_DIVERGED, EXIT_INTERRUPTED, EXIT_OK, EXIT_STALE
+from wbc_mujoco.cli.status import (
+    EXIT_BAD_INPUT,
+    EXIT_DIVERGED,
+    EXIT_INTERRUPTED,
+    EXIT_OK,
+    EXIT_STALE,
+    EXIT_UNSTABLE,
+)
 from wbc_mujoco.config.simulation import INTEGRATORS
 from wbc_mujoco.errors import SimulationDiverged, WbcError
 
@@ -29,6 +37,7 @@ __all__ = [
     "EXIT_INTERRUPTED",
     "EXIT_OK",
     "EXIT_STALE",
+    "EXIT_UNSTABLE",
     "build_parser",
     "check_output_path",
     "main",
@@ -38,6 +47,14 @@ __all__ = [
 class _ArgumentParser(argparse.ArgumentParser):
     def error(self, message: str) -> None:  # one line, exit 2, as for every other bad input
         self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message}\n")
+
+
+def _fail_on_unstable(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--fail-on-unstable",
+        action="store_true",
+        help=f"exit {EXIT_UNSTABLE} when the analysis calls the closed loop unstable (marginal exits 0)",
+    )
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -59,12 +76,14 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--timestep", type=float, metavar="S", help="override simulation.timestep_s")
     run.add_argument("--integrator", choices=INTEGRATORS, help="override simulation.integrator")
     run.add_argument("--horizon", type=float, metavar="S", help="override horizon_s")
+    _fail_on_unstable(run)
     add_progress(run)
     run.set_defaults(func=commands.run)
 
     stability = sub.add_parser("stability", help="eigen-analysis of a scenario's closed loop at its target")
     stability.add_argument("scenario", type=Path)
     stability.add_argument("--json", type=Path, metavar="PATH", help="write the analysis here (atomically)")
+    _fail_on_unstable(stability)
     stability.set_defaults(func=commands.stability)
 
     report = sub.add_parser("report", help="run every scenario and write a Markdown report")

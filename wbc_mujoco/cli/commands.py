@@ -10,10 +10,11 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from wbc_mujoco.analysis.sanity import scenario_warnings
+from wbc_mujoco.analysis.participation import describe_modes
+from wbc_mujoco.analysis.sanity import scenario_warnings, settling_warning
 from wbc_mujoco.analysis.stability import analyse
 from wbc_mujoco.cli.progress import progress_bar
-from wbc_mujoco.cli.status import EXIT_BAD_INPUT, EXIT_DIVERGED, EXIT_OK, EXIT_STALE
+from wbc_mujoco.cli.status import EXIT_BAD_INPUT, EXIT_DIVERGED, EXIT_OK, EXIT_STALE, EXIT_UNSTABLE
 from wbc_mujoco.config.scenario import Scenario, load_scenario
 from wbc_mujoco.config.simulation import check_horizon
 from wbc_mujoco.errors import ParameterError, SimulationDiverged
@@ -22,6 +23,7 @@ from wbc_mujoco.plants.files import stale_models, write_models
 from wbc_mujoco.sim.run import run_scenario
 from wbc_mujoco.sinks import RECORDED_DRAWINGS, recorder
 from wbc_mujoco.sinks.summary import format_stability, format_table, summarize
+from wbc_mujoco.sinks.verdict_text import is_unstable, mode_text, verdict_line
 
 __all__ = ["check_output_path", "models", "report", "run", "stability", "sweep"]
 
@@ -90,7 +92,9 @@ def run(args: argparse.Namespace) -> int:
         raise ParameterError(
             "--rrd", str(args.rrd), f"recordings are made for planar and six-DOF spacecraft, not a {scenario.kind}"
         )
-    warnings = [w.line() for w in scenario_warnings(scenario)]
+    analysis = analyse(scenario)
+    modes = None if analysis is None else describe_modes(scenario, analysis)
+    warnings = [w.line() for w in (*scenario_warnings(scenario), *settling_warning(scenario))]
     for line in warnings:
         print(f"warning: {scenario.source or scenario.id}: {line}", file=sys.stderr)
     progress = progress_bar(args, scenario.id)
@@ -101,7 +105,7 @@ def run(args: argparse.Namespace) -> int:
     except SimulationDiverged as err:
         diverged, traj = err, err.trajectory  # type: ignore[assignment]
     wall = time.perf_counter() - start
-    summary = summarize(scenario, traj, analyse(scenario), wall, warnings)
+    summary = summarize(scenario, traj, analysis, wall, warnings, modes)
     for name, count in traj.warnings.items():
         print(f"warning: {scenario.id}: MuJoCo raised {name} {count} time(s)", file=sys.stderr)
     sinks: list[tuple[str, Path, Callable[[], object]]] = []
@@ -130,28 +134,34 @@ def run(args: argparse.Namespace) -> int:
     if diverged is not None:
         print(f"error: {scenario.id}: {diverged} [{diverged.quantity}]", file=sys.stderr)
         return EXIT_DIVERGED
-    return EXIT_BAD_INPUT if failed else EXIT_OK
+    if failed:
+        return EXIT_BAD_INPUT
+    return EXIT_UNSTABLE if args.fail_on_unstable and is_unstable(summary["stability"]) else EXIT_OK
 
 
 def stability(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario)
-    for w in scenario_warnings(scenario):
-        print(f"warning: {scenario.source or scenario.id}: {w.line()}", file=sys.stderr)
     analysis = analyse(scenario)
     if analysis is None:
         raise ParameterError("controller.type", type(scenario.controller).__name__, "has no linear form to analyse")
+    for w in (*scenario_warnings(scenario), *settling_warning(scenario)):
+        print(f"warning: {scenario.source or scenario.id}: {w.line()}", file=sys.stderr)
     result = analysis.as_dict()
+    modes = describe_modes(scenario, analysis)
     if args.json:
-        write_json(args.json, {"scenario": scenario.id, **result})
-    print(f"{scenario.id}: {scenario.title}")
-    print("\n".join(format_stability(result)))
+        write_json(args.json, {"scenario": scenario.id, **result, "modes": modes})
+    print(f"{scenario.id}: {scenario.title}" if scenario.title != scenario.id else scenario.id)
+    print("\n".join(format_stability(result, modes)))
     print(f"  least-damped modes (control period {result['period_s'] * 1e3:g} ms):")
-    for mode in result["least_damped"]:
+    for mode in modes[: len(result["least_damped"])]:
         zeta = "-" if mode["damping_ratio"] is None else f"{mode['damping_ratio']:.3g}"
+        seen = {True: "bus sees it", False: "bus cannot see it", None: ""}[mode.get("bus_sees")]
         print(
             f"    {mode['frequency_hz']:9.4f} Hz   growth {mode['growth_rate_per_s']:+.5g} 1/s   damping ratio {zeta}"
+            f"   {seen}{mode_text(mode)}"
         )
-    return EXIT_OK
+    print(verdict_line(result, modes))
+    return EXIT_UNSTABLE if args.fail_on_unstable and is_unstable(result) else EXIT_OK
 
 
 def report(args: argparse.Namespace) -> int:

@@ -2,10 +2,11 @@
 
 from typing import Final
 
-__all__ = ["EXIT_BAD_INPUT", "EXIT_DIVERGED", "EXIT_INTERRUPTED", "EXIT_OK", "EXIT_STALE"]
+__all__ = ["EXIT_BAD_INPUT", "EXIT_DIVERGED", "EXIT_INTERRUPTED", "EXIT_OK", "EXIT_STALE", "EXIT_UNSTABLE"]
 
 EXIT_OK: Final = 0
 EXIT_STALE: Final = 1  # models --check: a committed model file is stale
 EXIT_BAD_INPUT: Final = 2  # bad input, or an output that cannot be written
 EXIT_DIVERGED: Final = 3
+EXIT_UNSTABLE: Final = 6  # --fail-on-unstable: the analysis calls the closed loop unstable (4, 5: other branches)
 EXIT_INTERRUPTED: Final = 130

@@ -10,6 +10,7 @@ from wbc_mujoco.analysis.stability import StabilityResult
 from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.plants import plant_kind
 from wbc_mujoco.sim.trajectory import Trajectory
+from wbc_mujoco.sinks.verdict_text import TRANSIENT_NOTE, described_mode, is_unstable, mode_text, verdict_line
 
 __all__ = ["format_stability", "format_table", "run_record", "summarize"]
 
@@ -51,9 +52,14 @@ def summarize(
     stability: StabilityResult | None,
     wall_time_s: float,
     warnings: list[str] | None = None,
+    modes: list[dict[str, Any]] | None = None,
 ) -> dict[str, Any]:
-    """``{"scenario", "stable", "verdict", "max_growth_rate_per_s", "metrics", "stability", "run"}``
-    (see the README).
+    """``{"scenario", "stable", "verdict", "max_growth_rate_per_s", "metrics", "stability",
+    "modes", "controller", "run"}`` (see the README).
+
+    ``modes`` are the reported modes with the coordinates taking part
+    (``analysis.participation.describe_modes``); a block of their own beside ``stability``,
+    which stays the regression baseline's record (``tests/baseline.py``).
 
     A run that diverged has ``metrics`` null: numbers from a run cut short would mislead. A
     controller without a linear form has no analysis: ``stable``, ``verdict`` and
@@ -66,12 +72,15 @@ def summarize(
         "max_growth_rate_per_s": None if stability is None else stability.max_growth_rate_per_s,
         "metrics": None if traj.diverged else scenario.plant_kind.metrics(traj).as_dict(),
         "stability": None if stability is None else stability.as_dict(),
+        "modes": modes,
         "controller": controller_record(scenario),
         "run": {**run_record(scenario, traj, wall_time_s), "warnings": list(warnings or [])},
     }
 
 
-def format_stability(st: dict[str, Any] | None) -> list[str]:
+def format_stability(st: dict[str, Any] | None, modes: list[dict[str, Any]] | None = None) -> list[str]:
+    """The analysis's lines: the closed loop, its three least-damped modes (with the coordinates
+    taking part where ``modes`` describes them) and, where judged, the three-way verdict."""
     if st is None:
         return ["  closed loop: not analysed (the controller has no linear form)"]
     verdict = "stable" if st["stable"] else "UNSTABLE"
@@ -80,10 +89,18 @@ def format_stability(st: dict[str, Any] | None) -> list[str]:
         f"({st['n_states']} states, {st['invariants_removed']} exact invariants removed)"
     ]
     for mode in st["least_damped"][:3]:
-        lines.append(f"    mode {mode['frequency_hz']:8.4f} Hz  growth {mode['growth_rate_per_s']:+.4g}{_judged(mode)}")
+        described = described_mode(mode, modes)
+        lines.append(
+            f"    mode {mode['frequency_hz']:8.4f} Hz  growth {mode['growth_rate_per_s']:+.4g}{_judged(mode)}"
+            f"{_zeta(mode)}{'' if described is None else mode_text(described)}"
+        )
     if st.get("verdict") is not None:
-        lines.append(f"  verdict: {st['verdict']}{_marginal(st['marginal'])}")
+        lines.append(f"  analysis: {st['verdict']}{_marginal(st['marginal'])}")
     return lines
+
+
+def _zeta(mode: dict[str, Any]) -> str:
+    return "" if mode.get("damping_ratio") is None else f", damping ratio {mode['damping_ratio']:.3g}"
 
 
 def _numbers(values: Any) -> str:
@@ -130,8 +147,15 @@ def format_table(summary: dict[str, Any]) -> str:
     if run["diverged"]:
         lines.append(f"  DIVERGED at t = {run['diverged_at_s']:.4f} s: {run['divergence_reason']} (no metrics)")
     if m is not None:
-        lines += plant_kind(run["kind"]).metrics_from_dict(m).lines()
+        rows = plant_kind(run["kind"]).metrics_from_dict(m).lines()
+        lines += [_noted(r) for r in rows] if is_unstable(summary["stability"]) else rows
     if summary.get("controller"):
         lines.append(_controller_line(summary["controller"]))
-    lines += format_stability(summary["stability"])
+    lines += format_stability(summary["stability"], summary.get("modes"))
+    lines.append(verdict_line(summary["stability"], summary.get("modes"), run))
     return "\n".join(lines)
+
+
+def _noted(row: str) -> str:
+    """A metrics row that shows a settling time, with the note that the loop is unstable beside it."""
+    return f"{row}  {TRANSIENT_NOTE}" if "settl" in row else row
