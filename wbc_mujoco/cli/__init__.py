@@ -18,6 +18,7 @@ from pathlib import Path
 
 from wbc_mujoco.cli import commands
 from wbc_mujoco.cli import compare as compare_command
+from wbc_mujoco.cli import tune as tune_command
 from wbc_mujoco.cli.commands import check_output_path
 from wbc_mujoco.cli.progress import add_progress
 from wbc_mujoco.cli.status import (
@@ -86,6 +87,15 @@ def build_parser() -> argparse.ArgumentParser:
     _fail_on_unstable(stability)
     stability.set_defaults(func=commands.stability)
 
+    tune = sub.add_parser("tune", help="gain margins of each loop and a suggested gain set, confirmed by simulation")
+    tune.add_argument("scenario", type=Path)
+    tune.add_argument(
+        "--json", type=Path, metavar="PATH", help="write the margins and the suggestion here (atomically)"
+    )
+    tune.add_argument("--plot", type=Path, metavar="PATH", help="write growth rate against each gain (.png) here")
+    add_progress(tune)
+    tune.set_defaults(func=tune_command.tune)
+
     report = sub.add_parser("report", help="run every scenario and write a Markdown report")
     report.add_argument("--scenarios", type=Path, default=Path("scenarios"), help="scenario directory")
     report.add_argument("--out", type=Path, default=Path("out/report.md"), help="report file (Markdown)")
@@ -125,7 +135,7 @@ def build_parser() -> argparse.ArgumentParser:
     models.add_argument("--scenarios", type=Path, default=Path("scenarios"), help="scenario directory")
     models.add_argument("--models", type=Path, default=Path("models"), help="model directory")
     models.set_defaults(func=commands.models)
-    for command in (run, stability, report, compare, models):  # accepted after the command too
+    for command in (run, stability, tune, report, compare, models):  # accepted after the command too
         command.add_argument(
             "--debug", action="store_true", default=argparse.SUPPRESS, help="show tracebacks instead of one-line errors"
         )

@@ -52,6 +52,10 @@ class ChainForceWbcSpec:
     def make(self, plant: ChainParams, reference: Reference, simulation: SimulationParams | None = None) -> Controller:
         return ForceWbc(self.gains(plant), reference)
 
+    def tunable(self, plant: ChainParams) -> dict[str, float]:
+        """The loop gain ``wbc-mujoco tune`` scales (Zc follows k0 unless zc_ns_per_m is given)."""
+        return {"k0_n_per_m": self.k0_n_per_m}
+
     def describe(self, plant: ChainParams) -> dict[str, Any]:
         g = self.gains(plant)
         return {"k0": list(g.k0), "zc": list(g.zc), "z0": list(g.z0), "units": "k0: N/m; zc, z0: N s/m"}

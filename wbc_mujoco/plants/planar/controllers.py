@@ -146,6 +146,12 @@ class PlanarForceWbcSpec:
             "from_plant": sorted(k for k, v in resolved.sources.items() if v == "plant"),
         }
 
+    def tunable(self, plant: SpacecraftParams) -> dict[str, float]:
+        """The loop gains ``wbc-mujoco tune`` scales (field -> value on this plant; Zc follows k0
+        by the design rule unless zc* is given)."""
+        k0 = self.gains(plant).k0
+        return dict(zip(_GAINS, (float(k) for k in k0), strict=True))
+
     def mismatches(self, plant: SpacecraftParams) -> list[tuple[str, float, float]]:
         """(field, given, the plant's) for every design_* given that differs from the panels'
         common value. Panels that differ among themselves have no one value to compare with
