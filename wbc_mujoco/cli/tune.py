@@ -78,7 +78,7 @@ def tune(args: argparse.Namespace) -> int:
     if not gains:
         raise ParameterError("controller.type", name, "offers no gains to scale: tune knows force_wbc")
     n_grid = 2 * round(math.log(tn.RANGE) / math.log(math.sqrt(2.0))) + 1
-    expected = len(gains) * (n_grid + 12) * 2  # margins, suggestion and its checks (an estimate)
+    expected = len(gains) * (n_grid + 12) * 3  # margins, suggestion, its checks and curves (an estimate)
     bar = progress_bar(args, f"tune {scenario.id}")
     done = [0]
 
@@ -91,6 +91,7 @@ def tune(args: argparse.Namespace) -> int:
     margins = [tn.margin(scenario, gains, g, tick=tick) for g in gains]
     before_mode = least_damped_controlled(scenario)
     suggestion = tn.suggest(scenario, margins, tick=tick)
+    at_suggestion = [tn.margin(scenario, suggestion.gains, g, tick=tick) for g in gains]  # the figure's second curves
     after_mode = least_damped_controlled(tn.with_gains(scenario, suggestion.gains))
     analyses, analysis_s = done[0], time.perf_counter() - start
     if bar is not None:
@@ -105,6 +106,7 @@ def tune(args: argparse.Namespace) -> int:
         "range": tn.RANGE,
         "margin": tn.MARGIN,
         "loops": [m.as_dict() for m in margins],
+        "loops_at_suggestion": [m.as_dict() for m in at_suggestion],
         "least_damped_controlled": None if before_mode is None else before_mode.as_dict(),
         "suggestion": {
             **suggestion.as_dict(),
