@@ -36,6 +36,7 @@ import mujoco
 import numpy as np
 
 from wbc_mujoco.analysis.modes import Mode, StabilityResult
+from wbc_mujoco.analysis.stability import closed_loop
 
 __all__ = [
     "SHAPE_SHARE",
@@ -211,8 +212,6 @@ def describe_modes(scenario: Any, result: StabilityResult, controller: Any = Non
     """Every reported mode (``reported_modes``) with its participation: frequency, damping,
     growth rate (and its error), whether the bus sees it (``verdict.py``) and the
     coordinates that take part. One more linearisation of the nominal loop."""
-    from wbc_mujoco.analysis.stability import closed_loop  # stability does not import this module
-
     loop = closed_loop(scenario, controller=controller)
     mass, names = mass_at_target(scenario)
     modes = reported_modes(result)

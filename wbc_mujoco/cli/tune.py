@@ -23,13 +23,9 @@ from wbc_mujoco.config.scenario import Scenario, load_scenario
 from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.io import write_json
 from wbc_mujoco.sim.run import run_scenario
+from wbc_mujoco.sinks.summary import controller_record
 
 __all__ = ["tune"]
-
-
-def _controller_name(scenario: Scenario) -> str:
-    spec = scenario.controller
-    return next((k for k, v in scenario.plant_kind.controllers.items() if isinstance(spec, v)), type(spec).__name__)
 
 
 def _settling(scenario: Scenario) -> tuple[float | None, bool]:
@@ -71,7 +67,7 @@ def tune(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario)
     check_output_path("--json", args.json)
     check_output_path("--plot", args.plot, ".png")
-    name = _controller_name(scenario)
+    name = controller_record(scenario)["type"]
     if not analysable(scenario):
         raise ParameterError("controller.type", name, "has no linear form (or a sensor is timed): tune needs one")
     gains = tn.loop_gains(scenario)

@@ -12,7 +12,7 @@ from wbc_mujoco.plants import plant_kind
 from wbc_mujoco.sim.trajectory import Trajectory
 from wbc_mujoco.sinks.verdict_text import TRANSIENT_NOTE, described_mode, is_unstable, mode_text, verdict_line
 
-__all__ = ["format_stability", "format_table", "run_record", "summarize"]
+__all__ = ["controller_record", "format_stability", "format_table", "run_record", "summarize"]
 
 
 def run_record(scenario: Scenario, traj: Trajectory, wall_time_s: float) -> dict[str, Any]:
