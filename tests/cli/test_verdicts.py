@@ -110,3 +110,16 @@ def test_tune_names_a_controller_it_cannot_tune(tmp_path: Path) -> None:
         result = cli("tune", str(case))
         assert result.returncode == EXIT_BAD_INPUT, result.stdout
         assert fragment in result.stderr and "Traceback" not in result.stderr
+
+
+def test_a_sweep_with_an_unstable_run_exits_6_only_when_asked(tmp_path: Path) -> None:
+    """kt = 700 N m/rad is stable on the user's spacecraft, the derived 2860 is not (above the
+    bisected limit of 0.68 x 2860 = 1950)."""
+    from wbc_mujoco.cli import main
+
+    base = write_sat120(tmp_path / "sat.toml", horizon_s=3.0)
+    sweep = tmp_path / "s.toml"
+    sweep.write_text(f'base = "{base}"\n[grid]\n"controller.kt_nm_per_rad" = [700.0, 2860.0]\n', encoding="utf-8")
+    args = ["sweep", str(sweep), "--workers", "1", "--no-progress"]
+    assert main([*args, "--out", str(tmp_path / "a")]) == EXIT_OK
+    assert main([*args, "--out", str(tmp_path / "b"), "--fail-on-unstable"]) == EXIT_UNSTABLE

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Final
+from typing import Any, Final
 
 from wbc_mujoco.analysis.linearise import FD_STEP
 from wbc_mujoco.analysis.modes import Mode, modes_of
@@ -32,6 +32,7 @@ from wbc_mujoco.controllers.base import Controller
 
 __all__ = [
     "LOOP_SHARE",
+    "controlled_record",
     "SETTLING_DECADES",
     "controller_damped",
     "least_damped_controlled",
@@ -85,3 +86,11 @@ def predicted_settling_s(mode: Mode | None) -> float:
     if mode is None or mode.growth_rate_per_s >= 0:
         return math.inf
     return SETTLING_DECADES / -mode.growth_rate_per_s
+
+
+def controlled_record(mode: Mode | None) -> dict[str, Any] | None:
+    """The JSON of the least-damped controlled mode, with its predicted settling (None: none)."""
+    if mode is None:
+        return None
+    predicted = predicted_settling_s(mode)
+    return {**mode.as_dict(), "predicted_settling_s": predicted if math.isfinite(predicted) else None}

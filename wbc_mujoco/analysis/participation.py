@@ -19,7 +19,8 @@ A coordinate's group is its name up to the first ``_`` (``bus``, ``left``, ``rig
 ``wheel``, ``actuator``, ``chain``); the first joint's group is the body the controller
 acts on (the bus, or the chain's actuator). The in-plane shape of the flexible part is
 ``axial`` where at least ``SHAPE_SHARE`` of its energy is along x (the panels and chains
-lie along x), ``transverse`` where it is along y, ``mixed`` otherwise. A mode whose
+lie along x), ``transverse`` where it is along y, ``out-of-plane`` along z (six-DOF kinds),
+``mixed`` otherwise. A mode whose
 eigenvector has no plant part is one of the controller's own states.
 
 Whether the bus sees a mode is not decided here: that is ``verdict.py``'s (``bus_sees``).
@@ -49,6 +50,7 @@ __all__ = [
     "reported_modes",
 ]
 
+SHAPES: Final = (("x", "axial"), ("y", "transverse"), ("z", "out-of-plane"))
 SHAPE_SHARE: Final = 2.0 / 3.0  # the flexible part's energy along one axis for it to be named by that axis
 CONTROLLER_ONLY: Final = 1e-9  # |plant part| / |v| below this: a mode of the controller's own states
 _FREE: Final = ("x", "y", "z", "rx", "ry", "rz")
@@ -135,12 +137,8 @@ def _shape(names: Sequence[str], energy: np.ndarray, bus_group: str) -> str | No
     part = float(energy[flexible].sum()) if flexible else 0.0
     if total <= 0 or part < 0.01 * total:
         return None
-    along = {a: float(sum(energy[i] for i in flexible if _axis(names[i]) == a)) / part for a in ("x", "y")}
-    if along["x"] >= SHAPE_SHARE:
-        return "axial"
-    if along["y"] >= SHAPE_SHARE:
-        return "transverse"
-    return "mixed"
+    along = {a: float(sum(energy[i] for i in flexible if _axis(names[i]) == a)) / part for a in ("x", "y", "z")}
+    return next((word for axis, word in SHAPES if along[axis] >= SHAPE_SHARE), "mixed")
 
 
 def participation(

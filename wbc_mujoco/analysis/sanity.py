@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Final
+from typing import Any, Final
 
 import mujoco
 import numpy as np
@@ -31,6 +31,7 @@ __all__ = ["STEP_ACCURACY", "SanityWarning", "natural_frequencies", "scenario_wa
 STEP_ACCURACY: Final = 1.0
 FULL_TURN_RAD: Final = 2 * math.pi
 FD_STEP_M: Final = 1e-6
+MISSING: Final = object()  # settling_warning: the mode not given
 RIGID_RAD_S: Final = 1e-3  # modes below this are the free body's rigid motions
 
 
@@ -126,16 +127,18 @@ def _mode_warnings(scenario: Scenario) -> list[SanityWarning]:
     return out
 
 
-def settling_warning(scenario: Scenario) -> list[SanityWarning]:
+def settling_warning(scenario: Scenario, mode: Any = MISSING) -> list[SanityWarning]:
     """The horizon shorter than the slowest settling the analysis predicts: ln(50) / |sigma| of
-    the least-damped mode the controller damps and the bus moves with (``analysis.damped``).
-    Empty where the loop has no linear form, or does not decay (its verdict says so)."""
+    the least-damped mode the controller damps and the bus moves with (``analysis.damped``;
+    give it as ``mode`` if already found, None for none). Empty where the loop has no linear
+    form, or does not decay (its verdict says so)."""
     from wbc_mujoco.analysis.damped import least_damped_controlled, predicted_settling_s
     from wbc_mujoco.analysis.stability import analysable
 
-    if not analysable(scenario):
-        return []
-    mode = least_damped_controlled(scenario)
+    if mode is MISSING:
+        if not analysable(scenario):
+            return []
+        mode = least_damped_controlled(scenario)
     predicted = predicted_settling_s(mode)
     if mode is None or not math.isfinite(predicted) or predicted <= scenario.horizon_s:
         return []

@@ -2,10 +2,11 @@
 
 Exit status: 0 success, 1 stale model files under ``models --check``, 2 bad input (one
 line per problem on stderr; an output that cannot be written counts too: the other outputs
-of the run and its metrics table are still written), 3 the
-simulation diverged (reported with its time and the quantity that failed), 6 the analysis
-calls the closed loop unstable and ``--fail-on-unstable`` was given (``run``, ``stability``;
-a marginal loop exits 0), 130 interrupted (Ctrl-C). ``--debug`` shows the traceback instead of the one-line message.
+of the run and its metrics table are still written), 3 the simulation diverged (reported
+with its time and the quantity that failed), 6 the analysis calls the closed loop unstable
+and ``--fail-on-unstable`` was given (``run``, ``stability``, ``sweep``: any of its runs; a
+marginal loop exits 0; ``tune``: its suggestion does not settle), 130 interrupted
+(Ctrl-C). ``--debug`` shows the traceback instead of the one-line message.
 """
 
 from __future__ import annotations
@@ -50,11 +51,11 @@ class _ArgumentParser(argparse.ArgumentParser):
         self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message}\n")
 
 
-def _fail_on_unstable(parser: argparse.ArgumentParser) -> None:
+def _fail_on_unstable(parser: argparse.ArgumentParser, what: str = "the closed loop") -> None:
     parser.add_argument(
         "--fail-on-unstable",
         action="store_true",
-        help=f"exit {EXIT_UNSTABLE} when the analysis calls the closed loop unstable (marginal exits 0)",
+        help=f"exit {EXIT_UNSTABLE} when the analysis calls {what} unstable (marginal exits 0)",
     )
 
 
@@ -117,6 +118,7 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument("--dask-timeout", type=float, default=30.0, metavar="S", help=argparse.SUPPRESS)
     sweep.add_argument("--workers", type=int, metavar="N", help="local worker processes (default: the cores)")
     sweep.add_argument("--threads", type=int, metavar="T", help="C threads per batch (default 1)")
+    _fail_on_unstable(sweep, "a run of the sweep")
     add_progress(sweep)
     sweep.set_defaults(func=commands.sweep)
 

@@ -10,6 +10,7 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
+from wbc_mujoco.analysis.damped import controlled_record, least_damped_controlled
 from wbc_mujoco.analysis.participation import describe_modes
 from wbc_mujoco.analysis.sanity import scenario_warnings, settling_warning
 from wbc_mujoco.analysis.stability import analyse
@@ -94,7 +95,9 @@ def run(args: argparse.Namespace) -> int:
         )
     analysis = analyse(scenario)
     modes = None if analysis is None else describe_modes(scenario, analysis)
-    warnings = [w.line() for w in (*scenario_warnings(scenario), *settling_warning(scenario))]
+    controlled = None if analysis is None else least_damped_controlled(scenario)
+    own = settling_warning(scenario, controlled) if analysis is not None else []
+    warnings = [w.line() for w in (*scenario_warnings(scenario), *own)]
     for line in warnings:
         print(f"warning: {scenario.source or scenario.id}: {line}", file=sys.stderr)
     progress = progress_bar(args, scenario.id)
@@ -105,7 +108,7 @@ def run(args: argparse.Namespace) -> int:
     except SimulationDiverged as err:
         diverged, traj = err, err.trajectory  # type: ignore[assignment]
     wall = time.perf_counter() - start
-    summary = summarize(scenario, traj, analysis, wall, warnings, modes)
+    summary = summarize(scenario, traj, analysis, wall, warnings, modes, controlled_record(controlled))
     for name, count in traj.warnings.items():
         print(f"warning: {scenario.id}: MuJoCo raised {name} {count} time(s)", file=sys.stderr)
     sinks: list[tuple[str, Path, Callable[[], object]]] = []
@@ -144,14 +147,16 @@ def stability(args: argparse.Namespace) -> int:
     analysis = analyse(scenario)
     if analysis is None:
         raise ParameterError("controller.type", type(scenario.controller).__name__, "has no linear form to analyse")
-    for w in (*scenario_warnings(scenario), *settling_warning(scenario)):
+    controlled = least_damped_controlled(scenario)
+    for w in (*scenario_warnings(scenario), *settling_warning(scenario, controlled)):
         print(f"warning: {scenario.source or scenario.id}: {w.line()}", file=sys.stderr)
     result = analysis.as_dict()
     modes = describe_modes(scenario, analysis)
+    damped = controlled_record(controlled)
     if args.json:
-        write_json(args.json, {"scenario": scenario.id, **result, "modes": modes})
+        write_json(args.json, {"scenario": scenario.id, **result, "modes": modes, "least_damped_controlled": damped})
     print(f"{scenario.id}: {scenario.title}" if scenario.title != scenario.id else scenario.id)
-    print("\n".join(format_stability(result, modes)))
+    print("\n".join(format_stability(result, modes, damped)))
     print(f"  least-damped modes (control period {result['period_s'] * 1e3:g} ms):")
     for mode in modes[: len(result["least_damped"])]:
         zeta = "-" if mode["damping_ratio"] is None else f"{mode['damping_ratio']:.3g}"
@@ -220,7 +225,11 @@ def sweep(args: argparse.Namespace) -> int:
         f"  {outcome.ran_chunks} chunks run, {outcome.skipped_chunks} already done, {wall:.1f} s wall; "
         f"table {outcome.table}, summary {out / 'summary.md'}, figure {out / 'settling.png'}"
     )
-    return EXIT_OK
+    unstable = [r["run"] for r in outcome.rows if r.get("stable") is False]
+    if unstable:
+        shown = ", ".join(str(r) for r in unstable[:10]) + (", ..." if len(unstable) > 10 else "")
+        print(f"verdict: {len(unstable)} of {len(outcome.rows)} runs UNSTABLE (runs {shown})")
+    return EXIT_UNSTABLE if args.fail_on_unstable and unstable else EXIT_OK
 
 
 def models(args: argparse.Namespace) -> int:

@@ -53,13 +53,15 @@ def summarize(
     wall_time_s: float,
     warnings: list[str] | None = None,
     modes: list[dict[str, Any]] | None = None,
+    controlled: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
     """``{"scenario", "stable", "verdict", "max_growth_rate_per_s", "metrics", "stability",
     "modes", "controller", "run"}`` (see the README).
 
     ``modes`` are the reported modes with the coordinates taking part
     (``analysis.participation.describe_modes``); a block of their own beside ``stability``,
-    which stays the regression baseline's record (``tests/baseline.py``).
+    which stays the regression baseline's record (``tests/baseline.py``); ``controlled`` is
+    the least-damped mode the controller damps (``analysis.damped.controlled_record``).
 
     A run that diverged has ``metrics`` null: numbers from a run cut short would mislead. A
     controller without a linear form has no analysis: ``stable``, ``verdict`` and
@@ -73,12 +75,15 @@ def summarize(
         "metrics": None if traj.diverged else scenario.plant_kind.metrics(traj).as_dict(),
         "stability": None if stability is None else stability.as_dict(),
         "modes": modes,
+        "least_damped_controlled": controlled,
         "controller": controller_record(scenario),
         "run": {**run_record(scenario, traj, wall_time_s), "warnings": list(warnings or [])},
     }
 
 
-def format_stability(st: dict[str, Any] | None, modes: list[dict[str, Any]] | None = None) -> list[str]:
+def format_stability(
+    st: dict[str, Any] | None, modes: list[dict[str, Any]] | None = None, controlled: dict[str, Any] | None = None
+) -> list[str]:
     """The analysis's lines: the closed loop, its three least-damped modes (with the coordinates
     taking part where ``modes`` describes them) and, where judged, the three-way verdict."""
     if st is None:
@@ -93,6 +98,13 @@ def format_stability(st: dict[str, Any] | None, modes: list[dict[str, Any]] | No
         lines.append(
             f"    mode {mode['frequency_hz']:8.4f} Hz  growth {mode['growth_rate_per_s']:+.4g}{_judged(mode)}"
             f"{_zeta(mode)}{'' if described is None else mode_text(described)}"
+        )
+    if controlled is not None:
+        settles = controlled.get("predicted_settling_s")
+        lines.append(
+            f"  least-damped mode the controller damps: {controlled['frequency_hz']:.4g} Hz, growth "
+            f"{controlled['growth_rate_per_s']:+.4g} 1/s"
+            + (f" (predicted settling {settles:.3g} s: ln 50 / |sigma|)" if settles is not None else " (it grows)")
         )
     if st.get("verdict") is not None:
         lines.append(f"  analysis: {st['verdict']}{_marginal(st['marginal'])}")
@@ -151,7 +163,7 @@ def format_table(summary: dict[str, Any]) -> str:
         lines += [_noted(r) for r in rows] if is_unstable(summary["stability"]) else rows
     if summary.get("controller"):
         lines.append(_controller_line(summary["controller"]))
-    lines += format_stability(summary["stability"], summary.get("modes"))
+    lines += format_stability(summary["stability"], summary.get("modes"), summary.get("least_damped_controlled"))
     lines.append(verdict_line(summary["stability"], summary.get("modes"), run))
     return "\n".join(lines)
 
