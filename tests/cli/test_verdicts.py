@@ -57,7 +57,26 @@ def test_an_unstable_loop_that_happens_to_settle_gets_no_bare_settling_time(tmp_
     shown = [x for x in lines if "settl" in x]
     assert shown and all(TRANSIENT_NOTE in x for x in shown)
     assert lines[-1].startswith("verdict: UNSTABLE (") and "theta loop" in lines[-1]
+    growing = next(x for x in lines if x.startswith("    mode ") and "growth +" in x)
+    assert "(bus_theta " in growing and "left" in growing and "right" in growing  # which loop, which panels
     assert cli("run", str(case)).returncode == EXIT_OK
+
+
+def test_modes_the_bus_sees_within_their_error_are_marginal_without_blame() -> None:
+    """Fig. 9's undamped panels: some marginal modes are seen by the bus, so the verdict does
+    not say the controller cannot damp them; the JSON names the least-damped controlled mode."""
+    result = cli("stability", str(SCENARIOS / "fig09_xy_translation.toml"), "--fail-on-unstable")
+    assert result.returncode == EXIT_OK, result.stderr
+    line = _last(result)
+    assert line.startswith("verdict: marginal (") and "not damped by the controller" not in line
+
+
+def test_a_run_the_analysis_cannot_judge_says_so_last(tmp_path: Path) -> None:
+    """A delayed sensor makes the loop periodic, not time-invariant at the period: no verdict."""
+    case = write_sat120(tmp_path / "delayed.toml", horizon_s=3.0, extra="\n[sensors.bus_pos]\ndelay_s = 0.002\n")
+    result = cli("run", str(case), "--fail-on-unstable")
+    assert result.returncode == EXIT_OK, result.stderr
+    assert _last(result).startswith("verdict: not analysed (no linear form")
 
 
 def test_an_undamped_panel_mode_the_bus_cannot_see_is_marginal_not_damped(tmp_path: Path) -> None:

@@ -5,7 +5,7 @@
     verdict: marginal (0.5 Hz within its error of |z| = 1)
     verdict: UNSTABLE (+0.0217 1/s at 0.91 Hz, theta loop: left 40 %, right 40 %, bus 21 % ...)
     verdict: DIVERGED at t = 3.2 s (bus x = 1003 beyond the divergence limit [bus_x])
-    verdict: not analysed (the controller has no linear form)
+    verdict: not analysed (no linear form: the controller has none, or a sensor samples or delays on its own)
 
 "marginal — not damped by the controller" is said exactly where every marginal mode is one
 the bus does not see (``verdict.py``'s ``bus_sees``): the controller can neither damp nor
@@ -24,6 +24,7 @@ from wbc_mujoco.analysis.verdict import MARGINAL, UNSTABLE
 __all__ = ["TRANSIENT_NOTE", "described_mode", "is_unstable", "loop_of", "mode_text", "verdict_line"]
 
 TRANSIENT_NOTE: Final = "(the analysis says UNSTABLE: transient only)"
+NOT_ANALYSED: Final = "no linear form: the controller has none, or a sensor samples or delays on its own"
 
 
 def _participation(mode: dict[str, Any] | None) -> Participation | None:
@@ -83,7 +84,7 @@ def verdict_line(
         quantity = f" [{run['divergence_quantity']}]" if run.get("divergence_quantity") else ""
         return f"verdict: DIVERGED at t = {run['diverged_at_s']:.4g} s ({cause}{quantity})"
     if stability is None:
-        return "verdict: not analysed (the controller has no linear form)"
+        return f"verdict: not analysed ({NOT_ANALYSED})"
     if is_unstable(stability):
         top = stability["least_damped"][0]
         described = described_mode(top, modes)
