@@ -13,13 +13,14 @@ follows k0 (Zc = 0.5 sqrt(k0 m0)) unless the file sets it.
   until its bracket is ``TOLERANCE`` (2 %) wide. The upper margin is where the loop turns
   unstable above, the lower where it does below (None: none within the range).
 * **Suggestion.** Each loop in turn (one pass, the others at their choice so far; a loop
-  unstable at f = 1 first, since no other loop can be judged while it is) takes
-  the grid factor, within [1/SPAN, SPAN] and margin ``MARGIN`` of both its limits, that
-  gives the fastest decay of the least-damped mode the controller damps and the bus moves
-  with (``damped.least_damped_controlled``), by at least ``IMPROVEMENT`` (1 %) over the
-  scenario's own gain (a loop that does not limit the decay keeps its gain). Its margins are then found again at the
-  suggestion, every loop with the others at their suggested values; a loop short of
-  ``MARGIN`` is moved inside by the shortfall and the check repeated (``CHECKS`` times).
+  unstable at f = 1 first, since no other loop can be judged while it is) takes the grid
+  factor, within [1/SPAN, SPAN] and margin ``MARGIN`` of both its limits, that gives the
+  fastest decay of the least-damped mode the controller damps and the bus moves with
+  (``damped.least_damped_controlled``), by at least ``IMPROVEMENT`` (1 %) over the
+  scenario's own gain (a loop that does not limit the decay keeps its gain). The margins
+  are then found again at the suggestion, every loop with the others at their suggested
+  values; a loop short of ``MARGIN`` is moved inside by the shortfall and the check
+  repeated (``CHECKS`` times).
 """
 
 from __future__ import annotations
