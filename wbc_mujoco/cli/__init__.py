@@ -2,11 +2,13 @@
 
 Exit status: 0 success, 1 stale model files under ``models --check``, 2 bad input (one
 line per problem on stderr; an output that cannot be written counts too: the other outputs
-of the run and its metrics table are still written), 3 the
-simulation diverged (reported with its time and the quantity that failed), 4 the
-external controller (``run --controller``) failed: it did not connect or answer in time, or
-broke the protocol; the partial run is reported and nothing is written, 5 ``view`` found no
-display, 130 interrupted (Ctrl-C). ``--debug`` shows the traceback instead of the one-line message.
+of the run and its metrics table are still written), 3 the simulation diverged (reported
+with its time and the quantity that failed), 4 the external controller (``run
+--controller``) failed: it did not connect or answer in time, or broke the protocol; the
+partial run is reported and nothing is written, 5 ``view`` found no display, 6 the analysis
+calls the closed loop unstable and ``--fail-on-unstable`` was given (``run``, ``stability``,
+``sweep``: any of its runs; a marginal loop exits 0; ``tune``: its suggestion does not
+settle), 130 interrupted (Ctrl-C). ``--debug`` shows the traceback instead of the one-line message.
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ from pathlib import Path
 
 from wbc_mujoco.cli import commands, drive, viewer
 from wbc_mujoco.cli import compare as compare_command
+from wbc_mujoco.cli import tune as tune_command
 from wbc_mujoco.cli.commands import check_output_path
 from wbc_mujoco.cli.progress import add_progress
 from wbc_mujoco.cli.status import (
@@ -29,6 +32,7 @@ from wbc_mujoco.cli.status import (
     EXIT_NO_DISPLAY,
     EXIT_OK,
     EXIT_STALE,
+    EXIT_UNSTABLE,
 )
 from wbc_mujoco.config.simulation import INTEGRATORS
 from wbc_mujoco.errors import SimulationDiverged, WbcError
@@ -44,6 +48,7 @@ __all__ = [
     "EXIT_NO_DISPLAY",
     "EXIT_OK",
     "EXIT_STALE",
+    "EXIT_UNSTABLE",
     "build_parser",
     "check_output_path",
     "main",
@@ -59,6 +64,14 @@ ENGINE_HELP = (
 class _ArgumentParser(argparse.ArgumentParser):
     def error(self, message: str) -> None:  # one line, exit 2, as for every other bad input
         self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message}\n")
+
+
+def _fail_on_unstable(parser: argparse.ArgumentParser, what: str = "the closed loop") -> None:
+    parser.add_argument(
+        "--fail-on-unstable",
+        action="store_true",
+        help=f"exit {EXIT_UNSTABLE} when the analysis calls {what} unstable (marginal exits 0)",
+    )
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -81,6 +94,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--integrator", choices=INTEGRATORS, help="override simulation.integrator")
     run.add_argument("--horizon", type=float, metavar="S", help="override horizon_s")
     run.add_argument("--engine", choices=ENGINES, default="python", help=ENGINE_HELP)
+    _fail_on_unstable(run)
     add_progress(run)
     drive.add_arguments(run)
     run.set_defaults(func=commands.run)
@@ -94,7 +108,17 @@ def build_parser() -> argparse.ArgumentParser:
     stability = sub.add_parser("stability", help="eigen-analysis of a scenario's closed loop at its target")
     stability.add_argument("scenario", type=Path)
     stability.add_argument("--json", type=Path, metavar="PATH", help="write the analysis here (atomically)")
+    _fail_on_unstable(stability)
     stability.set_defaults(func=commands.stability)
+
+    tune = sub.add_parser("tune", help="gain margins of each loop and a suggested gain set, confirmed by simulation")
+    tune.add_argument("scenario", type=Path)
+    tune.add_argument(
+        "--json", type=Path, metavar="PATH", help="write the margins and the suggestion here (atomically)"
+    )
+    tune.add_argument("--plot", type=Path, metavar="PATH", help="write growth rate against each gain (.png) here")
+    add_progress(tune)
+    tune.set_defaults(func=tune_command.tune)
 
     report = sub.add_parser("report", help="run every scenario and write a Markdown report")
     report.add_argument("--scenarios", type=Path, default=Path("scenarios"), help="scenario directory")
@@ -121,6 +145,7 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument(
         "--table-format", choices=TABLE_FORMATS, default="csv", help="results table: csv (default) or parquet"
     )
+    _fail_on_unstable(sweep, "a run of the sweep")
     add_progress(sweep)
     sweep.set_defaults(func=commands.sweep)
 
@@ -139,7 +164,7 @@ def build_parser() -> argparse.ArgumentParser:
     models.add_argument("--scenarios", type=Path, default=Path("scenarios"), help="scenario directory")
     models.add_argument("--models", type=Path, default=Path("models"), help="model directory")
     models.set_defaults(func=commands.models)
-    for command in (run, view, stability, report, compare, models):  # accepted after the command too
+    for command in (run, view, stability, tune, report, compare, models):  # accepted after the command too
         command.add_argument(
             "--debug", action="store_true", default=argparse.SUPPRESS, help="show tracebacks instead of one-line errors"
         )

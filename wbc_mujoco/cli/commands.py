@@ -10,11 +10,13 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from wbc_mujoco.analysis.sanity import scenario_warnings
+from wbc_mujoco.analysis.damped import controlled_record, least_damped_controlled
+from wbc_mujoco.analysis.participation import describe_modes
+from wbc_mujoco.analysis.sanity import scenario_warnings, settling_warning
 from wbc_mujoco.analysis.stability import analyse
 from wbc_mujoco.cli import drive
 from wbc_mujoco.cli.progress import progress_bar
-from wbc_mujoco.cli.status import EXIT_BAD_INPUT, EXIT_DIVERGED, EXIT_OK, EXIT_STALE
+from wbc_mujoco.cli.status import EXIT_BAD_INPUT, EXIT_DIVERGED, EXIT_OK, EXIT_STALE, EXIT_UNSTABLE
 from wbc_mujoco.config.scenario import Scenario, load_scenario
 from wbc_mujoco.config.simulation import check_horizon
 from wbc_mujoco.errors import ParameterError, SimulationDiverged
@@ -23,6 +25,7 @@ from wbc_mujoco.plants.files import stale_models, write_models
 from wbc_mujoco.sim.run import run_scenario
 from wbc_mujoco.sinks import RECORDED_DRAWINGS, recorder
 from wbc_mujoco.sinks.summary import format_stability, format_table, summarize
+from wbc_mujoco.sinks.verdict_text import is_unstable, mode_text, verdict_line
 
 __all__ = ["check_output_path", "models", "report", "run", "stability", "sweep"]
 
@@ -91,7 +94,12 @@ def run(args: argparse.Namespace) -> int:
         raise ParameterError(
             "--rrd", str(args.rrd), f"recordings are made for planar and six-DOF spacecraft, not a {scenario.kind}"
         )
-    warnings = [w.line() for w in scenario_warnings(scenario)]
+    # an external controller is not the scenario's: the eigen-analysis of the latter says nothing about it
+    analysis = None if getattr(args, "controller", None) else analyse(scenario)
+    modes = None if analysis is None else describe_modes(scenario, analysis)
+    controlled = None if analysis is None else least_damped_controlled(scenario)
+    own = settling_warning(scenario, controlled) if analysis is not None else []
+    warnings = [w.line() for w in (*scenario_warnings(scenario), *own)]
     for line in warnings:
         print(f"warning: {scenario.source or scenario.id}: {line}", file=sys.stderr)
     progress = progress_bar(args, scenario.id)
@@ -109,8 +117,7 @@ def run(args: argparse.Namespace) -> int:
     wall = time.perf_counter() - start
     if traj.meta.get("engine_note"):
         print(f"note: {scenario.id}: ran the Python loop: {traj.meta['engine_note']}", file=sys.stderr)
-    # an external controller is not the scenario's: the eigen-analysis of the latter says nothing about it
-    summary = summarize(scenario, traj, None if args.controller else analyse(scenario), wall, warnings)
+    summary = summarize(scenario, traj, analysis, wall, warnings, modes, controlled_record(controlled))
     summary["run"].update(extra)
     for name, count in traj.warnings.items():
         print(f"warning: {scenario.id}: MuJoCo raised {name} {count} time(s)", file=sys.stderr)
@@ -145,28 +152,36 @@ def run(args: argparse.Namespace) -> int:
     if diverged is not None:
         print(f"error: {scenario.id}: {diverged} [{diverged.quantity}]", file=sys.stderr)
         return EXIT_DIVERGED
-    return EXIT_BAD_INPUT if failed else EXIT_OK
+    if failed:
+        return EXIT_BAD_INPUT
+    return EXIT_UNSTABLE if args.fail_on_unstable and is_unstable(summary["stability"]) else EXIT_OK
 
 
 def stability(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario)
-    for w in scenario_warnings(scenario):
-        print(f"warning: {scenario.source or scenario.id}: {w.line()}", file=sys.stderr)
     analysis = analyse(scenario)
     if analysis is None:
         raise ParameterError("controller.type", type(scenario.controller).__name__, "has no linear form to analyse")
+    controlled = least_damped_controlled(scenario)
+    for w in (*scenario_warnings(scenario), *settling_warning(scenario, controlled)):
+        print(f"warning: {scenario.source or scenario.id}: {w.line()}", file=sys.stderr)
     result = analysis.as_dict()
+    modes = describe_modes(scenario, analysis)
+    damped = controlled_record(controlled)
     if args.json:
-        write_json(args.json, {"scenario": scenario.id, **result})
-    print(f"{scenario.id}: {scenario.title}")
-    print("\n".join(format_stability(result)))
+        write_json(args.json, {"scenario": scenario.id, **result, "modes": modes, "least_damped_controlled": damped})
+    print(f"{scenario.id}: {scenario.title}" if scenario.title != scenario.id else scenario.id)
+    print("\n".join(format_stability(result, modes, damped)))
     print(f"  least-damped modes (control period {result['period_s'] * 1e3:g} ms):")
-    for mode in result["least_damped"]:
+    for mode in modes[: len(result["least_damped"])]:
         zeta = "-" if mode["damping_ratio"] is None else f"{mode['damping_ratio']:.3g}"
+        seen = {True: "bus sees it", False: "bus cannot see it", None: ""}[mode.get("bus_sees")]
         print(
             f"    {mode['frequency_hz']:9.4f} Hz   growth {mode['growth_rate_per_s']:+.5g} 1/s   damping ratio {zeta}"
+            f"   {seen}{mode_text(mode)}"
         )
-    return EXIT_OK
+    print(verdict_line(result, modes))
+    return EXIT_UNSTABLE if args.fail_on_unstable and is_unstable(result) else EXIT_OK
 
 
 def report(args: argparse.Namespace) -> int:
@@ -233,7 +248,11 @@ def sweep(args: argparse.Namespace) -> int:
         f"  {outcome.ran_chunks} chunks run, {outcome.skipped_chunks} already done, {wall:.1f} s wall; "
         f"table {outcome.table}, summary {out / 'summary.md'}, figure {out / 'settling.png'}"
     )
-    return EXIT_OK
+    unstable = [r["run"] for r in outcome.rows if r.get("stable") is False]
+    if unstable:
+        shown = ", ".join(str(r) for r in unstable[:10]) + (", ..." if len(unstable) > 10 else "")
+        print(f"verdict: {len(unstable)} of {len(outcome.rows)} runs UNSTABLE (runs {shown})")
+    return EXIT_UNSTABLE if args.fail_on_unstable and unstable else EXIT_OK
 
 
 def models(args: argparse.Namespace) -> int:

@@ -10,6 +10,7 @@ __all__ = [
     "EXIT_NO_DISPLAY",
     "EXIT_OK",
     "EXIT_STALE",
+    "EXIT_UNSTABLE",
 ]
 
 EXIT_OK: Final = 0
@@ -18,4 +19,5 @@ EXIT_BAD_INPUT: Final = 2  # bad input, or an output that cannot be written
 EXIT_DIVERGED: Final = 3
 EXIT_CONTROLLER: Final = 4  # run --controller: the external controller failed (a partial run, nothing written)
 EXIT_NO_DISPLAY: Final = 5  # view: no display to open MuJoCo's viewer on
+EXIT_UNSTABLE: Final = 6  # --fail-on-unstable: the analysis calls the closed loop unstable
 EXIT_INTERRUPTED: Final = 130
