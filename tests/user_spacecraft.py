@@ -22,6 +22,11 @@ amplitude = 0.5
 duration_s = 2.0
 """
 
+# Table 1's rigid-body bandwidths on this plant without the panel cap of the derivation
+# rule (k0 = 1000 N/m * M / M_Table1, kt = 500 N m/rad * J / J_Table1): a 7 Hz-class attitude
+# loop against 0.5 kg, 3000 N/m panels, whose 0.93 Hz attitude-panel mode grows.
+UNCAPPED = "k0x_n_per_m = 2370.0\nk0y_n_per_m = 2370.0\nkt_nm_per_rad = 2860.0"
+
 PANEL = """
 [[spacecraft.appendages]]
 side = "{side}"

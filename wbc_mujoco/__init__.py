@@ -12,7 +12,14 @@ of MuJoCo until a name that needs it is used).
 from __future__ import annotations
 
 import importlib
+import os
 from typing import Any
+
+# dm_control picks and initialises a renderer when it is imported (GLFW by default, which
+# warns on a machine without a display); the testbed renders nothing through dm_control
+# (figures are matplotlib, recordings Rerun, `view` opens MuJoCo's own viewer), so unless
+# the user chose a backend, none.
+os.environ.setdefault("MUJOCO_GL", "disable")
 
 __version__ = "0.1.0"
 

@@ -8,7 +8,7 @@ import math
 from pathlib import Path
 
 import pytest
-from user_spacecraft import write_sat120
+from user_spacecraft import UNCAPPED, write_sat120
 
 from wbc_mujoco.analysis.damped import SETTLING_DECADES, least_damped_controlled, predicted_settling_s
 from wbc_mujoco.analysis.sanity import settling_warning
@@ -70,10 +70,10 @@ def test_the_horizon_warning_fires_below_the_predicted_settling_only(damped_sat:
 
 
 def test_no_prediction_for_a_loop_that_does_not_decay(tmp_path: Path) -> None:
-    """The derived gains' unstable attitude loop (its 0.93 Hz mode moves the bus by 21 % of its
-    energy): the least-damped controlled mode grows, so there is no settling to predict and no
-    horizon warning (the verdict says why)."""
-    scenario = load_scenario(write_sat120(tmp_path / "sat.toml", horizon_s=5.0))
+    """Table 1's bandwidths on this plant, no panel cap: an unstable attitude loop (its 0.93 Hz
+    mode moves the bus by 21 % of its energy): the least-damped controlled mode grows, so
+    there is no settling to predict and no horizon warning (the verdict says why)."""
+    scenario = load_scenario(write_sat120(tmp_path / "sat.toml", horizon_s=5.0, controller=UNCAPPED))
     mode = least_damped_controlled(scenario)
     assert mode is not None and mode.growth_rate_per_s > 0
     assert predicted_settling_s(mode) == math.inf and predicted_settling_s(None) == math.inf

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 from conftest import SCENARIOS
-from user_spacecraft import write_sat120
+from user_spacecraft import UNCAPPED, write_sat120
 
 from wbc_mujoco.analysis.modes import STABLE_TOL_PER_S
 from wbc_mujoco.analysis.stability import analyse
@@ -48,12 +48,12 @@ def test_the_chain_margin_brackets_a_sign_change_and_agrees_with_the_report() ->
 
 
 def test_the_suggestion_has_margin_two_on_every_loop_and_settles(tmp_path: Path) -> None:
-    """The new user's spacecraft with gains derived from the plant: its attitude loop is
-    unstable at kt = J w_t^2 (the 0.93 Hz mode grows). The suggestion must be stable with
+    """The new user's spacecraft with Table 1's bandwidths and no panel cap: its attitude
+    loop is unstable at kt = J w_t^2 (the 0.93 Hz mode grows). The suggestion must be stable with
     every gain scaled by 1, sqrt(MARGIN) and MARGIN (direct eigen-checks, not tune's
     own margins), decay faster than nothing, and settle in simulation (a 2 % settling time,
     no divergence)."""
-    scenario = load_scenario(write_sat120(tmp_path / "sat.toml", horizon_s=15.0))
+    scenario = load_scenario(write_sat120(tmp_path / "sat.toml", horizon_s=15.0, controller=UNCAPPED))
     gains = loop_gains(scenario)
     assert gains is not None and set(gains) == {"k0x_n_per_m", "k0y_n_per_m", "kt_nm_per_rad"}
     assert _growth(scenario, gains) > 0  # the derived gains: unstable (the theta loop)

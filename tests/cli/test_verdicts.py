@@ -10,7 +10,7 @@ import sys
 from pathlib import Path
 
 from conftest import ROOT, SCENARIOS, png_size
-from user_spacecraft import write_sat120
+from user_spacecraft import UNCAPPED, write_sat120
 
 from wbc_mujoco.cli.status import EXIT_BAD_INPUT, EXIT_OK, EXIT_UNSTABLE
 from wbc_mujoco.sinks.verdict_text import TRANSIENT_NOTE
@@ -48,9 +48,10 @@ def test_stiffness_typed_in_n_per_mm_is_unstable_and_exits_6_only_when_asked(tmp
 
 
 def test_an_unstable_loop_that_happens_to_settle_gets_no_bare_settling_time(tmp_path: Path) -> None:
-    """The derived kt makes the attitude loop unstable; an x move never excites it, so the run
-    settles: every line that shows a settling time says beside it that it is a transient."""
-    case = write_sat120(tmp_path / "sat.toml", horizon_s=4.0)
+    """Table 1's attitude bandwidth on this plant (no panel cap) makes the attitude loop
+    unstable; an x move never excites it, so the run settles: every line that shows a
+    settling time says beside it that it is a transient."""
+    case = write_sat120(tmp_path / "sat.toml", horizon_s=4.0, controller=UNCAPPED)
     result = cli("run", str(case), "--fail-on-unstable")
     assert result.returncode == EXIT_UNSTABLE, result.stderr
     lines = result.stdout.splitlines()
@@ -100,7 +101,7 @@ def test_an_undamped_panel_mode_the_bus_cannot_see_is_marginal_not_damped(tmp_pa
 
 def test_a_diverged_run_says_so_last(tmp_path: Path) -> None:
     """Springs 1000x too soft (kN/m typed as N/m): the bus runs away; exit 3 as before."""
-    case = write_sat120(tmp_path / "soft.toml", stiffness=(3.0, 3.5, 4.0), controller="kt_nm_per_rad = 700.0")
+    case = write_sat120(tmp_path / "soft.toml", stiffness=(3.0, 3.5, 4.0), controller=UNCAPPED)
     result = cli("run", str(case), "--horizon", "3")
     assert result.returncode == 3
     assert _last(result).startswith("verdict: DIVERGED at t = ")

@@ -26,7 +26,7 @@ from wbc_mujoco.plants.planar.params import SpacecraftParams
 from wbc_mujoco.plants.specs import optional_positive
 from wbc_mujoco.references import Reference
 
-__all__ = ["CONTROLLERS", "DerivedGains", "PlanarForceWbcSpec"]
+__all__ = ["CONTROLLERS", "DerivedGains", "PlanarForceWbcSpec", "bandwidth_cap", "first_panel_mode_rad_s"]
 
 _GAINS: Final = ("k0x_n_per_m", "k0y_n_per_m", "kt_nm_per_rad")
 _DESIGN: Final = ("design_kx_n_per_m", "design_ky_n_per_m", "design_kd_n_per_m", "design_mass_kg")
@@ -42,6 +42,29 @@ def _table1_mass_properties() -> tuple[float, float]:
     (k0 = 1000 N/m, kt = 500 N m/rad) was made (derived from Table 1, not typed in)."""
     mass, _, inertia = mass_properties(SpacecraftParams())
     return mass, inertia
+
+
+def first_panel_mode_rad_s(plant: SpacecraftParams) -> float:
+    """An estimate of the lowest panel mode (rad/s): each panel as a uniform fixed-free chain
+    of its segments, each of its mass m on its softest spring k, whose first mode is exactly
+    w1 = 2 sqrt(k / m) sin(pi / (2 (2n + 1))); the lowest over the panels (inf: none)."""
+    return min(
+        (
+            2.0
+            * math.sqrt(min(a.kx_n_per_m, a.ky_n_per_m, a.kd_n_per_m) / a.mass_kg)
+            * math.sin(math.pi / (2 * (2 * a.segments + 1)))
+            for a in plant.appendages
+        ),
+        default=math.inf,
+    )
+
+
+def bandwidth_cap(plant: SpacecraftParams) -> float:
+    """The factor (<= 1) on the derived gains that keeps each rigid-body bandwidth as far
+    below the plant's lowest panel mode as Table 1's is below its own: (w1 / w1_Table1)^2
+    where the plant's panels are softer (heavier, longer) than Table 1's, else 1."""
+    ratio = first_panel_mode_rad_s(plant) / first_panel_mode_rad_s(SpacecraftParams())
+    return min(1.0, ratio**2)
 
 
 @dataclass(frozen=True)
@@ -66,7 +89,12 @@ class PlanarForceWbcSpec:
       bandwidths of the paper's tuning of Table 1 (k0 = 1000 N/m on M = 54 kg, kt =
       500 N m/rad on J = 3.07 kg m^2: w_x = 4.30 rad/s = 0.685 Hz, w_t = 12.8 rad/s =
       2.03 Hz); computed as k0 = 1000 N/m * M / M_Table1, kt = 500 N m/rad * J / J_Table1,
-      so Table 1 itself gets the paper's numbers back exactly.
+      so Table 1 itself gets the paper's numbers back exactly;
+    * and, where the plant's panels are softer than Table 1's, both bandwidths scaled with
+      the lowest panel mode (``bandwidth_cap``: the gains x (w1 / w1_Table1)^2, w1 of each
+      panel as a fixed-free chain, 53.2 rad/s for Table 1), so the loops stay as far below
+      the structure as the paper's tuning does (without it a 120 kg bus with 0.5 kg,
+      3000 N/m panels got a 0.93 Hz attitude mode growing at +0.48 1/s).
     * design_kx, design_ky, design_kd, design_mass (the Z0 of Sec. 3.1, Z0 = sqrt(k m)) are
       the plant's own panel values (their mean if the panels differ).
     * Zc = 0.5 sqrt(k0 m0), 0.5 sqrt(kt I0) (Sec. 3.1); zc*/z0* set impedances directly.
@@ -105,10 +133,11 @@ class PlanarForceWbcSpec:
         """The gains on this spacecraft, with the source of each derived number."""
         mass, _, inertia = mass_properties(plant)
         mass_t1, inertia_t1 = _table1_mass_properties()
+        cap = bandwidth_cap(plant)
         derived = {
-            "k0x_n_per_m": DEFAULT_K0_N_PER_M * (mass / mass_t1),
-            "k0y_n_per_m": DEFAULT_K0_N_PER_M * (mass / mass_t1),
-            "kt_nm_per_rad": DEFAULT_KT_NM_PER_RAD * (inertia / inertia_t1),
+            "k0x_n_per_m": DEFAULT_K0_N_PER_M * (mass / mass_t1) * cap,
+            "k0y_n_per_m": DEFAULT_K0_N_PER_M * (mass / mass_t1) * cap,
+            "kt_nm_per_rad": DEFAULT_KT_NM_PER_RAD * (inertia / inertia_t1) * cap,
             "design_kx_n_per_m": _mean(a.kx_n_per_m for a in plant.appendages),
             "design_ky_n_per_m": _mean(a.ky_n_per_m for a in plant.appendages),
             "design_kd_n_per_m": _mean(a.kd_n_per_m for a in plant.appendages),
