@@ -35,6 +35,7 @@ from conftest import SCENARIOS, run_metrics, scenario_analysis, scenario_run
 from engines import run_differences
 
 from wbc_mujoco.config.scenario import load_scenario, scenario_files
+from wbc_mujoco.sim.compiled import scenario_refusal
 from wbc_mujoco.sim.run import run_scenario
 
 FILES = scenario_files(SCENARIOS)
@@ -127,10 +128,12 @@ def test_compiled_loop_equals_python_loop(path: Path) -> None:
     bound); a scenario it refuses must be one with a piece it has no compiled form of."""
     pytest.importorskip("numba", reason="the compiled loop needs numba (the [compiled] extra)")
     scenario = load_scenario(path)
+    reason = scenario_refusal(scenario)  # asked first: a refused run would fall back to a whole Python run
+    if reason is not None:
+        assert not _compiled_form(scenario), reason
+        pytest.skip(f"no compiled form: {reason}")
     compiled = run_scenario(scenario, allow_divergence=True, engine="compiled")
-    if compiled.meta["engine"] != "compiled":
-        assert not _compiled_form(scenario), compiled.meta.get("engine_note")
-        pytest.skip(f"no compiled form: {compiled.meta.get('engine_note')}")
+    assert compiled.meta["engine"] == "compiled", compiled.meta.get("engine_note")
     traj = scenario_run(path)
     assert traj.meta["engine"] == "python"
     compiled = dataclasses.replace(compiled, truth={k: v for k, v in compiled.truth.items() if k in traj.truth})

@@ -78,6 +78,7 @@ def scenario_refusal(scenario: Scenario) -> str | None:
     reason = unavailable()
     if reason is not None:
         return reason
+    from wbc_mujoco.sensing.oracle import is_oracle
     from wbc_mujoco.sim.plant import SinglePlant
     from wbc_mujoco.sim.run import make_session
     from wbc_mujoco.sim.taps import tapped
@@ -85,5 +86,8 @@ def scenario_refusal(scenario: Scenario) -> str | None:
     kind = scenario.plant_kind
     model = kind.compile(scenario.plant, scenario.simulation)
     plant = SinglePlant(model)
-    session = make_session(kind, scenario.plant, model, plant, scenario.horizon_s, scenario.simulation)
-    return refusal(session, tapped(scenario.make_controller())[0])
+    controller = scenario.make_controller()
+    session = make_session(
+        kind, scenario.plant, model, plant, scenario.horizon_s, scenario.simulation, oracle=is_oracle(controller)
+    )
+    return refusal(session, tapped(controller)[0])
