@@ -18,25 +18,14 @@ from typing import Any, Final
 
 import numpy as np
 
-from wbc_mujoco.analysis.metrics import (
-    SETTLING_FRACTION,
-    PointMetrics,
-    Tracking,
-    fmt,
-    point_metrics,
-    point_rows,
-    residual,
-    run_settling_time,
-    settling_time,
-    tracking_error,
-)
+from wbc_mujoco.analysis.body_metrics import POINTS, SpacecraftRunMetrics, effort
+from wbc_mujoco.analysis.metrics import SETTLING_FRACTION, fmt, point_metrics, residual, settling_time, tracking_error
 from wbc_mujoco.controllers.so3 import attitude_error_world, quat_exp
 from wbc_mujoco.plants.spacecraft6.targets import rigid_target
 from wbc_mujoco.sim.trajectory import Trajectory
 
 __all__ = ["POINTS", "Attitude6Metrics", "Spacecraft6Metrics", "spacecraft6_metrics"]
 
-POINTS: Final = ("bus", "tip_left", "tip_right")
 AXIS_FLOOR_RAD: Final = 1e-12  # below this angle the error's axis is round-off: none is reported
 
 
@@ -77,80 +66,27 @@ class Attitude6Metrics:
 
 
 @dataclass(frozen=True)
-class Spacecraft6Metrics:
-    """Everything ``wbc-mujoco run`` reports of a six-DOF spacecraft run.
+class Spacecraft6Metrics(SpacecraftRunMetrics):
+    """Everything ``wbc-mujoco run`` reports of a six-DOF spacecraft run: the common part
+    (``analysis/body_metrics.py``; points in 3-D, the force |f_c| and torque |M_c| of the
+    3-vectors) and its attitude on SO(3) (``Attitude6Metrics``)."""
 
-    Attributes:
-        points: bus, tip_left, tip_right (those the spacecraft has), each against its target (m).
-        attitude: the attitude metrics.
-        force_peak_n, force_impulse_ns: peak and integral of |f_c| commanded.
-        torque_peak_nm, torque_impulse_nms: peak and integral of |M_c| commanded.
-        energy_final_j: mechanical energy at the end.
-        tracking: |bus - r(t)| while the reference moves.
-    """
-
-    points: dict[str, PointMetrics]
     attitude: Attitude6Metrics
-    force_peak_n: float
-    force_impulse_ns: float
-    torque_peak_nm: float
-    torque_impulse_nms: float
-    energy_final_j: float
-    tracking: Tracking
-
-    @property
-    def furthest(self) -> list[str]:
-        """The furthest points (the tips), whose settling the paper's claims are about."""
-        return [n for n in self.points if n != "bus"]
-
-    @property
-    def settling_time_s(self) -> float | None:
-        """The run's 2 % settling time: the latest over the bus and the tips that move."""
-        return run_settling_time(self.points)
-
-    def as_dict(self) -> dict[str, Any]:
-        out: dict[str, Any] = {name: p.as_dict("m") for name, p in self.points.items()}
-        out["attitude"] = self.attitude.as_dict()
-        out.update(
-            settling_time_s=self.settling_time_s,
-            force_peak_n=self.force_peak_n,
-            force_impulse_ns=self.force_impulse_ns,
-            torque_peak_nm=self.torque_peak_nm,
-            torque_impulse_nms=self.torque_impulse_nms,
-            energy_final_j=self.energy_final_j,
-        )
-        out["tracking"] = self.tracking.as_dict()
-        return out
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> Spacecraft6Metrics:
-        return cls(
-            points={n: PointMetrics.from_dict(d[n], "m") for n in POINTS if n in d},
-            attitude=Attitude6Metrics.from_dict(d["attitude"]),
-            force_peak_n=d["force_peak_n"],
-            force_impulse_ns=d["force_impulse_ns"],
-            torque_peak_nm=d["torque_peak_nm"],
-            torque_impulse_nms=d["torque_impulse_nms"],
-            energy_final_j=d["energy_final_j"],
-            tracking=Tracking(**d["tracking"]),
-        )
+        return cls(**cls.common_fields(d), attitude=Attitude6Metrics.from_dict(d["attitude"]))
 
     def lines(self) -> list[str]:
         """The text table of ``wbc-mujoco run``."""
-        a, tr = self.attitude, self.tracking
+        a = self.attitude
         axis = "-" if a.final_error_axis is None else "(" + ", ".join(f"{c:+.3f}" for c in a.final_error_axis) + ")"
-        return [
-            *point_rows(self.points),
+        return self.table(
             f"  {'attitude':<10} {fmt(a.final_error_rad, 1e3, 3, 'mrad'):>12}"
             f" {fmt(a.settling_time_s, 1, 3, 's') if a.overshoot_pct is not None else '-':>12}"
             f" {fmt(a.overshoot_pct, 1, 2, '%'):>10} {fmt(a.residual_rad, 1e3, 4, 'mrad'):>12}"
-            f"   about axis {axis}; peak angle to the reference {fmt(a.peak_deviation_rad, 1e3, 3, 'mrad')}",
-            f"  force peak {self.force_peak_n:.2f} N, impulse {self.force_impulse_ns:.2f} N s;"
-            f" torque peak {self.torque_peak_nm:.4g} N m, impulse {self.torque_impulse_nms:.4g} N m s;"
-            f" final energy {self.energy_final_j:.3g} J",
-            f"  tracking |bus - r| until {tr.until_s:g} s: RMS {tr.rms_m * 1e3:.1f} mm, max {tr.max_m * 1e3:.1f} mm",
-            f"  settled (bus and tips within 2 % of their moves) from {fmt(self.settling_time_s, 1, 3, 's')}",
-        ]
+            f"   about axis {axis}; peak angle to the reference {fmt(a.peak_deviation_rad, 1e3, 3, 'mrad')}"
+        )
 
 
 def attitude_metrics(traj: Trajectory) -> Attitude6Metrics:
@@ -188,10 +124,7 @@ def spacecraft6_metrics(traj: Trajectory) -> Spacecraft6Metrics:
     return Spacecraft6Metrics(
         points={name: point_metrics(t, p, rigid_target(p[0], bus0, final_ref)) for name, p in paths.items()},
         attitude=attitude_metrics(traj),
-        force_peak_n=float(force.max(initial=0.0)),
-        force_impulse_ns=float(force.sum() * dt),
-        torque_peak_nm=float(torque.max(initial=0.0)),
-        torque_impulse_nms=float(torque.sum() * dt),
+        **effort(force, torque, dt),
         energy_final_j=float(traj.truth["energy_j"][-1]),
         tracking=tracking_error(t, bus, traj.reference[:, :3]),
     )
