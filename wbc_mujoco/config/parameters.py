@@ -12,9 +12,8 @@ from typing import Any
 
 from wbc_mujoco.config.checks import check_positive
 from wbc_mujoco.config.scenario import Scenario
-from wbc_mujoco.config.schema import fields
+from wbc_mujoco.config.schema import fields, replace_within
 from wbc_mujoco.config.simulation import SimulationParams
-from wbc_mujoco.errors import ParameterError
 
 __all__ = ["apply_parameters", "get_parameter", "parameter_names"]
 
@@ -38,15 +37,6 @@ def get_parameter(scenario: Scenario, name: str) -> Any:
     if head == "simulation":
         return getattr(scenario.simulation, rest)
     return scenario.plant_kind.get_parameter(scenario.plant, name)
-
-
-def _replace(obj: Any, changes: dict[str, Any], prefix: str) -> Any:
-    if not changes:
-        return obj
-    try:
-        return dataclasses.replace(obj, **changes)
-    except ParameterError as err:
-        raise err.within(prefix) from None
 
 
 def apply_parameters(scenario: Scenario, values: dict[str, Any]) -> Scenario:
@@ -73,7 +63,7 @@ def apply_parameters(scenario: Scenario, values: dict[str, Any]) -> Scenario:
     return dataclasses.replace(
         scenario,
         plant=scenario.plant_kind.with_parameters(scenario.plant, plant),
-        controller=_replace(scenario.controller, controller, "controller"),
-        simulation=_replace(scenario.simulation, sim, "simulation"),
+        controller=replace_within(scenario.controller, controller, "controller"),
+        simulation=replace_within(scenario.simulation, sim, "simulation"),
         horizon_s=horizon,
     )

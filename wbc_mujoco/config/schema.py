@@ -19,6 +19,7 @@ __all__ = [
     "construct",
     "fields",
     "file_kind",
+    "replace_within",
     "path",
     "read_toml",
     "suggest",
@@ -145,3 +146,14 @@ def file_kind(doc: dict[str, Any], expected: str | None = None) -> str:
     if "base" in doc:
         return expected if expected in ("sweep", "compare") else "sweep"
     return "scenario"
+
+
+def replace_within(obj: Any, changes: dict[str, Any], prefix: str) -> Any:
+    """``dataclasses.replace(obj, **changes)`` (validated by its ``__post_init__``), a
+    ``ParameterError`` naming its field under ``prefix``; obj itself when nothing changes."""
+    if not changes:
+        return obj
+    try:
+        return dataclasses.replace(obj, **changes)
+    except ParameterError as err:
+        raise err.within(prefix) from None

@@ -16,7 +16,7 @@ from __future__ import annotations
 import dataclasses
 from typing import Any
 
-from wbc_mujoco.config.schema import construct, fields, table, unknown_keys
+from wbc_mujoco.config.schema import construct, fields, replace_within, table, unknown_keys
 from wbc_mujoco.errors import ParameterError, Problems
 from wbc_mujoco.plants.planar import hardware_table
 from wbc_mujoco.plants.planar.naming import SIDES
@@ -92,15 +92,6 @@ def get_parameter(sc: SpacecraftParams, name: str) -> Any:
     return getattr(sc.appendage(parts[2]), parts[3])  # type: ignore[arg-type]
 
 
-def _replace(obj: Any, changes: dict[str, Any], prefix: str) -> Any:
-    if not changes:
-        return obj
-    try:
-        return dataclasses.replace(obj, **changes)
-    except ParameterError as err:
-        raise err.within(prefix) from None
-
-
 def with_parameters(sc: SpacecraftParams, values: dict[str, Any]) -> SpacecraftParams:
     """sc with the dotted values set (names already checked), validated."""
     bus: dict[str, Any] = {}
@@ -118,6 +109,6 @@ def with_parameters(sc: SpacecraftParams, values: dict[str, Any]) -> SpacecraftP
             apps.setdefault(parts[2], {})[parts[3]] = value
     if not bus and not apps:
         return sc
-    new_bus = _replace(sc.bus, bus, f"{TABLE}.bus")
-    new_apps = tuple(_replace(a, apps.get(a.side, {}), f"{TABLE}.appendages.{a.side}") for a in sc.appendages)
+    new_bus = replace_within(sc.bus, bus, f"{TABLE}.bus")
+    new_apps = tuple(replace_within(a, apps.get(a.side, {}), f"{TABLE}.appendages.{a.side}") for a in sc.appendages)
     return dataclasses.replace(sc, bus=new_bus, appendages=new_apps)

@@ -14,7 +14,7 @@ from __future__ import annotations
 import dataclasses
 from typing import Any, Final
 
-from wbc_mujoco.config.schema import construct, fields, table, unknown_keys
+from wbc_mujoco.config.schema import construct, fields, replace_within, table, unknown_keys
 from wbc_mujoco.errors import ParameterError, Problems
 from wbc_mujoco.plants.spacecraft6.naming import SIDES
 from wbc_mujoco.plants.spacecraft6.params import Bus6Params, Panel6Params, Spacecraft6Params
@@ -71,15 +71,6 @@ def get_parameter(sc: Spacecraft6Params, name: str) -> Any:
     return getattr(sc.panel(parts[2]), parts[3])  # type: ignore[arg-type]
 
 
-def _replace(obj: Any, changes: dict[str, Any], prefix: str) -> Any:
-    if not changes:
-        return obj
-    try:
-        return dataclasses.replace(obj, **changes)
-    except ParameterError as err:
-        raise err.within(prefix) from None
-
-
 def with_parameters(sc: Spacecraft6Params, values: dict[str, Any]) -> Spacecraft6Params:
     """sc with the dotted values set (names already checked), validated."""
     bus: dict[str, Any] = {}
@@ -92,8 +83,8 @@ def with_parameters(sc: Spacecraft6Params, values: dict[str, Any]) -> Spacecraft
             panels.setdefault(parts[2], {})[parts[3]] = value
     if not bus and not panels:
         return sc
-    new_bus = _replace(sc.bus, bus, f"{TABLE}.bus")
-    new_panels = tuple(_replace(a, panels.get(a.side, {}), f"{TABLE}.panels.{a.side}") for a in sc.panels)
+    new_bus = replace_within(sc.bus, bus, f"{TABLE}.bus")
+    new_panels = tuple(replace_within(a, panels.get(a.side, {}), f"{TABLE}.panels.{a.side}") for a in sc.panels)
     try:
         return dataclasses.replace(sc, bus=new_bus, panels=new_panels)
     except ParameterError as err:
