@@ -19,6 +19,7 @@ from dm_control import mjcf  # noqa: E402
 
 from wbc_mujoco.config.checks import POINT_MASS_RADIUS_M  # noqa: E402
 from wbc_mujoco.config.simulation import SimulationParams  # noqa: E402
+from wbc_mujoco.plants.names import loadcell_length, loadcell_rate, loadcell_vector  # noqa: E402
 
 __all__ = [
     "BUS_HALF_DEPTH_M",
@@ -28,6 +29,7 @@ __all__ = [
     "POINT_MASS_RADIUS_M",
     "RGBA",
     "XML_PRECISION_DIGITS",
+    "add_load_cell",
     "add_point_mass",
     "add_spring",
     "base_root",
@@ -120,6 +122,17 @@ def add_spring(
     )
     tendon.add("site", site=site_a)
     tendon.add("site", site=site_b)
+
+
+def add_load_cell(root: mjcf.RootElement, spring: str, site_a: str, site_b: str) -> None:
+    """The load cell of a root spring, sensed at the bus: its length and length rate (the
+    load's magnitude and damping part) and the far end in the attachment frame (its line of
+    action), ``names.loadcell_*``."""
+    root.sensor.add("tendonpos", name=loadcell_length(spring), tendon=spring)
+    root.sensor.add("tendonvel", name=loadcell_rate(spring), tendon=spring)
+    root.sensor.add(
+        "framepos", name=loadcell_vector(spring), objtype="site", objname=site_b, reftype="site", refname=site_a
+    )
 
 
 def model_value(value: float) -> float:

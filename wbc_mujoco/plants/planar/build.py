@@ -28,7 +28,15 @@ from dm_control import mjcf
 
 from wbc_mujoco.actuators.thrusters import ThrusterSet, corner_thrusters
 from wbc_mujoco.actuators.wheel import WheelParams
-from wbc_mujoco.plants.mjcf import BUS_HALF_DEPTH_M, BUS_HALF_WIDTH_M, RGBA, add_point_mass, add_spring, base_root
+from wbc_mujoco.plants.mjcf import (
+    BUS_HALF_DEPTH_M,
+    BUS_HALF_WIDTH_M,
+    RGBA,
+    add_load_cell,
+    add_point_mass,
+    add_spring,
+    base_root,
+)
 from wbc_mujoco.plants.planar import naming as nm
 from wbc_mujoco.plants.planar.lattice import node_position, spacecraft_springs
 from wbc_mujoco.plants.planar.params import SpacecraftParams
@@ -188,16 +196,6 @@ def build_spacecraft(params: SpacecraftParams) -> mjcf.RootElement:
         sensor.add("actuatorfrc", name=nm.sensor_applied(actuator), actuator=actuator)
     sensor.add("subtreecom", name=nm.SENSOR_SYSTEM_COM, body="world")
     for spring in springs:
-        if not spring.is_root:
-            continue
-        sensor.add("tendonpos", name=nm.loadcell_length(spring.name), tendon=spring.name)
-        sensor.add("tendonvel", name=nm.loadcell_rate(spring.name), tendon=spring.name)
-        sensor.add(
-            "framepos",
-            name=nm.loadcell_vector(spring.name),
-            objtype="site",
-            objname=nm.node_site(*spring.node_b),
-            reftype="site",
-            refname=nm.node_site(*spring.node_a),
-        )
+        if spring.is_root:
+            add_load_cell(root, spring.name, nm.node_site(*spring.node_a), nm.node_site(*spring.node_b))
     return root

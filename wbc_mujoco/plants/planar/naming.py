@@ -15,7 +15,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Final, Literal
 
-from wbc_mujoco.plants.names import SENSOR_SYSTEM_COM, loadcell_rate, sensor_applied
+from wbc_mujoco.plants.names import SENSOR_SYSTEM_COM, loadcell_length, loadcell_rate, loadcell_vector, sensor_applied
 
 __all__ = [
     "ACTUATORS",
@@ -170,13 +170,3 @@ def spring_diagonal(side: Side, column: int, diagonal: Diagonal) -> str:
     of column-1 to the bottom of column.
     """
     return f"{side}_kd_{column - 1}_{column}_{diagonal}"
-
-
-def loadcell_length(spring: str) -> str:
-    """Length sensor of a root spring (magnitude of the load)."""
-    return f"{spring}_length"
-
-
-def loadcell_vector(spring: str) -> str:
-    """Far end of a root spring in its attachment frame (direction of the load)."""
-    return f"{spring}_vector"

@@ -26,7 +26,15 @@ from typing import Final
 
 from dm_control import mjcf
 
-from wbc_mujoco.plants.mjcf import BUS_HALF_DEPTH_M, BUS_HALF_WIDTH_M, POINT_MASS_RADIUS_M, RGBA, add_spring, base_root
+from wbc_mujoco.plants.mjcf import (
+    BUS_HALF_DEPTH_M,
+    BUS_HALF_WIDTH_M,
+    POINT_MASS_RADIUS_M,
+    RGBA,
+    add_load_cell,
+    add_spring,
+    base_root,
+)
 from wbc_mujoco.plants.spacecraft6 import naming as nm
 from wbc_mujoco.plants.spacecraft6.lattice import (
     Spring6,
@@ -124,16 +132,6 @@ def build_spacecraft6(params: Spacecraft6Params) -> mjcf.RootElement:
         sensor.add("actuatorfrc", name=nm.sensor_applied(actuator), actuator=actuator)
     sensor.add("subtreecom", name=nm.SENSOR_SYSTEM_COM, body="world")
     for spring in springs:
-        if not spring.is_root:
-            continue
-        sensor.add("tendonpos", name=nm.loadcell_length(spring.name), tendon=spring.name)
-        sensor.add("tendonvel", name=nm.loadcell_rate(spring.name), tendon=spring.name)
-        sensor.add(
-            "framepos",
-            name=nm.loadcell_vector(spring.name),
-            objtype="site",
-            objname=nm.node_site(*spring.end_b),
-            reftype="site",
-            refname=nm.node_site(*spring.end_a),
-        )
+        if spring.is_root:
+            add_load_cell(root, spring.name, nm.node_site(*spring.end_a), nm.node_site(*spring.end_b))
     return root

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from typing import Final, Literal
 
-from wbc_mujoco.plants.names import SENSOR_SYSTEM_COM, loadcell_rate, sensor_applied
+from wbc_mujoco.plants.names import SENSOR_SYSTEM_COM, loadcell_length, loadcell_rate, loadcell_vector, sensor_applied
 
 __all__ = [
     "ACTUATORS",
@@ -123,12 +123,3 @@ def web_along(side: Side, column: int, row: Row, from_layer: Layer) -> str:
 def web_across(side: Side, column: int, from_layer: Layer) -> str:
     """Shear web across a column: top row in from_layer to the bottom row in the other."""
     return f"{side}_wy_{column}_{from_layer}"
-
-
-def loadcell_length(spring: str) -> str:
-    return f"{spring}_length"
-
-
-def loadcell_vector(spring: str) -> str:
-    """Far end of a root spring in its attachment frame (the line of action)."""
-    return f"{spring}_vector"
