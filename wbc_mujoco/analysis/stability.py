@@ -219,8 +219,10 @@ def analyse(
             only (sweeps, bisections, convergence runs).
         controller: a controller designed elsewhere (e.g. on nominal values) to close the
             loop with; default: the scenario's own.
-        model, shared, key: ``closed_loop``'s, for the nominal loop: they save work, never
-            change the result.
+        model: ``closed_loop``'s, for the nominal loop (as ``shared`` and ``key``): they
+            save work, never change the result.
+        shared: as ``model``.
+        key: as ``model``.
     """
     own = scenario.make_controller() if controller is None else controller
     if not analysable(scenario, own):

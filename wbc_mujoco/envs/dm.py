@@ -40,7 +40,9 @@ class WbcEnvironment(dm_env.Environment):
         horizon_s: episode length (default: the scenario's ``horizon_s``), checked as the
             file's is (a whole number of periods, past the reference's end).
         reward: ``tracking_and_vibration`` (default) or ``tracking``.
-        tracking_weight, vibration_weight, divergence_penalty: see ``envs/core.RewardSpec``.
+        tracking_weight: see ``envs/core.RewardSpec``.
+        vibration_weight: see ``envs/core.RewardSpec``.
+        divergence_penalty: see ``envs/core.RewardSpec``.
         discount: per-step discount in [0, 1].
         command_limit: |command| bound per axis where the model sets none (N, N m).
         seed: the seed of the first reset (for the sensor models' streams).

@@ -128,7 +128,10 @@ class WbcVectorEnv(VectorEnv):
         scenario: the scenario (copied ``num_envs`` times), unless ``variants`` are given.
         num_envs: how many copies.
         variants: scenarios of one structure (``sim/batch.batch_key``), one per sub-env.
-        kind, horizon_s, reward, command_limit: as for ``WbcGymEnv``.
+        kind: as for ``WbcGymEnv``.
+        horizon_s: as for ``WbcGymEnv``.
+        reward: as for ``WbcGymEnv``.
+        command_limit: as for ``WbcGymEnv``.
         nthread: C threads that step the batch.
     """
 
