@@ -6,10 +6,10 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 export MUJOCO_GL ?= disable
 
-.PHONY: run demo test lint format models bench step-cost bench-logging bench-hardware oracle-worth socket-cost montecarlo convergence accuracy lock clean browser viewer-picture
+.PHONY: run demo test docs lint format models bench step-cost bench-logging bench-hardware oracle-worth socket-cost montecarlo convergence accuracy lock clean browser viewer-picture
 
-# constraints.txt pins every package to the versions the suite was last run with (see the
-# README, "Dependencies"), so a fresh install next month gets the same, working set.
+# constraints.txt pins every package to the versions the suite was last run with (see
+# docs/dependencies.md), so a fresh install next month gets the same, working set.
 $(STAMP): pyproject.toml constraints.txt
 	rm -rf $(VENV)
 	$(PYTHON) -m venv $(VENV)
@@ -27,6 +27,14 @@ test: $(STAMP)  ## set up, then lint and run the test suite
 	$(BIN)/ruff check wbc_mujoco tests benchmarks tools
 	$(BIN)/python -m pytest
 
+DOCS_STAMP := $(VENV)/.installed-docs
+$(DOCS_STAMP): $(STAMP)
+	$(BIN)/python -m pip install --quiet -c constraints.txt -e ".[docs]"
+	touch $(DOCS_STAMP)
+
+docs: $(DOCS_STAMP)  ## set up, then build the documentation site (mkdocs.yml, docs/) with warnings as errors -> out/site/
+	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict -d out/site
+
 lint: $(STAMP)
 	$(BIN)/ruff check wbc_mujoco tests benchmarks tools
 	$(BIN)/ruff format --check wbc_mujoco tests benchmarks tools
@@ -40,7 +48,7 @@ browser: $(STAMP)  ## Python Playwright for tools/view_rrd.py (the browser itsel
 	@test -x $(CHROMIUM) || { echo "no Chromium at $(CHROMIUM): apt-get install chromium (or make CHROMIUM=/path ...)"; exit 2; }
 	$(BIN)/python -m pip install --quiet -c constraints.txt -e ".[browser]"
 
-viewer-picture: browser  ## the README's pictures of the recordings, from the real web viewer -> docs/rerun_fig09.png, docs/rerun_fig11.png
+viewer-picture: browser  ## the README's and docs' pictures of the recordings, from the real web viewer -> docs/rerun_fig09.png, docs/rerun_fig11.png
 	mkdir -p out
 	$(BIN)/wbc-mujoco run scenarios/fig09_xy_translation.toml --rrd out/fig09.rrd > /dev/null
 	CHROMIUM=$(CHROMIUM) $(BIN)/python tools/view_rrd.py out/fig09.rrd --at 1.6 --png docs/rerun_fig09.png --json out/rerun_fig09.json
@@ -50,7 +58,7 @@ viewer-picture: browser  ## the README's pictures of the recordings, from the re
 models: $(STAMP)  ## regenerate models/*.xml from the scenario parameters
 	$(BIN)/wbc-mujoco models
 
-bench: $(STAMP)  ## the README benchmark figures (compiled engine; about 10 min on 2 cores, most of it the 1000-run Monte Carlo)
+bench: $(STAMP)  ## the benchmark figures of docs/benchmarks.md (compiled engine; about 10 min on 2 cores, most of it the 1000-run Monte Carlo)
 	$(BIN)/python benchmarks/run.py --json out/bench.json
 
 step-cost: $(STAMP)  ## where a closed-loop step's time goes
