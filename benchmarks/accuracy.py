@@ -4,7 +4,7 @@
 
 Runs the Fig. 9 scenario (40 s) with Euler and implicitfast at 1, 2 and 5 ms and RK4 at 2,
 4 and 5 ms, and prints each setting's metrics, their difference from RK4 at 1 ms (the
-scenario's setting; halving it moves no metric by 0.5 %, README "Numerics"), whether it
+scenario's setting; halving it moves no metric by 0.5 %, docs/numerics.md), whether it
 diverged (and when), and its wall time against the reference's, as a Markdown table.
 
 The stability limits are known beforehand: the lattice's top mode is 475.15 rad/s, so

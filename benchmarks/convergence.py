@@ -5,7 +5,7 @@
 
 Each metric is shown at every step size with its change from the previous (halved) one; a
 last line per scenario gives the largest change that is not at its noise floor and whether
-the README's rule (< 0.5 % per halving, ``wbc_mujoco.analysis.convergence``) holds.
+the rule of docs/numerics.md (< 0.5 % per halving, ``wbc_mujoco.analysis.convergence``) holds.
 Default cases: force WBC on the satellite (Fig. 9) and on a chain (Fig. 5, k0 = 50), the
 ideal actuator (Fig. 1) and the PID sub-controller (every ``fig03_*`` file).
 """

@@ -1,4 +1,4 @@
-"""The README's benchmark figures, measured in one run on the Table 1 model (Fig. 9).
+"""The benchmark figures of docs/benchmarks.md, measured in one run on the Table 1 model (Fig. 9).
 
     python benchmarks/run.py [--json PATH] [--montecarlo-runs N] [--repeats R]
 

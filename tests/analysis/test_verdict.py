@@ -57,7 +57,7 @@ def test_an_undamped_oscillator_is_marginal() -> None:
     result = _judge(0.01, kd=0.0)
     top = result.least_damped[0]
     assert top.growth_rate_per_s == pytest.approx(-((10.0 * 0.01) ** 6) / (144 * 0.01), rel=0.05)
-    assert result.stable  # the README's flag, unchanged: no growth above 1e-6 1/s
+    assert result.stable  # the documented flag (docs/numerics.md), unchanged: no growth above 1e-6 1/s
     assert result.verdict == MARGINAL
     assert result.marginal[0].frequency_hz == pytest.approx(10.0 / (2 * np.pi), rel=1e-3)
     assert result.marginal[0].bus_sees  # the position sensor sees it

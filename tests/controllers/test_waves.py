@@ -20,7 +20,7 @@ def _impedances(scenario: Scenario) -> tuple[np.ndarray, np.ndarray, np.ndarray]
     spec, bus = scenario.controller, scenario.plant.bus
     assert all(getattr(spec, z) is None for z in ("zcx", "zcy", "zct", "z0x", "z0y", "z0t"))  # Sec. 3.1 values
     k0 = np.array([spec.k0x_n_per_m, spec.k0y_n_per_m, spec.kt_nm_per_rad])
-    inertia = bus.mass_kg * bus.bar_height_m**2 / 12.0  # the README's thin-bar I0 (no I0 in the file)
+    inertia = bus.mass_kg * bus.bar_height_m**2 / 12.0  # the thin-bar I0 of docs/model.md (no I0 in the file)
     assert math.isclose(bus.inertia, inertia)
     zc = 0.5 * np.sqrt(k0 * np.array([bus.mass_kg, bus.mass_kg, inertia]))
     m = spec.design_mass_kg
@@ -53,7 +53,7 @@ def test_waves_settle_as_the_paper_says(fig09_run: Trajectory) -> None:
     traj = fig09_run
     a, b = traj.waves[-1, 0], traj.waves[-1, 1]
     r = traj.reference[-1]
-    bus_error_m = 1e-6  # the bus ends within nanometres of its target (README)
+    bus_error_m = 1e-6  # the bus ends within nanometres of its target (docs/paper_cases.md)
     np.testing.assert_allclose(a[:2], r[:2] / 2, atol=bus_error_m)
     np.testing.assert_allclose(b[:2], r[:2] / 2, atol=bus_error_m)
     theta = traj.position[-1, 2]

@@ -1,4 +1,4 @@
-"""The README's paper-trend claims, each with a test of its own: Fig. 5's rise time and
+"""The paper-trend claims of docs/paper_cases.md, each with a test of its own: Fig. 5's rise time and
 overshoot against k0 and the force-WBC k0 threshold, Fig. 6's m0 trend, and the final
 rotations of Figs. 14/15 explained by the thrust's moment about the mass centre."""
 
@@ -67,7 +67,7 @@ def test_fig5_force_wbc_k0_threshold_is_the_continuous_models() -> None:
 def test_fig6_more_actuator_mass_more_delay_no_instability() -> None:
     """m0 = 1 ... 100 kg (k0 = 50 N/m): every loop decays (by more than its stated error),
     every point settles, and from 5 kg on the actuator's rise time grows with m0. (At 1 kg
-    it is longer than at 5 kg: the README says so; the paper's claim is about heavy actuators.)"""
+    it is longer than at 5 kg: docs/paper_cases.md says so; the paper's claim is about heavy actuators.)"""
     masses = (1, 5, 10, 20, 100)
     runs = [_chain(f"fig06_force_wbc_m0_{m}") for m in masses]
     rise = [m.rise_time_s["actuator"] for m in runs]

@@ -1,4 +1,4 @@
-"""Step-halving convergence of a scenario's metrics and growth rate (the README's rule).
+"""Step-halving convergence of a scenario's metrics and growth rate (the rule of docs/numerics.md).
 
 The rule: halving the step changes every metric by less than 0.5 %, or by less than the
 metric's noise floor where the value itself sits at that floor (a final error that is

@@ -3,7 +3,7 @@
 Eigenvalues z of the one-period transition matrix give growth rates ln|z| / T and
 frequencies arg(z) / (2 pi T). Eigenvalues at z = 1 to round-off are the exact invariants
 of the loop (total momentum minus the integral of the thrust, and the equilibria they
-select); they are counted and left out of the growth rate. ``stable`` is the README's: no
+select); they are counted and left out of the growth rate. ``stable`` is docs/numerics.md's: no
 remaining growth rate above ``STABLE_TOL_PER_S``. The three-way ``verdict``, with each
 mode's stated error and whether the bus sees it, is added by ``analysis.verdict``.
 """
@@ -81,7 +81,7 @@ class StabilityResult:
         eigenvalues: every closed-loop eigenvalue z.
         invariants: how many eigenvalues sit at z = 1 (exact invariants, removed).
         max_growth_rate_per_s: largest ln|z| / T over the rest.
-        stable: max growth rate below STABLE_TOL_PER_S (the README's ``stable``).
+        stable: max growth rate below STABLE_TOL_PER_S (docs/numerics.md's ``stable``).
         least_damped: the modes with the largest growth rates.
         verdict: ``analysis.verdict.VERDICTS`` (None if not judged): asymptotically
             stable, marginal or unstable, each growth rate against its stated error.

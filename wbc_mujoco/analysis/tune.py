@@ -7,7 +7,7 @@ follows k0 (Zc = 0.5 sqrt(k0 m0)) unless the file sets it.
 
 * **Margins.** One gain is scaled by a factor f, the others fixed; the loop is unstable
   where the largest growth rate of ``analyse(..., verdict=False)`` reaches
-  ``STABLE_TOL_PER_S`` (the README's ``stable``). f runs over the grid sqrt(2)^k in
+  ``STABLE_TOL_PER_S`` (the documented ``stable``, docs/numerics.md). f runs over the grid sqrt(2)^k in
   [1/RANGE, RANGE]; each change of stability next to the stable interval that holds f = 1
   (or, where f = 1 is unstable, the stable interval nearest it) is bisected geometrically
   until its bracket is ``TOLERANCE`` (2 %) wide. The upper margin is where the loop turns

@@ -1,4 +1,4 @@
-"""Exit statuses of ``wbc-mujoco`` (the README's "Errors and exit codes")."""
+"""Exit statuses of ``wbc-mujoco`` (docs/errors.md)."""
 
 from typing import Final
 

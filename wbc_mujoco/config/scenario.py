@@ -3,7 +3,7 @@
 A scenario names the plant (its ``kind`` and the kind's table), the controller, the
 reference and the simulation settings; every field the paper leaves open is a field here.
 Unknown keys are errors, and every error is one line: ``FILE: FIELD = VALUE: what is
-allowed``. See ``scenarios/`` for examples and the README for the schema.
+allowed``. See ``scenarios/`` for examples and docs/scenarios.md for the schema.
 """
 
 from __future__ import annotations

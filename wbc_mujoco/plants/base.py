@@ -64,7 +64,7 @@ class Metrics(Protocol):
         ...
 
     def as_dict(self) -> dict[str, Any]:
-        """The JSON summary's ``metrics`` (its layout is documented in the README)."""
+        """The JSON summary's ``metrics`` (its layout is documented in docs/json_summary.md)."""
         ...
 
     def lines(self) -> list[str]:

@@ -57,7 +57,7 @@ def summarize(
     controlled: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
     """``{"scenario", "stable", "verdict", "max_growth_rate_per_s", "metrics", "stability",
-    "modes", "controller", "run"}`` (see the README).
+    "modes", "controller", "run"}`` (see docs/json_summary.md).
 
     ``modes`` are the reported modes with the coordinates taking part
     (``analysis.participation.describe_modes``); a block of their own beside ``stability``,

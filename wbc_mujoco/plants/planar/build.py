@@ -7,7 +7,7 @@ slide-x and slide-y joints; springs are spatial tendons (``plants/mjcf.py``).
 Sensors (all at the bus; nothing measures the appendage beyond its root springs):
     bus_pos, bus_theta      bus pose (framepos of the bus centre, hinge angle).
     applied_*               the force/torque each actuator actually applied.
-    system_com              mass centre of the whole spacecraft (an oracle: see the README).
+    system_com              mass centre of the whole spacecraft (an oracle: see docs/model.md).
     {root spring}_length    load cell of each root spring: its length (magnitude),
     {root spring}_rate      its rate of extension (damping part),
     {root spring}_vector    its far end in the attachment frame (line of action).
