@@ -89,7 +89,7 @@ lock:  ## re-resolve the newest releases the pyproject ranges allow into constra
 	rm -rf .lock-venv
 	$(PYTHON) -m venv .lock-venv
 	.lock-venv/bin/python -m pip install --quiet --upgrade "pip>=24"
-	.lock-venv/bin/python -m pip install --quiet -e ".[dev]"
+	.lock-venv/bin/python -m pip install --quiet -e ".[dev,docs,browser]"
 	{ echo "# Exact versions make and .ci/run install (pip -c). Regenerate with: make lock"; \
 	  .lock-venv/bin/python -m pip freeze --exclude-editable | grep -v '^-e' | grep -iv '^wbc[-_]mujoco'; } > constraints.txt
 	rm -rf .lock-venv

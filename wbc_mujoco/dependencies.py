@@ -76,7 +76,7 @@ def supported() -> tuple[Supported, ...]:
         req = Requirement(text)
         extra = ""
         if req.marker is not None:
-            extras = [e for e in ("dev", "cluster") if req.marker.evaluate({"extra": e})]
+            extras = [e for e in ("dev", "cluster", "docs") if req.marker.evaluate({"extra": e})]
             if not extras:
                 continue
             extra = extras[0]
