@@ -33,7 +33,7 @@ $(DOCS_STAMP): $(STAMP)
 	touch $(DOCS_STAMP)
 
 docs: $(DOCS_STAMP)  ## set up, then build the documentation site (mkdocs.yml, docs/) with warnings as errors -> out/site/
-	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict -d out/site
+	NO_MKDOCS_2_WARNING=1 $(BIN)/python -m mkdocs build --strict -d out/site
 
 lint: $(STAMP)
 	$(BIN)/ruff check wbc_mujoco tests benchmarks tools
