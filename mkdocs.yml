@@ -66,7 +66,7 @@ nav:
       - The paper's cases and the report: paper_cases.md
       - The model and the controller: model.md
   - Analysis:
-      - Stability analysis and tuning: stability.md
+      - Stability analysis: stability.md
       - Numerics and convergence: numerics.md
   - Plants and hardware:
       - Actuators and sensors: actuators_sensors.md

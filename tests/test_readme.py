@@ -54,3 +54,14 @@ def test_the_readme_python_example_runs(tmp_path) -> None:
 def test_the_getting_started_page_shows_the_same_example() -> None:
     page = (ROOT / "docs" / "getting_started.md").read_text()
     assert _blocks(page, "python") == _blocks(README.read_text(), "python")
+
+
+def test_the_readme_spacecraft_file_is_a_scenario_with_both_panels(tmp_path) -> None:
+    from wbc_mujoco.config.scenario import load_scenario
+
+    (toml,) = _blocks(README.read_text(), "toml")
+    path = tmp_path / "sat120.toml"
+    path.write_text(toml)
+    scenario = load_scenario(path)
+    assert sorted(a.side for a in scenario.plant.appendages) == ["left", "right"]
+    assert scenario.plant.bus.mass_kg == 120.0
