@@ -6,7 +6,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 export MUJOCO_GL ?= disable
 
-.PHONY: run demo test docs lint format models bench step-cost bench-logging bench-hardware oracle-worth socket-cost montecarlo convergence accuracy lock clean browser viewer-picture
+.PHONY: run demo test test-fast docs lint format models bench step-cost bench-logging bench-hardware oracle-worth socket-cost montecarlo convergence accuracy lock clean browser viewer-picture
 
 # constraints.txt pins every package to the versions the suite was last run with (see
 # docs/dependencies.md), so a fresh install next month gets the same, working set.
@@ -23,9 +23,16 @@ run: $(STAMP)  ## set up, then run Fig. 9 headless: metrics, JSON, Rerun recordi
 
 demo: run  ## the same as run (open the recording with: .venv/bin/rerun out/fig09.rrd)
 
-test: $(STAMP)  ## set up, then lint and run the test suite
+# The suite runs on every core (pytest-xdist); tests of one scenario stay on one worker
+# (--dist loadgroup), so the runs they share are made once.
+PYTEST_WORKERS ?= auto
+test: $(STAMP)  ## set up, then lint and run the whole test suite on every core
 	$(BIN)/ruff check wbc_mujoco tests benchmarks tools
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist loadgroup
+
+test-fast: $(STAMP)  ## the inner loop: everything but the long physics runs (marked slow), on every core
+	$(BIN)/ruff check wbc_mujoco tests benchmarks tools
+	$(BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist loadgroup -m "not slow" -q
 
 DOCS_STAMP := $(VENV)/.installed-docs
 $(DOCS_STAMP): $(STAMP)

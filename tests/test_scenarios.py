@@ -110,7 +110,9 @@ def _tip_levers(traj) -> dict[str, float]:  # type: ignore[no-untyped-def]
 
 
 def _marks(path: Path) -> list[pytest.MarkDecorator]:
-    return [pytest.mark.slow] if load_scenario(path).kind in ("spacecraft", "spacecraft6") else []
+    """Slow for the spacecraft; one xdist group per scenario, so that its tests share one worker's runs."""
+    group = [pytest.mark.xdist_group(path.stem)]
+    return group + ([pytest.mark.slow] if load_scenario(path).kind in ("spacecraft", "spacecraft6") else [])
 
 
 def _compiled_form(scenario) -> bool:  # type: ignore[no-untyped-def]
