@@ -21,6 +21,7 @@ from pathlib import Path
 
 from wbc_mujoco.cli import commands, drive, viewer
 from wbc_mujoco.cli import compare as compare_command
+from wbc_mujoco.cli import modes as modes_command
 from wbc_mujoco.cli import tune as tune_command
 from wbc_mujoco.cli.commands import check_output_path
 from wbc_mujoco.cli.progress import add_progress
@@ -159,12 +160,14 @@ def build_parser() -> argparse.ArgumentParser:
     add_progress(compare)
     compare.set_defaults(func=compare_command.compare)
 
+    modes = modes_command.add_parser(sub)
+
     models = sub.add_parser("models", help="regenerate models/*.xml from the scenarios (or --check them)")
     models.add_argument("--check", action="store_true", help="exit 1 if a committed model file is stale")
     models.add_argument("--scenarios", type=Path, default=Path("scenarios"), help="scenario directory")
     models.add_argument("--models", type=Path, default=Path("models"), help="model directory")
     models.set_defaults(func=commands.models)
-    for command in (run, view, stability, tune, report, compare, models):  # accepted after the command too
+    for command in (run, view, stability, tune, report, compare, modes, models):  # accepted after the command too
         command.add_argument(
             "--debug", action="store_true", default=argparse.SUPPRESS, help="show tracebacks instead of one-line errors"
         )

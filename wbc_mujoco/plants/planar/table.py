@@ -18,6 +18,7 @@ from typing import Any
 
 from wbc_mujoco.config.schema import construct, fields, replace_within, table, unknown_keys
 from wbc_mujoco.errors import ParameterError, Problems
+from wbc_mujoco.plants.appendages.planar_panels import is_physical, physical_appendage
 from wbc_mujoco.plants.planar import hardware_table
 from wbc_mujoco.plants.planar.naming import SIDES
 from wbc_mujoco.plants.planar.params import AppendageParams, BusParams, SpacecraftParams
@@ -31,6 +32,13 @@ EXTRA_TABLES = hardware_table.TABLES  # the [actuators] and [sensors] tables
 def _appendage_path(raw: dict[str, Any], index: int) -> str:
     side = raw.get("side")
     return f"{TABLE}.appendages.{side}" if isinstance(side, str) and side in SIDES else f"{TABLE}.appendages[{index}]"
+
+
+def _appendage(raw: dict[str, Any], where: str, bus: BusParams | None) -> AppendageParams:
+    """A panel: springs as typed, or fitted to its physical data (``plants/appendages``)."""
+    if is_physical(raw):
+        return physical_appendage(raw, where, bus)
+    return construct(AppendageParams, raw, where, fields(AppendageParams))
 
 
 def parse_spacecraft(doc: dict[str, Any], extra: dict[str, Any] | None = None) -> SpacecraftParams:
@@ -55,12 +63,7 @@ def parse_spacecraft(doc: dict[str, Any], extra: dict[str, Any] | None = None) -
         )
         apps = []
     else:
-        apps = [
-            problems.attempt(
-                lambda a=a, i=i: construct(AppendageParams, a, _appendage_path(a, i), fields(AppendageParams))
-            )
-            for i, a in enumerate(apps_raw)
-        ]
+        apps = [problems.attempt(lambda a=a, i=i: _appendage(a, _appendage_path(a, i), bus)) for i, a in enumerate(apps_raw)]
     name = doc.get("name", "table1")
     problems.raise_if_any()
     try:
