@@ -124,6 +124,7 @@ def clamped_lattice(
     """(M, K, S) of the bus-clamped lattice: M, K (2 n_nodes square, DOF (x, y) per node,
     column by column, top row first) and S (n_springs, 2 n_nodes): each spring's unit
     direction on its ends, so the spring-space damping b S^T S is the panel's damping."""
+
     def pos(j: int, top: bool) -> np.ndarray:
         half = (bar_height_m if j == 0 else gap_m) / 2.0
         return np.array([j * gap_m, half if top else -half])
@@ -172,6 +173,7 @@ def _solve(data: PanelData, n: int, bar: float, reach: list[float]) -> LatticeFi
     values = np.array([_ratio(r, n, gap, bar, mass) for r in grid]) - target
     if np.any(np.isfinite(values)):
         reach += [float(np.nanmin(values)) + target, float(np.nanmax(values)) + target]
+
     def error(x: float) -> float:
         return _ratio(x, n, gap, bar, mass) - target
 
@@ -226,7 +228,9 @@ def fit_lattice(data: PanelData, bar_height_m: float) -> LatticeFit:
         if fit is not None:
             return fit
     ratio = data.first_axial_hz / data.first_bending_hz
-    where = f"with {data.segments} segments" if data.segments is not None else f"with 2 to {MAX_FITTED_SEGMENTS} segments"
+    where = (
+        f"with {data.segments} segments" if data.segments is not None else f"with 2 to {MAX_FITTED_SEGMENTS} segments"
+    )
     raise ParameterError(
         "first_axial_hz",
         data.first_axial_hz,

@@ -35,7 +35,9 @@ def physical_appendage(raw: dict[str, Any], where: str, bus: BusParams | None) -
     for key in SPRING_KEYS:
         if key in raw:
             problems.add(
-                ParameterError(f"{where}.{key}", raw[key], "cannot be given with the panel's physical data (it is fitted)")
+                ParameterError(
+                    f"{where}.{key}", raw[key], "cannot be given with the panel's physical data (it is fitted)"
+                )
             )
     problems.raise_if_any()
     data = construct(PanelData, {k: v for k, v in raw.items() if k != "side"}, where, fields(PanelData))

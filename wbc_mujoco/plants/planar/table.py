@@ -63,7 +63,9 @@ def parse_spacecraft(doc: dict[str, Any], extra: dict[str, Any] | None = None) -
         )
         apps = []
     else:
-        apps = [problems.attempt(lambda a=a, i=i: _appendage(a, _appendage_path(a, i), bus)) for i, a in enumerate(apps_raw)]
+        apps = [
+            problems.attempt(lambda a=a, i=i: _appendage(a, _appendage_path(a, i), bus)) for i, a in enumerate(apps_raw)
+        ]
     name = doc.get("name", "table1")
     problems.raise_if_any()
     try:
