@@ -7,8 +7,8 @@ C = -d qfrc_passive / d qvel by central differences (``FD_STEP``) in the tangent
 part: tendon springs, joint springs (``stiffness``/``springref``) and dampers. K is
 symmetrised; its asymmetry is round-off at rest (no preload).
 
-* **Free-floating**: K v = w^2 M v on every DOF. Modes with w^2 below ``RIGID_REL`` of the
-  largest (or ``RIGID_ABS_RAD2_S2``) are the rigid-body modes, listed apart.
+* **Free-floating**: K v = w^2 M v on every DOF. Modes with w^2 below ``RIGID_ABS_RAD2_S2``
+  are the rigid-body modes (and mechanisms: a wheel rotor, a dumbbell's spin), listed apart.
 * **Clamped**: the bus's DOFs (the body of DOF 0, the body the controller acts on) are
   removed: K_ff v = w^2 M_ff v.
 
@@ -58,8 +58,11 @@ __all__ = [
 ]
 
 FD_STEP: Final = 1e-6  # central differences: truncation ~1e-12, round-off ~1e-10 (relative)
-RIGID_REL: Final = 1e-9  # w^2 below this fraction of the largest: a rigid-body mode
-RIGID_ABS_RAD2_S2: Final = 1e-8  # and below this in any case (a structure with no stiffness at all)
+# w^2 at most this (w 1e-3 rad/s): a rigid-body (or mechanism) mode. Measured: the rigid modes
+# of Table 1 and its six-DOF and wheel variants come out at |w^2| <= 2.1e-8 (round-off of the
+# tendons' lengths), the softest flexible mode of any model here at >= 40 rad^2/s^2.
+RIGID_ABS_RAD2_S2: Final = 1e-6
+RIGID_REL: Final = 1e-14  # or this fraction of the largest w^2, if that is more
 SHAPE_SHARE: Final = 2.0 / 3.0
 PANEL_SHARE: Final = 0.05
 _SHAPES: Final = ("axial", "bending in-plane", "bending out-of-plane", "torsion")

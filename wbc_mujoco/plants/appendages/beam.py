@@ -1,0 +1,162 @@
+"""A continuous beam from its material and cross-section, as a chain of rigid segments.
+
+    BeamParams(side="right", youngs_modulus_pa=70e9, density_kg_m3=2700, length_m=2.0,
+               width_m=0.1, thickness_m=0.005, segments=16)
+
+Why rigid segments on sprung joints and not MuJoCo 4's flex: a chain of bodies with hinge
+and slide joints carrying ``stiffness`` (MuJoCo's own joint springs) is exact, linear, runs
+under RK4 like the rest of the testbed, and every piece of the analysis (tangent-space
+linearisation, the compiled engine's gathers) already handles bodies and joints; the flex
+elasticity solver is experimental on the GPU and the cable plugin is not shipped
+(``<composite>`` is gone). The chain is Hencky's: n segments of length d = L / n, each on a
+slide (axial) and a hinge (bending about z, in the plane) at its root end, springs
+EA / d and EI / d between segments and 2 EA / d, 2 EI / d at the clamped root (the root
+joint stands for the half segment beyond it). Its bus-clamped frequencies converge to the
+Euler-Bernoulli cantilever's (beta_k L = 1.8751, 4.6941, 7.8548, w_k = (beta_k L)^2
+sqrt(EI / (rho A L^4))) and to the fixed-free rod's ((2k - 1) pi / 2 sqrt(E / rho) / L) as
+O(1 / n^2); docs/appendages.md gives the table.
+
+The beam lies along x (``right``: +x; ``left``: -x) in the spacecraft's plane; ``thickness_m``
+is its depth in the plane (y), ``width_m`` out of it (z): in-plane bending uses
+I = width thickness^3 / 12. Each segment carries its rotary inertia m (d^2 + t^2) / 12 (the
+beam is Euler-Bernoulli only as t / L -> 0). ``damping_ratio`` makes each joint's damping
+beta times its stiffness, beta = 2 zeta / w_1 (w_1 the Euler-Bernoulli first bending
+frequency): stiffness-proportional damping, zeta on the first mode, rising with frequency.
+
+A 6-axis load cell (``force`` and ``torque`` sensors) sits at the root site of the first
+segment: the interface wrench with the bus, what a spacecraft would fit. Nothing else of
+the beam is sensed.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Final
+
+from dm_control import mjcf
+
+from wbc_mujoco.config.checks import MAX_SEGMENTS, check_choice, check_count, check_non_negative, check_positive
+from wbc_mujoco.errors import ParameterError, Problems
+
+__all__ = ["BEAM_DEFAULT_SEGMENTS", "EULER_BERNOULLI_BETA_L", "BeamParams", "add_beam", "beam_body", "beam_site"]
+
+BEAM_DEFAULT_SEGMENTS: Final = 16  # first three clamped modes within 0.2, 0.7, 1.1 % (docs/appendages.md)
+EULER_BERNOULLI_BETA_L: Final = (1.8751040687, 4.6940911330, 7.8547574382)
+SIDES: Final = ("left", "right")
+ROOT_FACTOR: Final = 2.0  # Hencky: the clamped root joint's springs are twice the others
+RGBA: Final = (0.55, 0.55, 0.85, 1.0)
+
+
+@dataclass(frozen=True)
+class BeamParams:
+    """One beam (see the module docstring); units in the names. Give the density or the mass."""
+
+    side: str
+    youngs_modulus_pa: float
+    length_m: float
+    width_m: float
+    thickness_m: float
+    density_kg_m3: float | None = None
+    mass_kg: float | None = None
+    segments: int = BEAM_DEFAULT_SEGMENTS
+    damping_ratio: float = 0.0
+
+    def __post_init__(self) -> None:
+        p = Problems()
+        p.check(check_choice, "side", self.side, SIDES)
+        for name in ("youngs_modulus_pa", "length_m", "width_m", "thickness_m"):
+            p.check(check_positive, name, getattr(self, name))
+        p.check(check_count, "segments", self.segments, 1, MAX_SEGMENTS)
+        p.check(check_non_negative, "damping_ratio", self.damping_ratio)
+        if (self.density_kg_m3 is None) == (self.mass_kg is None):
+            p.add(ParameterError("density_kg_m3", self.density_kg_m3, "give either density_kg_m3 or mass_kg"))
+        for name in ("density_kg_m3", "mass_kg"):
+            if getattr(self, name) is not None:
+                p.check(check_positive, name, getattr(self, name))
+        p.raise_if_any()
+
+    @property
+    def area_m2(self) -> float:
+        return self.width_m * self.thickness_m
+
+    @property
+    def second_moment_m4(self) -> float:
+        """I of in-plane bending (about z): width thickness^3 / 12."""
+        return self.width_m * self.thickness_m**3 / 12.0
+
+    @property
+    def total_mass_kg(self) -> float:
+        if self.mass_kg is not None:
+            return self.mass_kg
+        assert self.density_kg_m3 is not None
+        return self.density_kg_m3 * self.area_m2 * self.length_m
+
+    @property
+    def line_density_kg_m(self) -> float:
+        return self.total_mass_kg / self.length_m
+
+    def bending_rad_s(self, mode: int = 1) -> float:
+        """The Euler-Bernoulli cantilever's k-th bending frequency (k = 1, 2, 3)."""
+        bl = EULER_BERNOULLI_BETA_L[mode - 1]
+        ei = self.youngs_modulus_pa * self.second_moment_m4
+        return bl**2 * math.sqrt(ei / (self.line_density_kg_m * self.length_m**4))
+
+    def axial_rad_s(self, mode: int = 1) -> float:
+        """The fixed-free rod's k-th axial frequency."""
+        ea = self.youngs_modulus_pa * self.area_m2
+        return (2 * mode - 1) * math.pi / 2 * math.sqrt(ea / self.line_density_kg_m) / self.length_m
+
+
+def beam_body(side: str, j: int) -> str:
+    return f"{side}_beam{j}"
+
+
+def beam_site(side: str) -> str:
+    """The root site of the beam: its load cell's."""
+    return f"{side}_beam_root"
+
+
+def add_beam(root: mjcf.RootElement, bus: mjcf.Element, params: BeamParams, attach_x_m: float = 0.0) -> None:
+    """The beam's segments under ``bus`` (its root at x = +-attach_x_m) and its load cell."""
+    n, d = params.segments, params.length_m / params.segments
+    m = params.total_mass_kg / n
+    kb = params.youngs_modulus_pa * params.second_moment_m4 / d
+    ka = params.youngs_modulus_pa * params.area_m2 / d
+    beta = 2 * params.damping_ratio / params.bending_rad_s(1)
+    t, w = params.thickness_m, params.width_m
+    inertia = [m * (w * w + t * t) / 12, m * (d * d + w * w) / 12, m * (d * d + t * t) / 12]
+    sign = 1.0 if params.side == "right" else -1.0
+    parent = bus
+    for j in range(1, n + 1):
+        factor = ROOT_FACTOR if j == 1 else 1.0
+        pos = [sign * attach_x_m, 0.0, 0.0] if j == 1 else [d, 0.0, 0.0]
+        body = parent.add("body", name=beam_body(params.side, j), pos=pos)
+        if j == 1 and sign < 0:
+            body.quat = [0.0, 0.0, 0.0, 1.0]  # the left beam points along -x
+        for kind, axis, k in (("slide", [1, 0, 0], ka), ("hinge", [0, 0, 1], kb)):
+            body.add(
+                "joint",
+                name=f"{beam_body(params.side, j)}_{'axial' if kind == 'slide' else 'bend'}",
+                type=kind,
+                axis=axis,
+                stiffness=factor * k,
+                damping=beta * factor * k,
+            )
+        body.add("inertial", pos=[d / 2, 0.0, 0.0], mass=m, diaginertia=inertia)
+        body.add(
+            "geom",
+            name=f"{beam_body(params.side, j)}_geom",
+            type="box",
+            size=[d / 2, t / 2, w / 2],
+            pos=[d / 2, 0.0, 0.0],
+            contype=0,
+            conaffinity=0,
+            mass=0.0,
+            rgba=RGBA,
+        )
+        if j == 1:
+            site = body.add("site", name=beam_site(params.side), pos=[0.0, 0.0, 0.0])
+            root.sensor.add("force", name=f"{beam_site(params.side)}_force", site=site)
+            root.sensor.add("torque", name=f"{beam_site(params.side)}_torque", site=site)
+        parent = body
