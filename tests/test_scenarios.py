@@ -118,10 +118,12 @@ def _marks(path: Path) -> list[pytest.MarkDecorator]:
 def _compiled_form(scenario) -> bool:  # type: ignore[no-untyped-def]
     """The pieces the compiled loop implements (sim/compiled): a wave-based controller of the
     paper (force WBC; on the chain also the PID and ideal WBC) on the chain or the planar
-    spacecraft with the paper's ideal actuators and sensors. Anything else is refused by name and runs in Python."""
+    spacecraft with the paper's ideal actuators and sensors and lattice panels. Anything else is refused by
+    name and runs in Python."""
     name = type(scenario.controller).__name__
     wave = name.endswith("ForceWbcSpec") or (scenario.kind == "chain" and name.endswith(WAVE_BASED))
-    return scenario.kind in ("chain", "spacecraft") and wave and _ideal_hardware(scenario)
+    lattice_only = not getattr(scenario.plant, "structures", ())  # a mounted appendage's reader has no compiled form
+    return scenario.kind in ("chain", "spacecraft") and wave and _ideal_hardware(scenario) and lattice_only
 
 
 @pytest.mark.parametrize("path", [pytest.param(p, id=p.stem, marks=_marks(p)) for p in FILES])

@@ -19,7 +19,9 @@ O(1 / n^2); docs/appendages.md gives the table.
 The beam lies along x (``right``: +x; ``left``: -x) in the spacecraft's plane; ``thickness_m``
 is its depth in the plane (y), ``width_m`` out of it (z): in-plane bending uses
 I = width thickness^3 / 12. Each segment carries its rotary inertia m (d^2 + t^2) / 12 (the
-beam is Euler-Bernoulli only as t / L -> 0). ``damping_ratio`` makes each joint's damping
+beam is Euler-Bernoulli only as t / L -> 0). ``axial = false`` leaves the slides out (an
+axially rigid beam): the axial springs EA / d are stiff (a 2 m aluminium strip in 16
+segments: w_max ~ 1e5 rad/s), beyond what RK4 at 1 ms integrates. ``damping_ratio`` makes each joint's damping
 beta times its stiffness, beta = 2 zeta / w_1 (w_1 the Euler-Bernoulli first bending
 frequency): stiffness-proportional damping, zeta on the first mode, rising with frequency.
 
@@ -32,12 +34,20 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Final
+from typing import TYPE_CHECKING, Final
 
-from dm_control import mjcf
-
-from wbc_mujoco.config.checks import MAX_SEGMENTS, check_choice, check_count, check_non_negative, check_positive
+from wbc_mujoco.config.checks import (
+    MAX_SEGMENTS,
+    check_bool,
+    check_choice,
+    check_count,
+    check_non_negative,
+    check_positive,
+)
 from wbc_mujoco.errors import ParameterError, Problems
+
+if TYPE_CHECKING:
+    from dm_control import mjcf
 
 __all__ = ["BEAM_DEFAULT_SEGMENTS", "EULER_BERNOULLI_BETA_L", "BeamParams", "add_beam", "beam_body", "beam_site"]
 
@@ -61,6 +71,7 @@ class BeamParams:
     mass_kg: float | None = None
     segments: int = BEAM_DEFAULT_SEGMENTS
     damping_ratio: float = 0.0
+    axial: bool = True
 
     def __post_init__(self) -> None:
         p = Problems()
@@ -69,6 +80,7 @@ class BeamParams:
             p.check(check_positive, name, getattr(self, name))
         p.check(check_count, "segments", self.segments, 1, MAX_SEGMENTS)
         p.check(check_non_negative, "damping_ratio", self.damping_ratio)
+        p.check(check_bool, "axial", self.axial)
         if (self.density_kg_m3 is None) == (self.mass_kg is None):
             p.add(ParameterError("density_kg_m3", self.density_kg_m3, "give either density_kg_m3 or mass_kg"))
         for name in ("density_kg_m3", "mass_kg"):
@@ -117,8 +129,11 @@ def beam_site(side: str) -> str:
     return f"{side}_beam_root"
 
 
-def add_beam(root: mjcf.RootElement, bus: mjcf.Element, params: BeamParams, attach_x_m: float = 0.0) -> None:
-    """The beam's segments under ``bus`` (its root at x = +-attach_x_m) and its load cell."""
+def add_beam(
+    root: mjcf.RootElement, bus: mjcf.Element, params: BeamParams, attach_x_m: float = 0.0, *, load_cell: bool = True
+) -> None:
+    """The beam's segments under ``bus`` (its root at x = +-attach_x_m) and, with ``load_cell``,
+    its load cell on the first segment (``structures.py`` puts one on a mount instead)."""
     n, d = params.segments, params.length_m / params.segments
     m = params.total_mass_kg / n
     kb = params.youngs_modulus_pa * params.second_moment_m4 / d
@@ -134,7 +149,8 @@ def add_beam(root: mjcf.RootElement, bus: mjcf.Element, params: BeamParams, atta
         body = parent.add("body", name=beam_body(params.side, j), pos=pos)
         if j == 1 and sign < 0:
             body.quat = [0.0, 0.0, 0.0, 1.0]  # the left beam points along -x
-        for kind, axis, k in (("slide", [1, 0, 0], ka), ("hinge", [0, 0, 1], kb)):
+        joints = (("slide", [1, 0, 0], ka), ("hinge", [0, 0, 1], kb)) if params.axial else (("hinge", [0, 0, 1], kb),)
+        for kind, axis, k in joints:
             body.add(
                 "joint",
                 name=f"{beam_body(params.side, j)}_{'axial' if kind == 'slide' else 'bend'}",
@@ -155,7 +171,7 @@ def add_beam(root: mjcf.RootElement, bus: mjcf.Element, params: BeamParams, atta
             mass=0.0,
             rgba=RGBA,
         )
-        if j == 1:
+        if j == 1 and load_cell:
             site = body.add("site", name=beam_site(params.side), pos=[0.0, 0.0, 0.0])
             root.sensor.add("force", name=f"{beam_site(params.side)}_force", site=site)
             root.sensor.add("torque", name=f"{beam_site(params.side)}_torque", site=site)

@@ -18,12 +18,13 @@ against Newton's law). Nothing else of the panels is sensed.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Final
-
-from dm_control import mjcf
+from typing import TYPE_CHECKING, Final
 
 from wbc_mujoco.config.checks import MAX_SEGMENTS, check_choice, check_count, check_non_negative, check_positive
 from wbc_mujoco.errors import Problems
+
+if TYPE_CHECKING:
+    from dm_control import mjcf
 
 __all__ = ["PANEL_THICKNESS_M", "HingedPanelsParams", "add_hinged_panels", "hinge_joint", "panel_body", "root_site"]
 
@@ -79,9 +80,15 @@ def root_site(side: str) -> str:
 
 
 def add_hinged_panels(
-    root: mjcf.RootElement, bus: mjcf.Element, params: HingedPanelsParams, attach_x_m: float = 0.0
+    root: mjcf.RootElement,
+    bus: mjcf.Element,
+    params: HingedPanelsParams,
+    attach_x_m: float = 0.0,
+    *,
+    load_cell: bool = True,
 ) -> None:
-    """The plates under ``bus`` (the root hinge at x = +-attach_x_m) and the root load cell."""
+    """The plates under ``bus`` (the root hinge at x = +-attach_x_m) and, with ``load_cell``,
+    the root load cell on the first plate (``structures.py`` puts one on a mount instead)."""
     length, sign = params.panel_length_m, (1.0 if params.side == "right" else -1.0)
     inertia = list(params.inertia_centre_kgm2)
     parent = bus
@@ -111,7 +118,7 @@ def add_hinged_panels(
             mass=0.0,
             rgba=RGBA,
         )
-        if j == 1:
+        if j == 1 and load_cell:
             site = body.add("site", name=root_site(params.side), pos=[0, 0, 0])
             root.sensor.add("force", name=f"{root_site(params.side)}_force", site=site)
             root.sensor.add("torque", name=f"{root_site(params.side)}_torque", site=site)

@@ -5,8 +5,9 @@
                          residual_mass_kg=2.0, residual_inertia_kgm2=0.5, attach_x_m=0.05)
 
 This is the equivalent mechanical model an FEM tool's modal effective masses define: each
-mode is a body of its effective mass on a slide along its direction, on a spring
-k = m_eff w^2 with a damper c = 2 zeta m_eff w, all at the interface point; what no mode
+mode is a body of its effective mass on a slide along its direction (of its effective
+inertia on a hinge, for ``rz``), on a spring k = m_eff w^2 with a damper c = 2 zeta m_eff w,
+all at the interface point; what no mode
 carries (the residual mass and inertia) is a rigid body fixed to the bus there. With the bus
 clamped each spring-mass is a mode of exactly the given frequency and damping, and loads the
 interface with exactly its effective mass along its direction (``wbc-mujoco modes
@@ -19,24 +20,26 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Final
-
-from dm_control import mjcf
+from typing import TYPE_CHECKING, Final
 
 from wbc_mujoco.config.checks import check_choice, check_non_negative, check_positive
 from wbc_mujoco.errors import ParameterError, Problems
-from wbc_mujoco.plants.mjcf import POINT_MASS_INERTIA_KGM2
+
+if TYPE_CHECKING:
+    from dm_control import mjcf
 
 __all__ = ["DIRECTIONS", "ModalAppendageParams", "ModeData", "add_modal_appendage", "mode_body"]
 
-DIRECTIONS: Final = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}
+DIRECTIONS: Final = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0), "rz": (0.0, 0.0, 1.0)}
+ROTATIONS: Final = ("rz",)  # a mode about z: a hinge, its effective_mass_kg an inertia [kg m^2]
 SIDES: Final = ("left", "right")
 MAX_MODES: Final = 50
 
 
 @dataclass(frozen=True)
 class ModeData:
-    """One interface mode: frequency [Hz], damping ratio, effective mass [kg], direction."""
+    """One interface mode: frequency [Hz], damping ratio, effective mass [kg] (an effective
+    inertia [kg m^2] for ``rz``, a rotation about the interface's z axis), direction."""
 
     frequency_hz: float
     damping_ratio: float
@@ -85,8 +88,13 @@ def mode_body(side: str, j: int) -> str:
     return f"{side}_mode{j}"
 
 
-def add_modal_appendage(root: mjcf.RootElement, bus: mjcf.Element, params: ModalAppendageParams) -> None:
-    """The residual body and one spring-mass per mode under ``bus``, each with its load cell."""
+def add_modal_appendage(
+    root: mjcf.RootElement, bus: mjcf.Element, params: ModalAppendageParams, *, load_cell: bool = True
+) -> None:
+    """The residual body and one spring-mass per mode under ``bus`` at x = +-attach_x_m, each
+    with its load cell when ``load_cell`` (``structures.py`` puts one on a mount instead)."""
+    from wbc_mujoco.plants.mjcf import POINT_MASS_INERTIA_KGM2  # MuJoCo only when a model is built
+
     sign = 1.0 if params.side == "right" else -1.0
     at = [sign * params.attach_x_m, 0.0, 0.0]
     if params.residual_mass_kg > 0:
@@ -95,15 +103,22 @@ def add_modal_appendage(root: mjcf.RootElement, bus: mjcf.Element, params: Modal
         residual.add("inertial", pos=[0, 0, 0], mass=params.residual_mass_kg, diaginertia=[i, i, i])
     for j, mode in enumerate(params.modes, 1):
         body = bus.add("body", name=mode_body(params.side, j), pos=at)
+        rotation = mode.direction in ROTATIONS
         body.add(
             "joint",
             name=f"{mode_body(params.side, j)}_{mode.direction}",
-            type="slide",
+            type="hinge" if rotation else "slide",
             axis=list(DIRECTIONS[mode.direction]),
             stiffness=mode.stiffness_n_per_m,
             damping=mode.damping_ns_per_m,
         )
-        body.add("inertial", pos=[0, 0, 0], mass=mode.effective_mass_kg, diaginertia=[POINT_MASS_INERTIA_KGM2] * 3)
+        if rotation:  # a token mass on the axis, the effective inertia about it (only z turns)
+            inertia = [mode.effective_mass_kg / 2, mode.effective_mass_kg / 2, mode.effective_mass_kg]  # a disc
+            body.add("inertial", pos=[0, 0, 0], mass=POINT_MASS_INERTIA_KGM2, diaginertia=inertia)
+        else:
+            body.add("inertial", pos=[0, 0, 0], mass=mode.effective_mass_kg, diaginertia=[POINT_MASS_INERTIA_KGM2] * 3)
+        if not load_cell:
+            continue
         site = body.add("site", name=f"{mode_body(params.side, j)}_site", pos=[0, 0, 0])
         root.sensor.add("force", name=f"{mode_body(params.side, j)}_force", site=site)
         root.sensor.add("torque", name=f"{mode_body(params.side, j)}_torque", site=site)

@@ -28,6 +28,7 @@ from dm_control import mjcf
 
 from wbc_mujoco.actuators.thrusters import ThrusterSet, corner_thrusters
 from wbc_mujoco.actuators.wheel import WheelParams
+from wbc_mujoco.plants.appendages.structures import add_structure
 from wbc_mujoco.plants.mjcf import (
     BUS_HALF_DEPTH_M,
     BUS_HALF_WIDTH_M,
@@ -180,6 +181,9 @@ def build_spacecraft(params: SpacecraftParams) -> mjcf.RootElement:
             math.dist(pa, pb),
             RGBA[spring.kind],
         )
+
+    for structure in params.structures:  # hinged panels, beams, modal data on their mounts
+        add_structure(root, bus, structure, bus_params.attach_offset_x_m)
 
     for actuator, joint in zip(nm.ACTUATORS, nm.BUS_JOINTS, strict=True):
         root.actuator.add("motor", name=actuator, joint=joint, gear=[1.0])

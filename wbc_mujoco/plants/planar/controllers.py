@@ -19,7 +19,8 @@ from wbc_mujoco.controllers.force_wbc import (
     ForceWbc,
     ForceWbcGains,
 )
-from wbc_mujoco.errors import Problems
+from wbc_mujoco.errors import ParameterError, Problems
+from wbc_mujoco.plants.appendages.structures import first_mode_rad_s
 from wbc_mujoco.plants.planar.baselines import PlanarLqrOracleSpec, PlanarPidWbcSpec, PlanarRigidPdSpec
 from wbc_mujoco.plants.planar.lattice import design_mass_centre, mass_properties
 from wbc_mujoco.plants.planar.params import SpacecraftParams
@@ -33,8 +34,9 @@ _DESIGN: Final = ("design_kx_n_per_m", "design_ky_n_per_m", "design_kd_n_per_m",
 
 
 def _mean(values: Iterable[float]) -> float:
+    """The mean; nan with no lattice panel to take it over (the field must then be given)."""
     values = list(values)
-    return sum(values) / len(values)
+    return sum(values) / len(values) if values else math.nan
 
 
 def _table1_mass_properties() -> tuple[float, float]:
@@ -47,16 +49,15 @@ def _table1_mass_properties() -> tuple[float, float]:
 def first_panel_mode_rad_s(plant: SpacecraftParams) -> float:
     """An estimate of the lowest panel mode (rad/s): each panel as a uniform fixed-free chain
     of its segments, each of its mass m on its softest spring k, whose first mode is exactly
-    w1 = 2 sqrt(k / m) sin(pi / (2 (2n + 1))); the lowest over the panels (inf: none)."""
-    return min(
-        (
-            2.0
-            * math.sqrt(min(a.kx_n_per_m, a.ky_n_per_m, a.kd_n_per_m) / a.mass_kg)
-            * math.sin(math.pi / (2 * (2 * a.segments + 1)))
-            for a in plant.appendages
-        ),
-        default=math.inf,
-    )
+    w1 = 2 sqrt(k / m) sin(pi / (2 (2n + 1))); the other appendage models' own estimates
+    (``structures.first_mode_rad_s``); the lowest over the panels (inf: none)."""
+    lattices = [
+        2.0
+        * math.sqrt(min(a.kx_n_per_m, a.ky_n_per_m, a.kd_n_per_m) / a.mass_kg)
+        * math.sin(math.pi / (2 * (2 * a.segments + 1)))
+        for a in plant.appendages
+    ]
+    return min([*lattices, *(first_mode_rad_s(s) for s in plant.structures)], default=math.inf)
 
 
 def bandwidth_cap(plant: SpacecraftParams) -> float:
@@ -144,6 +145,14 @@ class PlanarForceWbcSpec:
             "design_mass_kg": _mean(a.mass_kg for a in plant.appendages),
         }
         values = {k: getattr(self, k) if getattr(self, k) is not None else v for k, v in derived.items()}
+        missing = [k for k, v in values.items() if math.isnan(v)]
+        if missing:
+            raise ParameterError.several(
+                [
+                    ParameterError(f"controller.{k}", None, "must be given: no lattice panel to derive it from")
+                    for k in missing
+                ]
+            )
         sources = {k: "file" if getattr(self, k) is not None else "plant" for k in derived}
         base = ForceWbcGains.planar(
             plant.bus.mass_kg,
@@ -194,6 +203,8 @@ class PlanarForceWbcSpec:
         out = []
         for name, values in own.items():
             given = getattr(self, name)
+            if not values:
+                continue
             common = all(math.isclose(v, values[0], rel_tol=1e-9) for v in values)
             if given is not None and common and not math.isclose(given, values[0], rel_tol=1e-9):
                 out.append((name, given, values[0]))

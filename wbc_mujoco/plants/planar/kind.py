@@ -25,6 +25,7 @@ from wbc_mujoco.controllers.linear import Layout
 from wbc_mujoco.controllers.rigid_motion import RigidMotion
 from wbc_mujoco.controllers.rigid_pd import RigidBody
 from wbc_mujoco.errors import ParameterError
+from wbc_mujoco.plants.appendages.planar_sensors import MountedSensors, has_mounts
 from wbc_mujoco.plants.base import Channel
 from wbc_mujoco.plants.mjcf import compile_model, configure, sensor_slice
 from wbc_mujoco.plants.planar import batch, table
@@ -86,7 +87,8 @@ class PlanarSpacecraft:
         return configure(compile_model(build_spacecraft(params)), sim)
 
     def reader(self, model: mujoco.MjModel) -> SpacecraftSensors:
-        return SpacecraftSensors(model)
+        """The root springs' load cells, and the mounts' where an appendage sits on one."""
+        return MountedSensors(model) if has_mounts(model) else SpacecraftSensors(model)
 
     def actuator(self, params: SpacecraftParams) -> ActuatorModel:
         """The scenario's actuators (``[actuators]``): the ideal motors by default, else
@@ -242,7 +244,7 @@ class PlanarSpacecraft:
 
     def batch_reader(self, model: mujoco.MjModel, fields: dict[str, np.ndarray]) -> SpacecraftSensors:
         """The reader with each simulation's own load-cell calibration (its root springs)."""
-        reader = SpacecraftSensors(model)
+        reader = self.reader(model)
         reader.calibrate(fields["tendon_stiffness"], fields["tendon_damping"])
         return reader
 

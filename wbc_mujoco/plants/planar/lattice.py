@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from wbc_mujoco.plants.appendages.structures import point_bodies, rest_masses, tip_bodies
 from wbc_mujoco.plants.planar import naming as nm
 from wbc_mujoco.plants.planar.naming import Row, Side
 from wbc_mujoco.plants.planar.params import AppendageParams, SpacecraftParams
@@ -94,17 +95,20 @@ def spacecraft_springs(params: SpacecraftParams) -> list[SpringSpec]:
 
 def mass_names(params: SpacecraftParams) -> list[str]:
     """Every point-mass body, side by side, column by column, top row first."""
-    return [
+    lattice = [
         nm.mass_body(a.side, j, row) for a in params.appendages for j in range(1, a.segments + 1) for row in nm.ROWS
     ]
+    return lattice + [name for s in params.structures for name in point_bodies(s)]
 
 
 def tip_indices(params: SpacecraftParams, masses: list[str]) -> dict[str, list[int]]:
     """Indices into masses of the two masses of each panel's outermost column."""
-    return {
+    tips = {
         f"tip_{a.side}": [masses.index(nm.mass_body(a.side, a.segments, row)) for row in nm.ROWS]
         for a in params.appendages
     }
+    tips.update({f"tip_{s.side}": [masses.index(b) for b in tip_bodies(s)] for s in params.structures})
+    return dict(sorted(tips.items(), key=lambda kv: kv[0] != "tip_left"))
 
 
 def mass_properties(params: SpacecraftParams) -> tuple[float, tuple[float, float], float]:
@@ -119,10 +123,15 @@ def mass_properties(params: SpacecraftParams) -> tuple[float, tuple[float, float
             for row in nm.ROWS:
                 x, y = node_position(params, app.side, j, row)
                 masses.append((app.mass_kg, x, y))
+    own = params.bus.inertia
+    for structure in params.structures:  # hinged panels, beams, modal data: their rigid pieces
+        for m, x, y, i in rest_masses(structure, params.bus.attach_offset_x_m):
+            masses.append((m, x, y))
+            own += i
     total = sum(m for m, _, _ in masses)
     cx = sum(m * x for m, x, _ in masses) / total
     cy = sum(m * y for m, _, y in masses) / total
-    inertia = params.bus.inertia + sum(m * ((x - cx) ** 2 + (y - cy) ** 2) for m, x, y in masses)
+    inertia = own + sum(m * ((x - cx) ** 2 + (y - cy) ** 2) for m, x, y in masses)
     return total, (cx, cy), inertia
 
 
@@ -141,4 +150,8 @@ def rigid_mass_properties(params: SpacecraftParams) -> tuple[float, float]:
                 px, py = node_position(params, app.side, j, row)
                 mass += app.mass_kg
                 inertia += app.mass_kg * (px * px + py * py)
+    for structure in params.structures:
+        for m, x, y, i in rest_masses(structure, params.bus.attach_offset_x_m):
+            mass += m
+            inertia += i + m * (x * x + y * y)
     return mass, inertia

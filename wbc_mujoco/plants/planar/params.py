@@ -9,7 +9,7 @@ a thin bar as tall as the attachment bar, I0 = m0 * h**2 / 12 (0.26 kg m^2 for T
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Final
+from typing import Any, Final
 
 from wbc_mujoco.config.checks import (
     MAX_EXTENT_M,
@@ -148,7 +148,9 @@ class SpacecraftParams:
     Attributes:
         name: model name; the generated file is ``models/{name}.xml``.
         bus: the rigid bus.
-        appendages: the panels, at most one per side.
+        appendages: the lattice panels, at most one per side.
+        structures: the other appendage models (hinged panels, beams, modal data:
+            ``plants/appendages/structures.py``), at most one appendage per side in all.
         actuators: what moves the bus (``[actuators]``; default: the paper's ideal motors).
         sensors: the sensors' imperfections (``[sensors]``; default: perfect sensors).
     """
@@ -156,6 +158,7 @@ class SpacecraftParams:
     name: str = "table1"
     bus: BusParams = field(default_factory=BusParams)
     appendages: tuple[AppendageParams, ...] = field(default_factory=_table1_appendages)
+    structures: tuple[Any, ...] = ()
     actuators: ActuatorsParams = field(default_factory=ActuatorsParams)
     sensors: SensorsParams = field(default_factory=SensorsParams)
 
@@ -169,7 +172,7 @@ class SpacecraftParams:
         ):
             p.add(ParameterError("appendages", self.appendages, "must be a sequence of AppendageParams"))
             p.raise_if_any()
-        sides = [a.side for a in self.appendages]
+        sides = [a.side for a in self.appendages] + [s.side for s in self.structures]
         if len(set(sides)) != len(sides):
             p.add(ParameterError("appendages", sides, "at most one appendage per side"))
         if not isinstance(self.actuators, ActuatorsParams):

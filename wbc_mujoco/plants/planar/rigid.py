@@ -10,6 +10,7 @@ import numpy as np
 
 from wbc_mujoco.controllers.rigid_motion import RigidMotion
 from wbc_mujoco.controllers.rigid_pd import RigidBody, rigid_body_about_com
+from wbc_mujoco.plants.appendages.structures import rest_masses
 from wbc_mujoco.plants.planar import naming as nm
 from wbc_mujoco.plants.planar.lattice import node_position
 from wbc_mujoco.plants.planar.params import SpacecraftParams
@@ -27,6 +28,11 @@ def rigid_body(params: SpacecraftParams) -> RigidBody:
                 masses.append(app.mass_kg)
                 positions.append(node_position(params, app.side, j, row))
                 own.append(0.0)
+    for structure in params.structures:  # hinged panels, beams, modal data: their rigid pieces
+        for m, x, y, i in rest_masses(structure, params.bus.attach_offset_x_m):
+            masses.append(m)
+            positions.append((x, y))
+            own.append(i)
     return rigid_body_about_com(np.array(masses), np.array(positions), np.array(own))
 
 

@@ -3,7 +3,10 @@ tables, ``hardware_table.py``), and the dotted parameter names under them.
 
     [spacecraft]                name = "table1"
     [spacecraft.bus]            BusParams fields
-    [[spacecraft.appendages]]   AppendageParams fields, one table per panel (side = ...)
+    [[spacecraft.appendages]]   AppendageParams fields, one table per panel (side = ...); or its
+                                physical data (``plants/appendages/lattice_fit.py``); or, with
+                                ``model = "hinged" | "beam" | "modal"``, another appendage
+                                model (``plants/appendages/structures.py``: not swept by name)
 
 A panel's fields are named by its side (``spacecraft.appendages.left.kx_n_per_m``), both
 in error messages and as sweep parameters; so are the hardware's
@@ -19,6 +22,7 @@ from typing import Any
 from wbc_mujoco.config.schema import construct, fields, replace_within, table, unknown_keys
 from wbc_mujoco.errors import ParameterError, Problems
 from wbc_mujoco.plants.appendages.planar_panels import is_physical, physical_appendage
+from wbc_mujoco.plants.appendages.structures import parse_structure
 from wbc_mujoco.plants.planar import hardware_table
 from wbc_mujoco.plants.planar.naming import SIDES
 from wbc_mujoco.plants.planar.params import AppendageParams, BusParams, SpacecraftParams
@@ -54,22 +58,31 @@ def parse_spacecraft(doc: dict[str, Any], extra: dict[str, Any] | None = None) -
     apps_raw = doc.get("appendages")
     apps: list[AppendageParams | None]
     if apps_raw is None:
-        apps = [AppendageParams(side="left"), AppendageParams(side="right")]
+        apps, structures = [AppendageParams(side="left"), AppendageParams(side="right")], []
     elif not isinstance(apps_raw, list) or not apps_raw or not all(isinstance(a, dict) for a in apps_raw):
         problems.add(
             ParameterError(
                 f"{TABLE}.appendages", apps_raw, f"must be a non-empty array of tables [[{TABLE}.appendages]]"
             )
         )
-        apps = []
+        apps, structures = [], []
     else:
-        apps = [
-            problems.attempt(lambda a=a, i=i: _appendage(a, _appendage_path(a, i), bus)) for i, a in enumerate(apps_raw)
+        lattices = [(i, a) for i, a in enumerate(apps_raw) if a.get("model", "lattice") == "lattice"]
+        apps = [problems.attempt(lambda a=a, i=i: _appendage(a, _appendage_path(a, i), bus)) for i, a in lattices]
+        structures = [
+            problems.attempt(lambda a=a, i=i: parse_structure(a, _appendage_path(a, i)))
+            for i, a in enumerate(apps_raw)
+            if a.get("model", "lattice") != "lattice"
         ]
     name = doc.get("name", "table1")
     problems.raise_if_any()
     try:
-        sc = SpacecraftParams(name=name, bus=bus, appendages=tuple(a for a in apps if a is not None))  # type: ignore[arg-type]
+        sc = SpacecraftParams(
+            name=name,
+            bus=bus,  # type: ignore[arg-type]
+            appendages=tuple(a for a in apps if a is not None),
+            structures=tuple(s for s in structures if s is not None),
+        )
     except ParameterError as err:
         raise err.within(TABLE) from None
     try:

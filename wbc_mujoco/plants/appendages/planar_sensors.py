@@ -1,0 +1,65 @@
+"""The planar reader with the mounts' load cells (``structures.py``) added to the interface load.
+
+A mount's ``force``/``torque`` sensors give the wrench the bus exerts on its appendage in
+the mount's frame, which is the bus frame (the mount is fixed to the bus, unrotated), the
+torque about the mount's site. Its moment about the bus centre adds the arm of the site:
+M = tau_z + (p x F)_z. Each mount's wrench is added to the root springs' (the lattice's)
+in the bus frame, before the rotation to world axes and the shift to the mass centre, as
+``SpacecraftSensors.read`` does for the springs. A subclass, so that the compiled engine
+(which knows ``SpacecraftSensors`` by its exact type) refuses it by name and runs Python.
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from wbc_mujoco.plants.appendages.structures import mount_body, mount_sensors
+from wbc_mujoco.plants.mjcf import sensor_slice
+from wbc_mujoco.plants.planar import naming as nm
+from wbc_mujoco.plants.planar.sensors import SpacecraftSensors
+from wbc_mujoco.sensing.observation import Observation
+
+__all__ = ["MountedSensors", "has_mounts"]
+
+
+def has_mounts(model: mujoco.MjModel) -> bool:
+    """Whether a planar model carries an appendage on a mount (a non-lattice model)."""
+    return any(mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, mount_sensors(s)[0]) >= 0 for s in nm.SIDES)
+
+
+class MountedSensors(SpacecraftSensors):
+    """``SpacecraftSensors`` plus the mounts' load cells."""
+
+    def __init__(self, model: mujoco.MjModel) -> None:
+        super().__init__(model)
+        sides = [s for s in nm.SIDES if mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, mount_sensors(s)[0]) >= 0]
+        self.mounts = tuple(sides)
+        force = [sensor_slice(model, mount_sensors(s)[0]).start for s in sides]
+        torque = [sensor_slice(model, mount_sensors(s)[1]).start for s in sides]
+        self._mount_force = np.array([[f, f + 1] for f in force], dtype=int).reshape(-1, 2)
+        self._mount_torque = np.array([t + 2 for t in torque], dtype=int)
+        self._mount_at = np.array([model.body(mount_body(s)).pos[:2] for s in sides], dtype=float).reshape(-1, 2)
+
+    def read(self, sensordata: np.ndarray) -> Observation:
+        obs = super().read(sensordata)
+        force = sensordata[:, self._mount_force].sum(axis=1)  # (B, 2) bus frame
+        arms = self._mount_at[None, :, 0] * sensordata[:, self._mount_force[:, 1]] - (
+            self._mount_at[None, :, 1] * sensordata[:, self._mount_force[:, 0]]
+        )
+        moment = sensordata[:, self._mount_torque].sum(axis=1) + arms.sum(axis=1)
+        theta = obs.position[:, 2]
+        cos, sin = np.cos(theta), np.sin(theta)
+        world = np.stack([cos * force[:, 0] - sin * force[:, 1], sin * force[:, 0] + cos * force[:, 1]], axis=1)
+        arm = obs.position[:, :2] - obs.system_com
+        interface = obs.interface.copy()
+        interface[:, :2] += world
+        interface[:, 2] += moment + arm[:, 0] * world[:, 1] - arm[:, 1] * world[:, 0]
+        bus_moment = None if obs.interface_moment_bus is None else obs.interface_moment_bus + moment
+        return Observation(
+            position=obs.position,
+            applied=obs.applied,
+            interface=interface,
+            interface_moment_bus=bus_moment,
+            system_com=obs.system_com,
+        )
