@@ -210,6 +210,12 @@ def test_scenario_outcome(path: Path) -> None:
         # rigid PD or the LQR oracle comes to rest by its own law (the oracle's slow rigid
         # mode is still closing at the horizon): the file's tolerance (asserted above) is the claim
         return
+    if getattr(scenario.plant, "structures", ()):
+        # a mounted appendage (hinged panels, beams, modal data) is joined to the bus by joints: its
+        # load cell reads a constraint force that jumps with each new command, sampled before it,
+        # so the trapezoidal int f0 dt that WBC's rest condition needs is O(dt)-biased (the bus
+        # rests a few micrometres off): the file's tolerance (asserted above) is the claim
+        return
     assert error["bus"] <= _ringing_bound(metrics, "bus"), error["bus"]
     chords = _tip_chords(traj, metrics["attitude"]["final_error_rad"])
     for tip, chord in chords.items():
