@@ -69,6 +69,7 @@ nav:
       - Stability analysis: stability.md
       - Numerics and convergence: numerics.md
   - Plants and hardware:
+      - Describing your appendages: appendages.md
       - Actuators and sensors: actuators_sensors.md
       - Six degrees of freedom: six_dof.md
   - Studies:
