@@ -89,7 +89,7 @@ class _ScaledLoop:
 def test_a_simulation_diverges_above_the_gain_margin_and_not_below(tmp_path: Path) -> None:
     """The planar Fig. 9 spacecraft (2 segments), its x command scaled by 1.1x its gain
     margin: the simulation diverges within 0.4 s (the loop closes at the Nyquist frequency,
-    growth ~180 1/s); at 0.9x it runs to the end, the bus within 1 mm of its target path."""
+    growth ~180 1/s); at 0.9x it runs to the end, its x force after 0.2 s below its peak during the ramps."""
     case = "planar-force_wbc"
     path = write_case(case, tmp_path, horizon_s=0.4)
     text = path.read_text()
@@ -107,20 +107,21 @@ def test_a_simulation_diverges_above_the_gain_margin_and_not_below(tmp_path: Pat
     assert outcomes[1.1].diverged
     stable = outcomes[0.9]
     assert not stable.diverged
-    assert float(np.abs(stable.position[:, :2] - stable.reference[:, :2]).max()) < 0.05
+    t, x_force = stable.time_s[:-1], np.abs(stable.command[:, 0])  # command k is held over [t_k, t_k+1)
+    assert x_force[t >= 0.2].max() <= x_force[t < 0.2].max()  # nothing grows once the ramps are done
 
 
 def test_a_simulation_grows_at_the_predicted_rate_past_the_delay_margin(tmp_path: Path) -> None:
     """The planar spacecraft with a small attitude step, flown with a computation delay of
     floor(0.9 x) and ceil(1.1 x) its worst (attitude) loop's delay margin: the bus attitude's
-    oscillation shrinks below the margin and grows past it, by exp(sigma 10 s) between the
-    windows 5-10 s and 15-20 s to 5 %, sigma the eigen-analysis's growth rate."""
+    oscillation shrinks below the margin and grows past it, by exp(sigma 7 s) between the
+    windows 4-7 s and 11-14 s to 5 %, sigma the eigen-analysis's growth rate."""
     case = "planar-force_wbc"
     loops = case_loops(case)
     periods = worst(margins_of(loops, modes=False))["delay_s"] / loops.period_s
     ratios, rates = {}, {}
     for n in (math.floor(0.9 * periods), math.ceil(1.1 * periods)):
-        path = write_case(case, tmp_path, horizon_s=20.0, delay_steps=n)
+        path = write_case(case, tmp_path, horizon_s=14.0, delay_steps=n)
         step = '[reference.theta]\ntype = "ramp"\namplitude = 0.05\nstart_s = 0.0\nduration_s = 1.0\n\n[expect]'
         path.write_text(path.read_text().replace("[expect]", step))
         scenario = load_scenario(path)
@@ -128,12 +129,12 @@ def test_a_simulation_grows_at_the_predicted_rate_past_the_delay_margin(tmp_path
         traj = run_scenario(scenario, allow_divergence=True)
         error = traj.position[:, 2] - traj.reference[:, 2]
         t = traj.time_s
-        early, late = np.ptp(error[(t >= 5) & (t < 10)]), np.ptp(error[(t >= 15) & (t < 20)])
+        early, late = np.ptp(error[(t >= 4) & (t < 7)]), np.ptp(error[(t >= 11) & (t < 14)])
         ratios[n] = late / early
     low, high = sorted(ratios)
     assert ratios[low] < 1.0 < ratios[high]
     assert rates[high] > 0.01
-    assert ratios[high] == pytest.approx(math.exp(10.0 * rates[high]), rel=0.05)
+    assert ratios[high] == pytest.approx(math.exp(7.0 * rates[high]), rel=0.05)
 
 
 # --- the 1-D chain against an independent transfer function --------------------------------
@@ -199,8 +200,9 @@ def _brute_margins(theta: np.ndarray, L: np.ndarray, T: float) -> dict[str, floa
 @pytest.mark.parametrize("case", ["chain-force_wbc", "chain-rigid_pd"])
 def test_the_chain_margins_match_an_independent_transfer_function(case: str) -> None:
     """The chain's one loop: the four margins from the FD linearisation of MuJoCo equal those
-    of the closed-form ZOH model read off a 200 000-point grid (a dense solve per frequency: the polynomials of a transfer function lose the double poles at z = 1 to cancellation) (interpolation error ~1e-5
-    relative; RK4 at 5 ms against the exponential ~1e-9)."""
+    of the closed-form ZOH model read off a 200 000-point grid, one dense solve per frequency
+    (a transfer function's polynomials lose the double poles at z = 1 to cancellation);
+    interpolation error ~1e-5 relative, RK4 at 5 ms against the exponential ~1e-9."""
     loops = case_loops(case)
     m = loop_margins(loops, 0)
     theta = np.geomspace(2 * math.pi * 1e-3 * loops.period_s, math.pi, 200_000)

@@ -107,6 +107,9 @@ def test_a_diverged_run_says_so_last(tmp_path: Path) -> None:
     assert _last(result).startswith("verdict: DIVERGED at t = ")
 
 
+MARGIN_KEYS = ("gain_db", "gain_hz", "phase_deg", "crossover_hz", "delay_s", "modulus_db")
+
+
 def test_tune_writes_margins_a_figure_and_a_confirmed_suggestion(tmp_path: Path) -> None:
     out, plot = tmp_path / "tune.json", tmp_path / "tune.png"
     result = cli("tune", str(SCENARIOS / "fig05_force_wbc_k0_50.toml"), "--json", str(out), "--plot", str(plot))
@@ -115,6 +118,11 @@ def test_tune_writes_margins_a_figure_and_a_confirmed_suggestion(tmp_path: Path)
     (loop,) = written["loops"]
     assert loop["gain"] == "k0_n_per_m" and loop["upper_factor"] > 1 and loop["points"]
     assert written["confirmation"]["settles"] and written["suggestion"]["margin_reached"]
+    for key in ("margins", "margins_at_suggestion"):  # the frequency-domain margins of the one loop
+        (name,) = written[key]
+        assert name == "x" and set(MARGIN_KEYS) <= set(written[key]["x"])
+        assert written[key]["x"]["stable"] and written[key]["x"]["delay_s"] > 0
+    assert "margins per loop" in result.stdout
     assert png_size(plot)[0] > 0
     assert _last(result) == "verdict: suggestion confirmed (it settles)"
 

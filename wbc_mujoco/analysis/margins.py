@@ -45,8 +45,9 @@ import scipy.linalg as sla
 from scipy.optimize import brentq, minimize_scalar
 
 from wbc_mujoco.analysis.flexible_modes import RIGID_RAD_S, UNCONTROLLABLE_TOL, OpenLoop
-from wbc_mujoco.analysis.loops import Loops
+from wbc_mujoco.analysis.loops import Loops, scenario_loops
 from wbc_mujoco.analysis.modes import STABLE_TOL_PER_S, modes_of
+from wbc_mujoco.analysis.stability import analysable
 
 __all__ = [
     "F_MIN_HZ",
@@ -54,8 +55,10 @@ __all__ = [
     "FlexModeGain",
     "LoopMargins",
     "Response",
+    "frequency_response",
     "loop_margins",
     "margins_of",
+    "scenario_margins",
     "worst",
 ]
 
@@ -276,3 +279,19 @@ def worst(margins: dict[str, LoopMargins]) -> dict[str, Any]:
         out[key] = value
         out[f"{key}_loop"] = loop
     return out
+
+
+def scenario_margins(scenario: Any, controller: Any = None, *, modes: bool = True) -> dict[str, LoopMargins] | None:
+    """Every loop's margins of a scenario's closed loop (None: no linear form, or a timed
+    sensor, as ``stability.analyse``)."""
+    own = scenario.make_controller() if controller is None else controller
+    if not analysable(scenario, own):
+        return None
+    return margins_of(scenario_loops(scenario, own), modes=modes)
+
+
+def frequency_response(loops: Loops, i: int, points: int = 2000) -> tuple[np.ndarray, np.ndarray]:
+    """(Hz, L) of loop i on a log grid from F_MIN_HZ to the Nyquist frequency (the figure's)."""
+    T = loops.period_s
+    theta = np.geomspace(2 * math.pi * F_MIN_HZ * T, math.pi, points)
+    return theta / (2 * math.pi * T), Response(*loops.broken(i)).many(theta)

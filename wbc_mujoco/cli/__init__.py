@@ -109,6 +109,9 @@ def build_parser() -> argparse.ArgumentParser:
     stability = sub.add_parser("stability", help="eigen-analysis of a scenario's closed loop at its target")
     stability.add_argument("scenario", type=Path)
     stability.add_argument("--json", type=Path, metavar="PATH", help="write the analysis here (atomically)")
+    stability.add_argument(
+        "--plot", type=Path, metavar="PATH", help="write the Bode and Nichols charts of every loop (.png) here"
+    )
     _fail_on_unstable(stability)
     stability.set_defaults(func=commands.stability)
 

@@ -11,6 +11,8 @@ from collections.abc import Callable
 from pathlib import Path
 
 from wbc_mujoco.analysis.damped import controlled_record, least_damped_controlled
+from wbc_mujoco.analysis.loops import scenario_loops
+from wbc_mujoco.analysis.margins import frequency_response, margins_of
 from wbc_mujoco.analysis.participation import describe_modes
 from wbc_mujoco.analysis.sanity import scenario_warnings, settling_warning
 from wbc_mujoco.analysis.stability import analyse
@@ -24,6 +26,7 @@ from wbc_mujoco.io import write_json
 from wbc_mujoco.plants.files import stale_models, write_models
 from wbc_mujoco.sim.run import run_scenario
 from wbc_mujoco.sinks import RECORDED_DRAWINGS, recorder
+from wbc_mujoco.sinks.margins_text import margin_lines
 from wbc_mujoco.sinks.summary import format_stability, format_table, summarize
 from wbc_mujoco.sinks.verdict_text import is_unstable, mode_text, verdict_line
 
@@ -159,9 +162,13 @@ def run(args: argparse.Namespace) -> int:
 
 def stability(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario)
+    check_output_path("--json", args.json)
+    check_output_path("--plot", args.plot, ".png")
     analysis = analyse(scenario)
     if analysis is None:
         raise ParameterError("controller.type", type(scenario.controller).__name__, "has no linear form to analyse")
+    loops = scenario_loops(scenario)
+    margins = {name: m.as_dict() for name, m in margins_of(loops).items()}
     controlled = least_damped_controlled(scenario)
     for w in (*scenario_warnings(scenario), *settling_warning(scenario, controlled)):
         print(f"warning: {scenario.source or scenario.id}: {w.line()}", file=sys.stderr)
@@ -169,7 +176,13 @@ def stability(args: argparse.Namespace) -> int:
     modes = describe_modes(scenario, analysis)
     damped = controlled_record(controlled)
     if args.json:
-        write_json(args.json, {"scenario": scenario.id, **result, "modes": modes, "least_damped_controlled": damped})
+        record = {"scenario": scenario.id, **result, "modes": modes, "least_damped_controlled": damped}
+        write_json(args.json, {**record, "margins": margins})
+    if args.plot:
+        from wbc_mujoco.sinks.margins_figure import write_margins_figure  # matplotlib only when asked
+
+        responses = {name: frequency_response(loops, i) for i, name in enumerate(loops.names)}
+        write_margins_figure(scenario.id, responses, margins, args.plot)
     print(f"{scenario.id}: {scenario.title}" if scenario.title != scenario.id else scenario.id)
     print("\n".join(format_stability(result, modes, damped)))
     print(f"  least-damped modes (control period {result['period_s'] * 1e3:g} ms):")
@@ -180,6 +193,7 @@ def stability(args: argparse.Namespace) -> int:
             f"    {mode['frequency_hz']:9.4f} Hz   growth {mode['growth_rate_per_s']:+.5g} 1/s   damping ratio {zeta}"
             f"   {seen}{mode_text(mode)}"
         )
+    print("\n".join(margin_lines(margins)))
     print(verdict_line(result, modes))
     return EXIT_UNSTABLE if args.fail_on_unstable and is_unstable(result) else EXIT_OK
 

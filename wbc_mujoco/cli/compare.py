@@ -12,6 +12,7 @@ from wbc_mujoco.cli.progress import progress_bar
 from wbc_mujoco.cli.status import EXIT_OK
 from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.io import write_json
+from wbc_mujoco.sinks.margins_text import worst_text
 
 __all__ = ["compare", "format_compare"]
 
@@ -40,6 +41,11 @@ def format_compare(
             f" {_num(m['force_peak_n']):>10} {_num(m['force_impulse_ns']):>10} {_num(m['torque_peak_nm']):>9}"
             f" {_num(m['attitude_error_rad'], 1e3):>9} {'yes' if m['stable'] else 'NO':>6}"
         )
+    margins = report.get("margins") or {}
+    if any(margins.values()):
+        lines.append("  worst loop margins (gain dB / phase deg / delay ms / sensitivity peak dB):")
+        for name, m in margins.items():
+            lines.append(f"  {name:<14} {worst_text(m)}" + ("" if m else " (no linear form)"))
     bound = report["time_optimal_s"]
     if bound is not None:
         lines.append(f"  rigid time-optimal bound with the peak |f| of {bound_from}: {bound:.3g} s")

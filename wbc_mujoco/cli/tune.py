@@ -1,5 +1,7 @@
 """``wbc-mujoco tune SCENARIO``: each loop's gain margins, the least-damped mode the controller
-damps, a suggested gain set with a margin of 2 on every loop, confirmed by simulation.
+damps, a suggested gain set with a margin of 2 on every loop, confirmed by simulation; and
+each loop's frequency-domain margins (gain, phase, delay, modulus: ``analysis/margins.py``)
+at the scenario's gains and at the suggestion.
 
 Exit status: 0 the suggestion settles in simulation; 2 bad input (a controller with no
 linear form or no gains to scale, named); 6 the suggestion does not settle (or none has
@@ -15,6 +17,7 @@ from typing import Any
 
 from wbc_mujoco.analysis import tune as tn
 from wbc_mujoco.analysis.damped import least_damped_controlled, predicted_settling_s
+from wbc_mujoco.analysis.margins import scenario_margins
 from wbc_mujoco.analysis.stability import analysable
 from wbc_mujoco.cli.commands import check_output_path
 from wbc_mujoco.cli.progress import progress_bar
@@ -23,6 +26,7 @@ from wbc_mujoco.config.scenario import Scenario, load_scenario
 from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.io import write_json
 from wbc_mujoco.sim.run import run_scenario
+from wbc_mujoco.sinks.margins_text import margin_lines
 from wbc_mujoco.sinks.summary import controller_record
 
 __all__ = ["tune"]
@@ -59,6 +63,12 @@ def _mode_line(mode: Any) -> str:
     )
 
 
+def _margins(scenario: Scenario) -> dict[str, Any]:
+    """The frequency-domain margins of every loop (``analysis.margins``), JSON form."""
+    found = scenario_margins(scenario)
+    return {} if found is None else {name: m.as_dict() for name, m in found.items()}
+
+
 def _seconds(t: float | None, diverged: bool) -> str:
     return "diverged" if diverged else ("not settled" if t is None else f"{t:.3f} s")
 
@@ -92,6 +102,8 @@ def tune(args: argparse.Namespace) -> int:
     analyses, analysis_s = done[0], time.perf_counter() - start
     if bar is not None:
         bar(1.0)
+    margins = _margins(scenario)
+    margins_after = _margins(tn.with_gains(scenario, suggestion.gains))
     before, before_div = _settling(scenario)
     after, after_div = _settling(tn.with_gains(scenario, suggestion.gains))
     settles = after is not None and not after_div
@@ -115,6 +127,8 @@ def tune(args: argparse.Namespace) -> int:
             "diverged_after": after_div,
             "settles": settles,
         },
+        "margins": margins,
+        "margins_at_suggestion": margins_after,
         "analyses": analyses,
         "analysis_wall_s": analysis_s,
     }
@@ -130,6 +144,7 @@ def tune(args: argparse.Namespace) -> int:
     )
     for m in margins:
         print(f"  {m.gain:<14} {m.value:10.4g}: {_limit(m)}")
+    print("\n".join(margin_lines(margins)))
     print(f"  least-damped mode the controller damps: {_mode_line(before_mode)}")
     print(
         f"  suggested (margin >= {tn.MARGIN:g} on every loop, re-analysed):"
@@ -139,6 +154,7 @@ def tune(args: argparse.Namespace) -> int:
     for m in suggestion.margins:
         g = m.gain
         print(f"    {g} = {suggestion.gains[g]:.4g} ({suggestion.factors[g]:.3g}x): {_limit(m)}")
+    print("\n".join(f"  {line}" for line in margin_lines(margins_after)))
     print(f"  least-damped mode the controller damps then: {_mode_line(after_mode)}")
     print(
         f"  simulation: settling {_seconds(before, before_div)} before, "

@@ -35,6 +35,7 @@ from typing import Any, Final
 
 import numpy as np
 
+from wbc_mujoco.analysis.margins import scenario_margins, worst
 from wbc_mujoco.analysis.stability import StabilityResult, analyse
 from wbc_mujoco.config.compare import Compare
 from wbc_mujoco.controllers.time_optimal import rest_to_rest_time_s
@@ -123,8 +124,10 @@ def run_nominal(compare: Compare, name: str) -> dict[str, Any]:
         meta={"scenario": scenario.id},
     )
     stability = analyse(scenario, verdict=False, controller=controller)
+    margins = scenario_margins(scenario, controller, modes=False)
     return {
         "name": name,
+        "margins": None if margins is None else worst(margins),
         "metrics": compare_metrics(scenario.plant_kind, traj, stability),
         "max_growth_rate_per_s": None if stability is None else stability.max_growth_rate_per_s,
         "diverged_at_s": traj.diverged_at_s,
@@ -203,12 +206,15 @@ class CompareOutcome:
 
 
 def compare_json(outcome: CompareOutcome) -> dict[str, Any]:
-    """The issue's layout, exactly: scenario, controllers, time_optimal_s, robustness."""
+    """The issue's layout, exactly: scenario, controllers, time_optimal_s, robustness; and
+    margins: each controller's worst loop margins (``analysis.margins.worst``; None: no
+    linear form)."""
     return {
         "scenario": outcome.compare.base.id,
         "controllers": {name: r["metrics"] for name, r in outcome.nominal.items()},
         "time_optimal_s": outcome.time_optimal_s,
         "robustness": {name: summarize_runs(rows) for name, rows in outcome.robustness.items() if rows},
+        "margins": {name: r.get("margins") for name, r in outcome.nominal.items()},
     }
 
 

@@ -31,7 +31,8 @@ def write_case(case: str, directory: Path, horizon_s: float | None = None, delay
     if horizon_s is not None:
         text = re.sub(r"^horizon_s = .*$", f"horizon_s = {horizon_s}", text, count=1, flags=re.M)
     if delay_steps:
-        text = text.replace("control_period_steps = 1", f"control_period_steps = 1\ncomputation_delay_steps = {delay_steps}")
+        delay = f"control_period_steps = 1\ncomputation_delay_steps = {delay_steps}"
+        text = text.replace("control_period_steps = 1", delay)
     path = directory / f"{case}.toml"
     path.write_text(text, encoding="utf-8")
     return path
