@@ -102,8 +102,8 @@ def tune(args: argparse.Namespace) -> int:
     analyses, analysis_s = done[0], time.perf_counter() - start
     if bar is not None:
         bar(1.0)
-    margins = _margins(scenario)
-    margins_after = _margins(tn.with_gains(scenario, suggestion.gains))
+    loop_margins = _margins(scenario)
+    loop_margins_after = _margins(tn.with_gains(scenario, suggestion.gains))
     before, before_div = _settling(scenario)
     after, after_div = _settling(tn.with_gains(scenario, suggestion.gains))
     settles = after is not None and not after_div
@@ -127,8 +127,8 @@ def tune(args: argparse.Namespace) -> int:
             "diverged_after": after_div,
             "settles": settles,
         },
-        "margins": margins,
-        "margins_at_suggestion": margins_after,
+        "margins": loop_margins,
+        "margins_at_suggestion": loop_margins_after,
         "analyses": analyses,
         "analysis_wall_s": analysis_s,
     }
@@ -144,7 +144,7 @@ def tune(args: argparse.Namespace) -> int:
     )
     for m in margins:
         print(f"  {m.gain:<14} {m.value:10.4g}: {_limit(m)}")
-    print("\n".join(margin_lines(margins)))
+    print("\n".join(margin_lines(loop_margins)))
     print(f"  least-damped mode the controller damps: {_mode_line(before_mode)}")
     print(
         f"  suggested (margin >= {tn.MARGIN:g} on every loop, re-analysed):"
@@ -154,7 +154,7 @@ def tune(args: argparse.Namespace) -> int:
     for m in suggestion.margins:
         g = m.gain
         print(f"    {g} = {suggestion.gains[g]:.4g} ({suggestion.factors[g]:.3g}x): {_limit(m)}")
-    print("\n".join(f"  {line}" for line in margin_lines(margins_after)))
+    print("\n".join(f"  {line}" for line in margin_lines(loop_margins_after)))
     print(f"  least-damped mode the controller damps then: {_mode_line(after_mode)}")
     print(
         f"  simulation: settling {_seconds(before, before_div)} before, "
