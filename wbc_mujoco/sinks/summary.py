@@ -6,6 +6,7 @@ from typing import Any
 
 import mujoco
 
+from wbc_mujoco.analysis.pointing import pointing_lines, run_pointing
 from wbc_mujoco.analysis.stability import StabilityResult
 from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.plants import plant_kind
@@ -57,7 +58,9 @@ def summarize(
     controlled: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
     """``{"scenario", "stable", "verdict", "max_growth_rate_per_s", "metrics", "stability",
-    "modes", "controller", "run"}`` (see docs/json_summary.md).
+    "modes", "controller", "pointing", "run"}`` (see docs/json_summary.md; ``pointing``: the
+    ECSS indices after the manoeuvre, ``analysis.pointing``, outside the regression
+    baseline's record like ``modes``).
 
     ``modes`` are the reported modes with the coordinates taking part
     (``analysis.participation.describe_modes``); a block of their own beside ``stability``,
@@ -78,6 +81,7 @@ def summarize(
         "modes": modes,
         "least_damped_controlled": controlled,
         "controller": controller_record(scenario),
+        "pointing": run_pointing(scenario, traj, stability),
         "run": {**run_record(scenario, traj, wall_time_s), "warnings": list(warnings or [])},
     }
 
@@ -162,6 +166,7 @@ def format_table(summary: dict[str, Any]) -> str:
     if m is not None:
         rows = plant_kind(run["kind"]).metrics_from_dict(m).lines()
         lines += [_noted(r) for r in rows] if is_unstable(summary["stability"]) else rows
+    lines += pointing_lines(summary.get("pointing"))
     if summary.get("controller"):
         lines.append(_controller_line(summary["controller"]))
     lines += format_stability(summary["stability"], summary.get("modes"), summary.get("least_damped_controlled"))
