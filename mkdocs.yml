@@ -67,6 +67,7 @@ nav:
       - The model and the controller: model.md
   - Analysis:
       - Stability analysis: stability.md
+      - Margins and pointing: margins.md
       - Numerics and convergence: numerics.md
   - Plants and hardware:
       - Describing your appendages: appendages.md

@@ -119,7 +119,9 @@ def pointing(
 
     Args:
         time_s: (N,) uniform sample times.
-        position, reference: (N, n_axes) the bus and its reference on ``axes``.
+        position: (N, n_axes) the bus on ``axes``.
+        reference: (N, n_axes) its reference.
+        axes: the axis names.
         start_s: where the evaluation period starts (the end of the reference).
         rotations: the axes that are attitudes (their PSD is the jitter).
         mode_hz: the closed-loop modes' frequencies, to name the peaks.
