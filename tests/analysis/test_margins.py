@@ -12,7 +12,7 @@ import scipy.linalg as sla
 from conftest import QUICK_RAMPS
 from margin_cases import CASES, case_loops, case_scenario, write_case
 
-from wbc_mujoco.analysis.margins import loop_margins, margins_of, worst
+from wbc_mujoco.analysis.margins import Response, loop_margins, margins_of, worst
 from wbc_mujoco.analysis.modes import STABLE_TOL_PER_S, modes_of
 from wbc_mujoco.analysis.stability import analyse
 from wbc_mujoco.config.scenario import load_scenario
@@ -228,3 +228,18 @@ def test_worst_picks_the_smallest_margin_of_every_kind() -> None:
     assert w["delay_s"] == min(m.delay_s for m in margins.values())
     assert w["modulus_db"] == max(m.modulus_db for m in margins.values())
     assert margins[w["gain_db_loop"]].gain_db == w["gain_db"]
+
+
+@pytest.mark.parametrize("case", ["chain-rigid_pd", "six-force_wbc"])
+def test_the_residue_sum_equals_the_triangular_solve(case: str) -> None:
+    """The fast path (defective blocks at z = 1 and 0 split off, the rest summed over its
+    residues) against a triangular solve of the whole Schur form, at frequencies it was not
+    checked at, to 1e-8 of |L| (or absolute below 1)."""
+    loops = case_loops(case)
+    for i in range(len(loops.names)):
+        response = Response(*loops.broken(i))
+        assert response.modal is not None
+        theta = np.geomspace(2 * math.pi * 1e-3 * loops.period_s, math.pi, 97)
+        fast = response.many(theta)
+        slow = np.array([response._solve(float(th)) for th in theta])
+        assert np.all(np.abs(fast - slow) <= 1e-8 * np.maximum(np.abs(slow), 1.0))

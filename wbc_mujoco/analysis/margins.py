@@ -63,31 +63,84 @@ __all__ = [
 ]
 
 F_MIN_HZ: Final = 1e-3  # the lowest frequency looked at (a crossover below it is not found)
-POINTS_PER_DECADE: Final = 200
-NEAR_POLE: Final = 0.9  # |z| above this: the grid is refined next to the pole
-POLE_OFFSETS: Final = np.logspace(-6, -1.5, 16)  # relative offsets of the added points either side
+POINTS_PER_DECADE: Final = 150
+NARROW: Final = 0.02  # a pole whose peak is narrower than this, (1 - |z|) / arg z: points added next to it
+POLE_OFFSETS: Final = np.logspace(-6, -1.7, 10)  # relative offsets of the added points either side
 MODE_BAND: Final = 0.03  # a mode's peak is looked for within +-3 % of its frequency
 REAL_TOL: Final = 1e-6  # a phase crossover: |Im L| below this fraction of |L| at the root
 MODULUS_TOL: Final = 1e-9
+CLUSTER: Final = 1e-3  # |z - 1| or |z| below this: solved directly (defective blocks)
+CHECKS: Final = 7
+MODAL_TOL: Final = 1e-7  # the residue sum against the triangular solve, relative (or absolute below 1)
 LOWER_FLOOR: Final = 1e-3  # a lower gain margin below -60 dB: an undamped mode only zero gain leaves open
 
 
 class Response:
-    """The return ratio L(e^(j theta)) = -k (e^(j theta) I - F_o)^-1 g of one broken loop."""
+    """The return ratio L(e^(j theta)) = -k (e^(j theta) I - F_o)^-1 g of one broken loop.
+
+    The complex Schur form T = Q^H F_o Q is split by a Sylvester solve into the block of the
+    eigenvalues at z = 1 and z = 0 (rigid modes, integrators, delay states: defective, so
+    solved directly, a few states) and the rest (the structure and the controller's modes:
+    distinct, summed over their residues, O(n) per frequency). Where that split is not
+    accurate (checked against the triangular solve at ``CHECKS`` frequencies to
+    ``MODAL_TOL``) every frequency is a triangular solve of the whole form.
+    """
 
     def __init__(self, f_o: np.ndarray, g: np.ndarray, k: np.ndarray) -> None:
+        self._g, self._k = g.astype(complex), k.astype(complex)
         t, q = sla.schur(f_o.astype(complex), output="complex")
-        self.t, self.b, self.c = t, q.conj().T @ g.astype(complex), k.astype(complex) @ q
+        self.t, self.b, self.c = t, q.conj().T @ self._g, self._k @ q
         self.poles = np.diag(t)
         self.eye = np.eye(t.shape[0])
+        self.modal = self._split(f_o)
 
-    def __call__(self, theta: float) -> complex:
+    def _split(self, f_o: np.ndarray) -> tuple[Any, ...] | None:
+        def special(x: complex) -> bool:
+            return abs(x - 1.0) < CLUSTER or abs(x) < CLUSTER
+
+        t, q, m = sla.schur(f_o.astype(complex), output="complex", sort=special)
+        b, c = q.conj().T @ self._g, self._k @ q
+        try:
+            x = sla.solve_sylvester(t[:m, :m], -t[m:, m:], -t[:m, m:]) if 0 < m < t.shape[0] else np.zeros((m, 0))
+            mu, w = np.linalg.eig(t[m:, m:])
+            b1, b2 = b[:m] - x @ b[m:], b[m:]
+            c1, c2 = c[:m], c[:m] @ x + c[m:]
+            residues = (c2 @ w) * np.linalg.solve(w, b2)
+        except (np.linalg.LinAlgError, ValueError):
+            return None
+        split = (t[:m, :m], b1, c1, mu, residues)
+        probe = np.linspace(0.05, 3.1, CHECKS)
+        direct = np.array([self._solve(th) for th in probe])
+        if not np.all(np.abs(self._modal_many(probe, split) - direct) <= MODAL_TOL * np.maximum(np.abs(direct), 1.0)):
+            return None
+        return split
+
+    @staticmethod
+    def _modal_many(theta: np.ndarray, split: tuple[Any, ...]) -> np.ndarray:
+        t11, b1, c1, mu, residues = split
+        z = np.exp(1j * np.asarray(theta, dtype=float))
+        m = t11.shape[0]
+        x = np.empty((m, z.size), dtype=complex)
+        for i in range(m - 1, -1, -1):
+            rest = x[i + 1 :].T @ t11[i, i + 1 :] if i + 1 < m else 0.0
+            x[i] = (b1[i] + rest) / (z - t11[i, i])
+        flexible = (1.0 / (z[:, None] - mu[None, :])) @ residues
+        return -((c1 @ x if m else 0.0) + flexible)
+
+    def _solve(self, theta: float) -> complex:
         z = complex(math.cos(theta), math.sin(theta))
         x = sla.solve_triangular(z * self.eye - self.t, self.b, check_finite=False)
         return complex(-(self.c @ x))
 
+    def __call__(self, theta: float) -> complex:
+        if self.modal is not None:
+            return complex(self._modal_many(np.array([theta]), self.modal)[0])
+        return self._solve(theta)
+
     def many(self, theta: np.ndarray) -> np.ndarray:
-        """L at every theta at once: back substitution vectorised over the frequencies."""
+        """L at every theta at once (back substitution vectorised over the frequencies)."""
+        if self.modal is not None:
+            return self._modal_many(theta, self.modal)
         z = np.exp(1j * np.asarray(theta, dtype=float))
         n = self.t.shape[0]
         x = np.empty((n, z.size), dtype=complex)
@@ -163,7 +216,7 @@ def _grid(period_s: float, poles: np.ndarray) -> np.ndarray:
     theta = [np.geomspace(lo, math.pi, n)]
     for p in poles:
         a = abs(float(np.angle(p)))
-        if abs(p) > NEAR_POLE and lo < a < math.pi:
+        if lo < a < math.pi and (1.0 - abs(p)) < NARROW * a:
             theta.append(a * (1 - POLE_OFFSETS))
             theta.append(a * (1 + POLE_OFFSETS))
     out = np.unique(np.concatenate(theta))
