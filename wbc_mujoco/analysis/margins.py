@@ -2,12 +2,13 @@
 
 Each loop i is broken at its actuator command, the others closed (``loops.py``), and its
 return ratio L_i(z) = -K_i (z I - F_o)^-1 G_i is evaluated on the unit circle z = e^(j w T),
-0 < w T <= pi, exactly (a complex Schur form of F_o, then one triangular solve per
-frequency: backward stable at the 50-300 states of these loops, where a transfer-function
-polynomial of that order, as python-control's margins build, loses every digit). The grid
-is log-spaced from ``F_MIN_HZ`` to the Nyquist frequency, with points added close to every
-open-loop pole near the circle (an undamped flexible mode is a spike narrower than any
-uniform grid), and each event found on it is refined by Brent's method:
+0 < w T <= pi, from the state space (``Response``: a complex Schur form of F_o, its
+defective blocks split off and the rest summed over residues, checked against a triangular
+solve; at the 50-300 states of these loops a transfer-function polynomial, as
+python-control's discrete margins build, loses every digit). The grid is log-spaced from
+``F_MIN_HZ`` to the Nyquist frequency, with points added close to every open-loop pole
+whose peak is narrow (an undamped flexible mode is a spike narrower than any uniform
+grid), and each event found on it is refined by Brent's method:
 
 * **gain margin**: at a phase crossover (Im L = 0, Re L < 0) the loop closes with gain
   k = 1 / |L|; ``gain_db`` is the smallest k > 1 (20 log10 k), ``lower_gain_db`` the largest
