@@ -111,6 +111,7 @@ def test_a_simulation_diverges_above_the_gain_margin_and_not_below(tmp_path: Pat
     assert x_force[t >= 0.2].max() <= x_force[t < 0.2].max()  # nothing grows once the ramps are done
 
 
+@pytest.mark.slow
 def test_a_simulation_grows_at_the_predicted_rate_past_the_delay_margin(tmp_path: Path) -> None:
     """The planar spacecraft with a small attitude step, flown with a computation delay of
     floor(0.9 x) and ceil(1.1 x) its worst (attitude) loop's delay margin: the bus attitude's
