@@ -24,15 +24,17 @@ run: $(STAMP)  ## set up, then run Fig. 9 headless: metrics, JSON, Rerun recordi
 demo: run  ## the same as run (open the recording with: .venv/bin/rerun out/fig09.rrd)
 
 # The suite runs on every core (pytest-xdist); tests of one scenario stay on one worker
-# (--dist loadgroup), so the runs they share are made once.
+# (--dist loadgroup), so the runs they share are made once. One BLAS thread per worker: the
+# workers already fill the cores, and OpenBLAS's threads on a busy core made one 276x276
+# eig 50x slower (13.5 s against 0.23 s).
 PYTEST_WORKERS ?= auto
 test: $(STAMP)  ## set up, then lint and run the whole test suite on every core
 	$(BIN)/ruff check wbc_mujoco tests benchmarks tools
-	$(BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist loadgroup
+	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist loadgroup
 
 test-fast: $(STAMP)  ## the inner loop: everything but the long physics runs (marked slow), on every core
 	$(BIN)/ruff check wbc_mujoco tests benchmarks tools
-	$(BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist loadgroup -m "not slow" -q
+	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist loadgroup -m "not slow" -q
 
 DOCS_STAMP := $(VENV)/.installed-docs
 $(DOCS_STAMP): $(STAMP)
