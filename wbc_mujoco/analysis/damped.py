@@ -25,7 +25,7 @@ from typing import Any, Final
 from wbc_mujoco.analysis.linearise import FD_STEP
 from wbc_mujoco.analysis.modes import Mode, modes_of
 from wbc_mujoco.analysis.participation import Participation, mass_at_target, participation
-from wbc_mujoco.analysis.stability import FD_STEP_FACTOR, closed_loop
+from wbc_mujoco.analysis.stability import COARSE_KEY, FD_STEP_FACTOR, NOMINAL_KEY, Shared, closed_loop
 from wbc_mujoco.analysis.verdict import VISIBILITY_KEPT, VISIBILITY_TOL, LoopMatrix, visibility
 from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.controllers.base import Controller
@@ -44,9 +44,13 @@ SETTLING_DECADES: Final = math.log(50.0)  # e-foldings from the full move to the
 LOOP_SHARE: Final = 0.1  # the bus's share of a mode's kinetic energy for it to be one of the loop's own
 
 
-def _seen(scenario: Scenario, controller: Controller | None) -> tuple[LoopMatrix, list[Mode]]:
-    nominal = closed_loop(scenario, controller=controller)
-    coarse = closed_loop(scenario, fd_step=FD_STEP * FD_STEP_FACTOR, controller=controller)
+def _seen(
+    scenario: Scenario, controller: Controller | None, shared: Shared | None = None
+) -> tuple[LoopMatrix, list[Mode]]:
+    nominal = closed_loop(scenario, controller=controller, shared=shared, key=NOMINAL_KEY)
+    coarse = closed_loop(
+        scenario, fd_step=FD_STEP * FD_STEP_FACTOR, controller=controller, shared=shared, key=COARSE_KEY
+    )
     modes = modes_of(nominal.matrix, nominal.period_s).live_modes()
     fine, rough = visibility(nominal, modes), visibility(coarse, modes)
     seen = [
@@ -57,27 +61,34 @@ def _seen(scenario: Scenario, controller: Controller | None) -> tuple[LoopMatrix
     return nominal, seen
 
 
-def controller_damped(scenario: Scenario, controller: Controller | None = None) -> list[Mode]:
+def controller_damped(
+    scenario: Scenario, controller: Controller | None = None, shared: Shared | None = None
+) -> list[Mode]:
     """Every live mode the bus sees (``bus_sees`` true), the least damped first (two linearisations).
 
     Raises:
         UsageError: the controller has no linear form.
     """
-    return _seen(scenario, controller)[1]
+    return _seen(scenario, controller, shared)[1]
 
 
-def loop_modes(scenario: Scenario, controller: Controller | None = None) -> list[tuple[Mode, Participation]]:
+def loop_modes(
+    scenario: Scenario, controller: Controller | None = None, shared: Shared | None = None
+) -> list[tuple[Mode, Participation]]:
     """The modes the controller damps that move the bus (``LOOP_SHARE``), least damped first,
-    each with its participation."""
-    loop, seen = _seen(scenario, controller)
+    each with its participation (``shared``: linearisations of this plant already made,
+    ``analysis.stability.closed_loop``)."""
+    loop, seen = _seen(scenario, controller, shared)
     mass, names = mass_at_target(scenario)
     parts = participation(loop.matrix, loop.period_s, mass, names, seen)
     return [(m, p) for m, p in zip(seen, parts, strict=True) if p.controller_state or p.bus_share >= LOOP_SHARE]
 
 
-def least_damped_controlled(scenario: Scenario, controller: Controller | None = None) -> Mode | None:
+def least_damped_controlled(
+    scenario: Scenario, controller: Controller | None = None, shared: Shared | None = None
+) -> Mode | None:
     """The least-damped mode the controller damps and the bus moves with (None if none)."""
-    modes = loop_modes(scenario, controller)
+    modes = loop_modes(scenario, controller, shared)
     return modes[0][0] if modes else None
 
 

@@ -50,12 +50,15 @@ from wbc_mujoco.errors import ParameterError, UsageError
 from wbc_mujoco.sensing.oracle import is_oracle
 
 __all__ = [
+    "COARSE_KEY",
     "DEADBEAT_TOL",
     "EQUIVALENT_MOVE",
     "INVARIANT_TOL",
+    "NOMINAL_KEY",
     "N_LEAST_DAMPED",
     "STABLE_TOL_PER_S",
     "Mode",
+    "Shared",
     "analysable",
     "StabilityResult",
     "analyse",
@@ -70,6 +73,13 @@ __all__ = [
 
 EQUIVALENT_MOVE: Final = (0.37, -0.23, 0.61)  # m, m, rad: the equilibrium moved, per axis (as many as it has)
 FD_STEP_FACTOR: Final = 10.0  # the equivalent analysis with FD_STEP x 10
+Shared = dict[Hashable, Any]  # linearisations of one plant already made, by key (``closed_loop``)
+# the keys of one scenario's linearisations in a ``Shared`` (its gains may differ: only the
+# controller's part is redone): at the target, with the FD step x10, moved, at half the step
+NOMINAL_KEY: Final = "nominal"
+COARSE_KEY: Final = "coarse"
+MOVED_KEY: Final = "moved"
+HALF_STEP_KEY: Final = "half step"
 
 
 def close_loop(
@@ -176,19 +186,23 @@ def equivalent_move(axes: tuple[str, ...]) -> np.ndarray:
 
 
 def equivalent_loops(
-    scenario: Scenario, controller: Controller | None = None
+    scenario: Scenario, controller: Controller | None = None, shared: Shared | None = None
 ) -> tuple[LoopMatrix, LoopMatrix, LoopMatrix | None]:
     """The same closed loop analysed in physically equivalent ways (``verdict.py``): at the
     equilibrium moved by ``EQUIVALENT_MOVE``, with the FD step x10, and at half the physics
-    step (None where the step cannot be halved)."""
+    step (None where the step cannot be halved). ``shared``: this plant's linearisations
+    already made (``MOVED_KEY``, ``COARSE_KEY``, ``HALF_STEP_KEY``)."""
     move = equivalent_move(scenario.plant_kind.axes)
-    moved = closed_loop(scenario, move=move, controller=controller)
-    coarse = closed_loop(scenario, fd_step=FD_STEP * FD_STEP_FACTOR, controller=controller)
+    moved = closed_loop(scenario, move=move, controller=controller, shared=shared, key=MOVED_KEY)
+    coarse = closed_loop(
+        scenario, fd_step=FD_STEP * FD_STEP_FACTOR, controller=controller, shared=shared, key=COARSE_KEY
+    )
     try:
         sim = dataclasses.replace(scenario.simulation, timestep_s=0.5 * scenario.simulation.timestep_s)
     except ParameterError:  # already at the smallest step a scenario may have
         return moved, coarse, None
-    return moved, coarse, closed_loop(dataclasses.replace(scenario, simulation=sim), controller=controller)
+    half = dataclasses.replace(scenario, simulation=sim)
+    return moved, coarse, closed_loop(half, controller=controller, shared=shared, key=HALF_STEP_KEY)
 
 
 def analysable(scenario: Scenario, controller: Controller | None = None) -> bool:
@@ -221,15 +235,17 @@ def analyse(
             loop with; default: the scenario's own.
         model: ``closed_loop``'s, for the nominal loop (as ``shared`` and ``key``): they
             save work, never change the result.
-        shared: as ``model``.
+        shared: as ``model``. Without ``key``, it holds one scenario's plant under
+            ``NOMINAL_KEY`` and the equivalent loops' keys (the gains may differ between calls).
         key: as ``model``.
     """
     own = scenario.make_controller() if controller is None else controller
     if not analysable(scenario, own):
         return None
-    loop = closed_loop(scenario, controller=own, model=model, shared=shared, key=key)
+    own_plant = shared is not None and key is None  # one scenario's plant: every linearisation shared
+    loop = closed_loop(scenario, controller=own, model=model, shared=shared, key=NOMINAL_KEY if own_plant else key)
     if not verdict:
         return modes_of(loop.matrix, loop.period_s)
     # the scenario's own controller is designed again for each equivalent loop (a discrete
     # design follows the halved step); a given one is kept as given
-    return judge(loop, *equivalent_loops(scenario, controller))
+    return judge(loop, *equivalent_loops(scenario, controller, shared if own_plant else None))

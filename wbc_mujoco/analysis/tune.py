@@ -33,12 +33,13 @@ from typing import Any, Final
 
 from wbc_mujoco.analysis.damped import least_damped_controlled
 from wbc_mujoco.analysis.modes import STABLE_TOL_PER_S
-from wbc_mujoco.analysis.stability import analyse
+from wbc_mujoco.analysis.stability import NOMINAL_KEY, Shared, analyse
 from wbc_mujoco.config.scenario import Scenario
 
 __all__ = [
     "MARGIN",
     "RANGE",
+    "SHARED_KEY",
     "SPAN",
     "TOLERANCE",
     "LoopMargin",
@@ -60,6 +61,7 @@ CHECKS: Final = 3
 IMPROVEMENT: Final = 0.01  # a gain moves from the scenario's only for a decay this much faster
 
 Tick = Callable[[], None]
+SHARED_KEY: Final = NOMINAL_KEY  # the plant at its target: the same for every gain set
 
 
 @dataclass(frozen=True)
@@ -143,16 +145,17 @@ def with_gains(scenario: Scenario, gains: dict[str, float]) -> Scenario:
     return dataclasses.replace(scenario, controller=dataclasses.replace(scenario.controller, **gains))
 
 
-def growth_rate(scenario: Scenario, gains: dict[str, float]) -> float:
-    """The largest growth rate (1/s) of the closed loop with these gains (one analysis)."""
-    result = analyse(with_gains(scenario, gains), verdict=False)
+def growth_rate(scenario: Scenario, gains: dict[str, float], shared: Shared | None = None) -> float:
+    """The largest growth rate (1/s) of the closed loop with these gains (one analysis;
+    ``shared``: the plant's linearisation, made once for every gain set, ``SHARED_KEY``)."""
+    result = analyse(with_gains(scenario, gains), verdict=False, shared=shared, key=SHARED_KEY)
     assert result is not None, "tune needs a controller with a linear form"
     return result.max_growth_rate_per_s
 
 
-def decay(scenario: Scenario, gains: dict[str, float]) -> float:
+def decay(scenario: Scenario, gains: dict[str, float], shared: Shared | None = None) -> float:
     """The growth rate of the least-damped mode the controller damps (inf: none decays)."""
-    mode = least_damped_controlled(with_gains(scenario, gains))
+    mode = least_damped_controlled(with_gains(scenario, gains), shared=shared)
     return math.inf if mode is None or mode.growth_rate_per_s >= 0 else mode.growth_rate_per_s
 
 
@@ -168,7 +171,12 @@ def _bisect(stable: float, unstable: float, classify: Callable[[float], bool]) -
 
 
 def margin(
-    scenario: Scenario, gains: dict[str, float], name: str, full: bool = True, tick: Tick | None = None
+    scenario: Scenario,
+    gains: dict[str, float],
+    name: str,
+    full: bool = True,
+    tick: Tick | None = None,
+    shared: Shared | None = None,
 ) -> LoopMargin:
     """The margins of gain ``name`` with the others at ``gains`` (module docstring).
 
@@ -176,12 +184,14 @@ def margin(
         full: analyse the whole grid (the figure's curve); otherwise only as far as the first
             change of stability on each side.
         tick: called after every analysis (progress).
+        shared: linearisations already made (the gains change the controller only, so the
+            plant is linearised once; ``analysis.stability.closed_loop``).
     """
     points: dict[float, float] = {}
 
     def stable(f: float) -> bool:
         if f not in points:
-            points[f] = growth_rate(scenario, {**gains, name: gains[name] * f})
+            points[f] = growth_rate(scenario, {**gains, name: gains[name] * f}, shared)
             if tick is not None:
                 tick()
         return points[f] < STABLE_TOL_PER_S
@@ -216,10 +226,12 @@ def _allowed(m: LoopMargin) -> tuple[float, float]:
     return lo, hi
 
 
-def suggest(scenario: Scenario, margins: list[LoopMargin], tick: Tick | None = None) -> Suggestion:
+def suggest(
+    scenario: Scenario, margins: list[LoopMargin], tick: Tick | None = None, shared: Shared | None = None
+) -> Suggestion:
     """The suggested gains (module docstring), starting from the margins at f = 1."""
     gains = {m.gain: m.value for m in margins}
-    best = decay(scenario, gains)
+    best = decay(scenario, gains, shared)
     # a loop unstable at f = 1 with a stable interval first: the others cannot be judged before it is
     for m in sorted(margins, key=lambda m: m.stable_at_one or (m.upper is None and m.lower is None)):
         lo, hi = _allowed(m)
@@ -233,7 +245,7 @@ def suggest(scenario: Scenario, margins: list[LoopMargin], tick: Tick | None = N
             best = math.inf
         for f in sorted(candidates, key=lambda f: abs(math.log(f))):  # the nearest to 1 first
             trial = {**gains, m.gain: m.value * f}
-            rate = decay(scenario, trial)
+            rate = decay(scenario, trial, shared)
             if tick is not None:
                 tick()
             if rate < best - IMPROVEMENT * abs(best) or (math.isinf(best) and math.isfinite(rate)):
@@ -242,7 +254,7 @@ def suggest(scenario: Scenario, margins: list[LoopMargin], tick: Tick | None = N
     checked: tuple[LoopMargin, ...] = ()
     reached = False
     for _ in range(CHECKS):
-        checked = tuple(margin(scenario, gains, m.gain, full=False, tick=tick) for m in margins)
+        checked = tuple(margin(scenario, gains, m.gain, full=False, tick=tick, shared=shared) for m in margins)
         short = {c.gain: c for c in checked if not _kept(c)}
         if not short:
             reached = True
@@ -250,7 +262,7 @@ def suggest(scenario: Scenario, margins: list[LoopMargin], tick: Tick | None = N
         for name, c in short.items():
             lo, hi = _allowed(c)
             gains[name] *= min(max(1.0, lo), hi) if c.stable_at_one else math.sqrt(lo * hi)
-    rate = decay(scenario, gains)
+    rate = decay(scenario, gains, shared)
     factors = {m.gain: gains[m.gain] / m.value for m in margins}
     return Suggestion(gains, factors, rate, checked, reached)
 

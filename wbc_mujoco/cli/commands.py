@@ -11,6 +11,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from wbc_mujoco.analysis.damped import controlled_record, least_damped_controlled
+from wbc_mujoco.analysis.gain_check import check_gains
 from wbc_mujoco.analysis.loops import scenario_loops
 from wbc_mujoco.analysis.margins import frequency_response, margins_of
 from wbc_mujoco.analysis.participation import describe_modes
@@ -98,9 +99,16 @@ def run(args: argparse.Namespace) -> int:
             "--rrd", str(args.rrd), f"recordings are made for planar and six-DOF spacecraft, not a {scenario.kind}"
         )
     # an external controller is not the scenario's: the eigen-analysis of the latter says nothing about it
-    analysis = None if getattr(args, "controller", None) else analyse(scenario)
+    external = getattr(args, "controller", None)
+    check = None if external else check_gains(scenario)  # derived gains lowered where they would not hold
+    shared = {} if check is None else check.shared  # the plant linearised once, for the check and the report
+    if check is not None:
+        scenario = check.scenario
+        for level, line in check.lines():
+            print(f"{level}: {scenario.source or scenario.id}: {line}", file=sys.stderr)
+    analysis = None if external else analyse(scenario, shared=shared)
     modes = None if analysis is None else describe_modes(scenario, analysis)
-    controlled = None if analysis is None else least_damped_controlled(scenario)
+    controlled = None if analysis is None else least_damped_controlled(scenario, shared=shared)
     own = settling_warning(scenario, controlled) if analysis is not None else []
     warnings = [w.line() for w in (*scenario_warnings(scenario), *own)]
     for line in warnings:
@@ -122,6 +130,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"note: {scenario.id}: ran the Python loop: {traj.meta['engine_note']}", file=sys.stderr)
     summary = summarize(scenario, traj, analysis, wall, warnings, modes, controlled_record(controlled))
     summary["run"].update(extra)
+    if check is not None:
+        summary["gain_check"] = check.as_dict()
     for name, count in traj.warnings.items():
         print(f"warning: {scenario.id}: MuJoCo raised {name} {count} time(s)", file=sys.stderr)
     sinks: list[tuple[str, Path, Callable[[], object]]] = []

@@ -26,7 +26,15 @@ if TYPE_CHECKING:
     from wbc_mujoco.plants.base import PlantKind
     from wbc_mujoco.plants.specs import ControllerSpec
 
-__all__ = ["TOP_LEVEL", "Scenario", "load_scenario", "parse_controller", "parse_scenario", "scenario_files"]
+__all__ = [
+    "TOP_LEVEL",
+    "Scenario",
+    "given_keys",
+    "load_scenario",
+    "parse_controller",
+    "parse_scenario",
+    "scenario_files",
+]
 
 DEFAULT_CONTROLLER: Final = "force_wbc"
 
@@ -47,6 +55,8 @@ class Scenario:
         expect: what the scenario's test asserts.
         paper: the paper's claim for the report.
         source: the file it came from, if any.
+        given: the dotted names of every value the file gave (``given_keys``), for the
+            sources of the configuration flown (``sinks/resolved.py``).
     """
 
     id: str
@@ -60,6 +70,7 @@ class Scenario:
     expect: Expectation = field(default_factory=Expectation)
     paper: PaperClaim = field(default_factory=PaperClaim)
     source: Path | None = None
+    given: frozenset[str] = frozenset()
 
     @property
     def plant_kind(self) -> PlantKind:
@@ -169,7 +180,26 @@ def parse_scenario(doc: dict[str, Any], scenario_id: str, source: Path | None = 
         expect=expect,  # type: ignore[arg-type]
         paper=paper,  # type: ignore[arg-type]
         source=source,
+        given=given_keys(doc),
     )
+
+
+def given_keys(doc: dict[str, Any], prefix: str = "") -> frozenset[str]:
+    """The dotted names of every value in a parsed document: ``spacecraft.bus.mass_kg``; an
+    array of tables by each entry's ``side`` where it has one (``spacecraft.appendages.left``,
+    the names the errors and sweeps use), else by its index (``actuators.thrusters.set[0]``)."""
+    out: set[str] = set()
+    for key, value in doc.items():
+        path = f"{prefix}{key}"
+        if isinstance(value, dict):
+            out |= given_keys(value, f"{path}.")
+        elif isinstance(value, list) and value and all(isinstance(v, dict) for v in value):
+            for i, entry in enumerate(value):
+                side = entry.get("side")
+                out |= given_keys(entry, f"{path}.{side}." if isinstance(side, str) else f"{path}[{i}].")
+        else:
+            out.add(path)
+    return frozenset(out)
 
 
 def load_scenario(path: str | Path) -> Scenario:

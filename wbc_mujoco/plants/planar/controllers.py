@@ -190,6 +190,10 @@ class PlanarForceWbcSpec:
         k0 = self.gains(plant).k0
         return dict(zip(_GAINS, (float(k) for k in k0), strict=True))
 
+    def derived_gains(self, plant: SpacecraftParams) -> tuple[str, ...]:
+        """The loop gains (``tunable``) this spec derives from the plant: those not given."""
+        return tuple(g for g in _GAINS if getattr(self, g) is None)
+
     def mismatches(self, plant: SpacecraftParams) -> list[tuple[str, float, float]]:
         """(field, given, the plant's) for every design_* given that differs from the panels'
         common value. Panels that differ among themselves have no one value to compare with

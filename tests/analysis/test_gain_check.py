@@ -1,0 +1,126 @@
+"""Derived gains are checked before they fly (analysis/gain_check.py): the issue-24 user's
+250 kg spacecraft, whose plant-derived attitude gain grows, flies stable and settles on the
+first run with no gains given; given gains that grow are flown but warned about with
+tune's suggestion; and over a family of plants (bus 10-1000 kg, panels 0.05-10 Hz, 1-20
+segments, panel-to-bus mass 0.01-1) no derived gain set the check lets fly is unstable or
+has a gain margin below 2 on a derived loop."""
+
+from __future__ import annotations
+
+import json
+import math
+import tomllib
+from pathlib import Path
+
+import pytest
+from user_spacecraft250 import (
+    SAT250,
+    clamped_first_mode,
+    family_plant,
+    first_mode_damping_ratio,
+    scenario_text,
+    write_sat250,
+)
+
+from wbc_mujoco.analysis import tune as tn
+from wbc_mujoco.analysis.gain_check import check_gains
+from wbc_mujoco.analysis.modes import STABLE_TOL_PER_S
+from wbc_mujoco.cli import main
+from wbc_mujoco.config.scenario import parse_scenario
+from wbc_mujoco.sim.run import run_scenario
+
+
+def _scenario(sc, **kw):  # type: ignore[no-untyped-def]
+    return parse_scenario(tomllib.loads(scenario_text(sc, **kw)), sc.name)
+
+
+def test_the_users_arrays_are_what_the_issue_describes() -> None:
+    """12 kg, 3 m arrays, clamped first bending 0.6 Hz and 0.5 % damping (numpy lattice)."""
+    a = SAT250.appendages[0]
+    assert a.mass_kg * a.n_masses == pytest.approx(12.0) and a.gap_m * a.segments == pytest.approx(3.0)
+    assert clamped_first_mode(SAT250)[0] / (2 * math.pi) == pytest.approx(0.6, rel=1e-9)
+    assert first_mode_damping_ratio(SAT250) == pytest.approx(0.005, rel=1e-9)
+
+
+def test_the_derivation_rule_alone_gives_this_spacecraft_a_growing_attitude_loop() -> None:
+    """The reproduction: the rule's gains, analysed as derived, grow (the issue's DIVERGED)."""
+    scenario = _scenario(SAT250)
+    assert tn.growth_rate(scenario, tn.loop_gains(scenario)) > STABLE_TOL_PER_S  # type: ignore[arg-type]
+
+
+def test_with_no_gains_the_user_spacecraft_flies_stable_and_settles_first_time(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``run`` lowers the derived attitude gain (one note line), the closed loop is stable,
+    and the simulation settles: every point within 2 % of its move before the horizon, and
+    the bus within 1 mm of its target and the tips within 5 mm (of a 1 m move)."""
+    path = write_sat250(tmp_path / "sat250.toml")
+    out = tmp_path / "run.json"
+    assert main(["run", str(path), "--json", str(out), "--no-progress"]) == 0
+    err = capsys.readouterr().err
+    notes = [line for line in err.splitlines() if "derived gains lowered" in line]
+    assert len(notes) == 1 and "kt_nm_per_rad" in notes[0]
+    summary = json.loads(out.read_text())
+    check = summary["gain_check"]
+    assert check["stable"] and "kt_nm_per_rad" in check["lowered"]
+    assert all(loop["holds"] for loop in check["loops"])
+    assert summary["stability"]["stable"]
+    metrics = summary["metrics"]
+    assert metrics["settling_time_s"] is not None and metrics["settling_time_s"] < 30.0
+    assert metrics["bus"]["final_error_m"] < 1e-3 and metrics["tip_left"]["final_error_m"] < 5e-3
+
+
+def test_given_gains_that_grow_are_flown_and_warned_about_with_tunes_suggestion(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The rule's own numbers typed into the file: not changed (the user asked), a warning
+    before the run naming them and tune's suggestion, and the run diverges (exit 3)."""
+    derived = _scenario(SAT250).controller.gains(SAT250).k0  # type: ignore[attr-defined]
+    lines = f"k0x_n_per_m = {derived[0]!r}\nk0y_n_per_m = {derived[1]!r}\nkt_nm_per_rad = {derived[2]!r}"
+    path = write_sat250(tmp_path / "given.toml", controller=lines, horizon_s=12.0)
+    assert main(["run", str(path), "--no-progress"]) == 3
+    err = capsys.readouterr().err.splitlines()
+    warning = next(line for line in err if "UNSTABLE" in line and line.startswith("warning"))
+    assert "flown as it is" in warning and "tune suggests" in warning and "kt_nm_per_rad = " in warning
+    assert not any("derived gains lowered" in line for line in err)
+
+
+# bus kg, first panel mode Hz, segments, panel / bus mass; the corners of the family and its middle
+FAMILY = [
+    (10.0, 10.0, 1, 0.01),
+    (10.0, 0.05, 1, 0.01),
+    (1000.0, 0.05, 1, 1.0),
+    (1000.0, 10.0, 1, 1.0),
+    (1000.0, 10.0, 6, 0.01),
+    (10.0, 0.05, 8, 1.0),
+    (100.0, 1.0, 5, 0.1),
+]
+
+
+@pytest.mark.parametrize("case", FAMILY, ids=lambda c: f"{c[0]:g}kg-{c[1]:g}Hz-{c[2]}seg-{c[3]:g}")
+def test_no_derived_default_of_the_family_is_unstable_or_short_of_margin(case: tuple) -> None:  # type: ignore[type-arg]
+    """Each derived loop as flown: the closed loop stable, and stable with that gain doubled
+    (its margin 2) and at sqrt 2 (tune's grid between), each the others held."""
+    scenario = _scenario(family_plant(*case))
+    check = check_gains(scenario)
+    assert check is not None and check.stable
+    gains = {c.gain: c.value for c in check.loops}
+    for c in check.loops:
+        assert c.source == "derived"
+        for f in (math.sqrt(2.0), 2.0):
+            assert tn.growth_rate(scenario, {**gains, c.gain: c.value * f}, check.shared) < STABLE_TOL_PER_S, (c, f)
+
+
+def test_a_one_panel_twenty_segment_plant_is_checked_and_one_flight_stays_bounded() -> None:
+    """The family's longest panel (20 segments, 10 kg bus, 0.05 Hz, panel as heavy as the
+    bus, one side only), analysed, and one short flight of the middle plant: it does not
+    diverge and its structural energy falls over the flight's last half."""
+    long = _scenario(family_plant(10.0, 0.05, 20, 1.0, panels=("right",)))
+    check = check_gains(long)
+    assert check is not None and check.stable and all(c.holds for c in check.loops)
+    middle = check_gains(_scenario(family_plant(100.0, 1.0, 5, 0.1), horizon_s=12.0))
+    assert middle is not None
+    traj = run_scenario(middle.scenario)
+    energy = traj.truth["energy_j"][:, 0] if traj.truth["energy_j"].ndim > 1 else traj.truth["energy_j"]
+    half = len(energy) // 2
+    assert energy[-1] < 0.2 * energy[half:].max()
