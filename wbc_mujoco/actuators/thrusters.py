@@ -23,6 +23,7 @@ allowing for nozzle losses). The MJCF of a set is built by the plant kind
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from typing import Final
@@ -36,6 +37,7 @@ __all__ = [
     "DEFAULT_MAX_THRUST_N",
     "G0_M_PER_S2",
     "NITROGEN_ISP_S",
+    "PER_JET",
     "ThrusterParams",
     "ThrusterSet",
     "corner_thrusters",
@@ -47,6 +49,7 @@ G0_M_PER_S2: Final = 9.80665  # standard gravity: defines Isp in seconds
 NITROGEN_ISP_S: Final = 65.0
 DEFAULT_MAX_THRUST_N: Final = 10.0
 _UNIT_TOLERANCE: Final = 1e-9
+PER_JET: Final = ("max_thrust_n", "response_time_s", "isp_s")  # a jet's own, else its group's
 
 
 @dataclass(frozen=True)
@@ -61,14 +64,18 @@ class ThrusterParams:
         response_time_s: first-order time constant of the thrust build-up and tail (valve
             and chamber) [s]; 0 is an ideal valve.
         isp_s: specific impulse [s], for the propellant mass.
+
+    Each of the last three may be None: the jet takes its group's value (the
+    ``[actuators.thrusters]`` table, ``inheriting``), or, in a set made without a group,
+    the default (``DEFAULT_MAX_THRUST_N``, 0, ``NITROGEN_ISP_S``).
     """
 
     name: str
     position_m: tuple[float, float]
     direction: tuple[float, float]
-    max_thrust_n: float = DEFAULT_MAX_THRUST_N
-    response_time_s: float = 0.0
-    isp_s: float = NITROGEN_ISP_S
+    max_thrust_n: float | None = None
+    response_time_s: float | None = None
+    isp_s: float | None = None
 
     def __post_init__(self) -> None:
         p = Problems()
@@ -83,10 +90,22 @@ class ThrusterParams:
                 p.add(ParameterError("direction", list(direction), f"must be a unit vector (its length is {norm:g})"))
             else:
                 object.__setattr__(self, "direction", (direction[0] / norm, direction[1] / norm))
-        p.check(check_positive, "max_thrust_n", self.max_thrust_n)
-        p.check(check_non_negative, "response_time_s", self.response_time_s)
-        p.check(check_positive, "isp_s", self.isp_s)
+        for name, check in (
+            ("max_thrust_n", check_positive),
+            ("response_time_s", check_non_negative),
+            ("isp_s", check_positive),
+        ):
+            if getattr(self, name) is not None:
+                p.check(check, name, getattr(self, name))
         p.raise_if_any()
+
+    def inheriting(self, max_thrust_n: float, response_time_s: float, isp_s: float) -> ThrusterParams:
+        """This jet with every field it leaves to its group (None) set to the group's value."""
+        own = (self.max_thrust_n, self.response_time_s, self.isp_s)
+        group = (max_thrust_n, response_time_s, isp_s)
+        return dataclasses.replace(
+            self, **{f: g if o is None else o for f, o, g in zip(PER_JET, own, group, strict=True)}
+        )
 
     @property
     def moment_arm_m(self) -> float:
@@ -114,7 +133,8 @@ class ThrusterSet:
             if not isinstance(t, ThrusterParams):
                 p.add(ParameterError(f"thrusters[{i}]", t, "must be a ThrusterParams"))
         p.raise_if_any()
-        object.__setattr__(self, "thrusters", tuple(self.thrusters))
+        defaults = (DEFAULT_MAX_THRUST_N, 0.0, NITROGEN_ISP_S)  # a set made without a group
+        object.__setattr__(self, "thrusters", tuple(t.inheriting(*defaults) for t in self.thrusters))
         names = [t.name for t in self.thrusters]
         if len(set(names)) != len(names):
             p.add(ParameterError("thrusters", names, "thruster names must differ"))

@@ -56,7 +56,7 @@ def thruster_set(params: SpacecraftParams) -> ThrusterSet | None:
     if not params.actuators.uses_thrusters or table is None:
         return None
     if table.set:
-        return ThrusterSet(table.set)
+        return ThrusterSet(table.jets())
     half_width = params.bus.attach_offset_x_m + BUS_HALF_WIDTH_M
     return corner_thrusters(
         half_width, params.bus.bar_height_m / 2.0, table.max_thrust_n, table.response_time_s, table.isp_s

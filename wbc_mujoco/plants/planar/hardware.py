@@ -47,9 +47,9 @@ class ThrustersParams:
     """Body-fixed thrusters (the ``[actuators.thrusters]`` table).
 
     Attributes:
-        max_thrust_n, isp_s, response_time_s: each corner thruster's nominal thrust [N],
-            specific impulse [s] and valve time constant [s] (an explicit ``set`` gives
-            its own).
+        max_thrust_n, isp_s, response_time_s: each thruster's nominal thrust [N], specific
+            impulse [s] and valve time constant [s]: the corner set's, and every jet's of an
+            explicit ``set`` that does not give its own (``jets``).
         modulation: ``pwm`` (pulse width within the period), ``schmitt`` (hysteresis
             on/off for whole periods) or ``throttled`` (the allocated thrust, held).
         min_on_time_s, carry_remainder, alignment: the PWM's (actuators/modulation.py).
@@ -101,8 +101,12 @@ class ThrustersParams:
         if not isinstance(self.set, tuple) or not all(isinstance(t, ThrusterParams) for t in self.set):
             p.add(ParameterError("set", self.set, "must be a tuple of ThrusterParams"))
         elif self.set:
-            p.attempt(ThrusterSet, self.set, prefix="set")  # distinct names, spanning f_x, f_y, M_z
+            p.attempt(ThrusterSet, self.jets(), prefix="set")  # distinct names, spanning f_x, f_y, M_z
         p.raise_if_any()
+
+    def jets(self) -> tuple[ThrusterParams, ...]:
+        """The explicit set as flown: each jet's own fields, the group's where it gives none."""
+        return tuple(t.inheriting(self.max_thrust_n, self.response_time_s, self.isp_s) for t in self.set)
 
     def modulator(self) -> PwmParams | SchmittParams | None:
         """The modulation's parameters (None: throttled)."""
