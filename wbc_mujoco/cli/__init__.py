@@ -95,6 +95,11 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--integrator", choices=INTEGRATORS, help="override simulation.integrator")
     run.add_argument("--horizon", type=float, metavar="S", help="override horizon_s")
     run.add_argument("--engine", choices=ENGINES, default="python", help=ENGINE_HELP)
+    run.add_argument(
+        "--show-config",
+        action="store_true",
+        help="print every effective parameter and its source (file, default, derived, inherited) and stop",
+    )
     _fail_on_unstable(run)
     add_progress(run)
     drive.add_arguments(run)

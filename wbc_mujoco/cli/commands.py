@@ -28,6 +28,7 @@ from wbc_mujoco.plants.files import stale_models, write_models
 from wbc_mujoco.sim.run import run_scenario
 from wbc_mujoco.sinks import RECORDED_DRAWINGS, recorder
 from wbc_mujoco.sinks.margins_text import margin_lines
+from wbc_mujoco.sinks.resolved import format_resolved, resolved
 from wbc_mujoco.sinks.summary import format_stability, format_table, summarize
 from wbc_mujoco.sinks.verdict_text import is_unstable, mode_text, verdict_line
 
@@ -47,6 +48,12 @@ def _with_overrides(scenario: Scenario, args: argparse.Namespace) -> Scenario:
     except ParameterError as err:
         raise ParameterError("--horizon" if args.horizon is not None else "horizon_s", err.value, err.allowed) from None
     return dataclasses.replace(scenario, simulation=sim, horizon_s=horizon)
+
+
+def _overridden(args: argparse.Namespace) -> frozenset[str]:
+    """The dotted names the command line set (``--timestep``, ``--integrator``, ``--horizon``)."""
+    flags = (("timestep", "simulation.timestep_s"), ("integrator", "simulation.integrator"), ("horizon", "horizon_s"))
+    return frozenset(name for flag, name in flags if getattr(args, flag, None) is not None)
 
 
 def check_output_path(flag: str, path: Path | None, suffix: str | None = None) -> None:
@@ -106,6 +113,15 @@ def run(args: argparse.Namespace) -> int:
         scenario = check.scenario
         for level, line in check.lines():
             print(f"{level}: {scenario.source or scenario.id}: {line}", file=sys.stderr)
+    flown = resolved(
+        scenario,
+        lowered={c.gain: c.derived_value for c in check.lowered} if check is not None else None,  # type: ignore[misc]
+        overrides=_overridden(args),
+    )
+    if getattr(args, "show_config", False):
+        print(f"{scenario.id}: the configuration flown (value [source: file, default, derived, inherited])")
+        print("\n".join(format_resolved(flown)))
+        return EXIT_OK
     analysis = None if external else analyse(scenario, shared=shared)
     modes = None if analysis is None else describe_modes(scenario, analysis)
     controlled = None if analysis is None else least_damped_controlled(scenario, shared=shared)
@@ -132,6 +148,7 @@ def run(args: argparse.Namespace) -> int:
     summary["run"].update(extra)
     if check is not None:
         summary["gain_check"] = check.as_dict()
+    summary["resolved"] = flown
     for name, count in traj.warnings.items():
         print(f"warning: {scenario.id}: MuJoCo raised {name} {count} time(s)", file=sys.stderr)
     sinks: list[tuple[str, Path, Callable[[], object]]] = []

@@ -76,6 +76,7 @@ class DerivedGains:
 
     gains: ForceWbcGains
     sources: dict[str, str]
+    values: dict[str, float] = dataclasses.field(default_factory=dict)  # the gains and design values used
 
 
 @dataclass(frozen=True)
@@ -165,7 +166,7 @@ class PlanarForceWbcSpec:
         )
         zc = tuple(o if o is not None else z for o, z in zip((self.zcx, self.zcy, self.zct), base.zc, strict=True))
         z0 = tuple(o if o is not None else z for o, z in zip((self.z0x, self.z0y, self.z0t), base.z0, strict=True))
-        return DerivedGains(dataclasses.replace(base, zc=zc, z0=z0), sources)
+        return DerivedGains(dataclasses.replace(base, zc=zc, z0=z0), sources, values)
 
     def gains(self, plant: SpacecraftParams) -> ForceWbcGains:
         return self.resolve(plant).gains
@@ -189,6 +190,17 @@ class PlanarForceWbcSpec:
         by the design rule unless zc* is given)."""
         k0 = self.gains(plant).k0
         return dict(zip(_GAINS, (float(k) for k in k0), strict=True))
+
+    def resolved_fields(self, plant: SpacecraftParams) -> dict[str, float]:
+        """The value on this plant of every number the file may leave out (the gains, the
+        design lattice, the impedances Zc and Z0 per loop)."""
+        resolved = self.resolve(plant)
+        g = resolved.gains
+        out = {k: float(v) for k, v in zip(_GAINS, g.k0, strict=True)}
+        out |= {k: float(resolved.values[k]) for k in _DESIGN}
+        out |= {f"zc{a}": float(z) for a, z in zip("xyt", g.zc, strict=True)}
+        out |= {f"z0{a}": float(z) for a, z in zip("xyt", g.z0, strict=True)}
+        return out
 
     def derived_gains(self, plant: SpacecraftParams) -> tuple[str, ...]:
         """The loop gains (``tunable``) this spec derives from the plant: those not given."""

@@ -36,6 +36,7 @@ from wbc_mujoco.plants.planar.hardware import check_timing
 from wbc_mujoco.plants.planar.lattice import mass_names, tip_indices
 from wbc_mujoco.plants.planar.metrics import SpacecraftMetrics, spacecraft_metrics
 from wbc_mujoco.plants.planar.params import SpacecraftParams
+from wbc_mujoco.plants.planar.resolved import resolved_spacecraft
 from wbc_mujoco.plants.planar.rigid import rigid_body, rigid_motion
 from wbc_mujoco.plants.planar.sanity import planar_sanity
 from wbc_mujoco.plants.planar.sensors import SpacecraftSensors
@@ -214,6 +215,10 @@ class PlanarSpacecraft:
                     for axis, delta in zip(nm.LINEAR_AXES, rigid_target(p0, np.zeros(2), final) - p0, strict=True):
                         qpos[model.joint(nm.mass_joint(app.side, j, row, axis)).qposadr[0]] = delta
         return qpos
+
+    def resolved(self, params: SpacecraftParams, given: Any) -> dict[str, tuple[Any, str]]:
+        """Every parameter of the plant, its actuators and sensors, with its source."""
+        return resolved_spacecraft(params, given)
 
     def sanity(self, params: SpacecraftParams, controller: Any) -> list[Any]:
         """Warnings about this spacecraft (see analysis/sanity.py)."""
