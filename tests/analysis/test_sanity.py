@@ -114,3 +114,14 @@ def test_the_scenario_itself_is_not_changed_by_the_checks() -> None:
     before = dataclasses.asdict(sc.plant)
     scenario_warnings(sc)
     assert dataclasses.asdict(sc.plant) == before
+
+
+def test_a_panels_mass_typed_per_point_mass(tmp_path: Path) -> None:
+    """The issue-24 slip: 12 kg arrays of 4 segments typed as mass_kg = 12 on a 250 kg bus
+    (192 kg of point masses): the hint names the point masses and the per-node value, 12 / 8."""
+    panels = "".join(
+        f'[[spacecraft.appendages]]\nside = "{s}"\nsegments = 4\nmass_kg = 12.0\n' for s in ("left", "right")
+    )
+    (line,) = _case(tmp_path, BASE + "[spacecraft.bus]\nmass_kg = 250.0\n" + panels)
+    assert "192 kg" in line and "grams" not in line
+    assert "each point mass's, not the panel's" in line and "mass_kg = 1.5 kg" in line

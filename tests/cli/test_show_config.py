@@ -36,7 +36,8 @@ def test_jets_inherit_the_group_and_a_jets_own_value_is_shown_as_the_files(
 ) -> None:
     text = THRUSTERS
     for name, p, d in [*JETS, ("d", (0.3, -0.2), (0.0, 1.0))]:
-        text += f'[[actuators.thrusters.set]]\nname = "{name}"\nposition_m = [{p[0]}, {p[1]}]\ndirection = [{d[0]}, {d[1]}]\n'
+        text += f'[[actuators.thrusters.set]]\nname = "{name}"\nposition_m = [{p[0]}, {p[1]}]\n'
+        text += f"direction = [{d[0]}, {d[1]}]\n"
     text += "max_thrust_n = 5.0\n"  # the last jet's own
     path = tmp_path / "jets.toml"
     path.write_text(text)

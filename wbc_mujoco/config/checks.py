@@ -19,6 +19,7 @@ __all__ = [
     "MAX_SEGMENTS",
     "MIN_NODE_SPACING_M",
     "POINT_MASS_RADIUS_M",
+    "BUS_HALF_WIDTH_M",
     "check_at_most",
     "check_bool",
     "check_choice",
@@ -37,6 +38,7 @@ MAX_SEGMENTS: Final = 100
 # Point masses are drawn as spheres of this radius (in the model files and the recording);
 # nodes closer than two radii would overlap, and a spring between nodes at (nearly) one
 # point has no direction.
+BUS_HALF_WIDTH_M: Final = 0.04  # half the drawn bus box beyond its attachment bar (a bus with no size_m)
 POINT_MASS_RADIUS_M: Final = 0.02
 MIN_NODE_SPACING_M: Final = 2 * POINT_MASS_RADIUS_M
 MAX_EXTENT_M: Final = 1.0e4
@@ -112,10 +114,11 @@ def check_spacing(name: str, value: float) -> None:
 
 def check_list(name: str, value: object, low: int, high: int, what: str) -> tuple[float, ...]:
     """value as a tuple, if it is a list or tuple of low..high numbers; else ParameterError."""
+    count = f"{low}" if low == high else f"{low} to {high}"
     if isinstance(value, (str, bytes)) or not isinstance(value, (list, tuple)):
-        raise ParameterError(name, value, f"must be a list of {low} to {high} numbers ({what})")
+        raise ParameterError(name, value, f"must be a list of {count} numbers ({what})")
     if not low <= len(value) <= high:
-        raise ParameterError(name, list(value), f"must list {low} to {high} {what}")
+        raise ParameterError(name, list(value), f"must list {count} {what}")
     return tuple(value)
 
 

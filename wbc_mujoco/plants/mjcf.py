@@ -17,7 +17,7 @@ os.environ.setdefault("MUJOCO_GL", "disable")  # no display here; dm_control loo
 import mujoco  # noqa: E402
 from dm_control import mjcf  # noqa: E402
 
-from wbc_mujoco.config.checks import POINT_MASS_RADIUS_M  # noqa: E402
+from wbc_mujoco.config.checks import BUS_HALF_WIDTH_M, POINT_MASS_RADIUS_M  # noqa: E402
 from wbc_mujoco.config.simulation import SimulationParams  # noqa: E402
 from wbc_mujoco.plants.names import loadcell_length, loadcell_rate, loadcell_vector  # noqa: E402
 
@@ -45,7 +45,6 @@ DEFAULT_INTEGRATOR: Final = "RK4"
 XML_PRECISION_DIGITS: Final = 15  # round-trips the decimal parameters of the scenario files
 
 # Visual sizes only: geoms take no part in dynamics (no contacts, explicit inertials).
-BUS_HALF_WIDTH_M: Final = 0.04
 BUS_HALF_DEPTH_M: Final = 0.04
 TENDON_WIDTH_M: Final = 0.004
 # A point mass has no rotational inertia, but MuJoCo wants a positive one on every moving

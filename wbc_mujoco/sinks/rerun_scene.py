@@ -32,7 +32,6 @@ from typing import Final
 import numpy as np
 import rerun as rr
 
-from wbc_mujoco.plants.mjcf import BUS_HALF_WIDTH_M
 from wbc_mujoco.plants.planar import naming as nm
 from wbc_mujoco.plants.planar.lattice import node_position, spacecraft_springs
 from wbc_mujoco.plants.planar.params import TABLE1_MASS_KG, SpacecraftParams
@@ -103,7 +102,7 @@ def scene_bounds(traj: Trajectory, params: SpacecraftParams) -> tuple[np.ndarray
     the scale bar below them (m)."""
     xy = traj.truth["mass_xy"].reshape(-1, 2)
     bus = traj.truth["bus_qpos"][:, :2]
-    reach = params.bus.attach_offset_x_m + BUS_HALF_WIDTH_M
+    reach = params.bus.half_extent_m[0]
     ref = traj.reference[:, :2] + bus[0]
     lo = np.minimum.reduce([xy.min(axis=0), bus.min(axis=0) - reach, ref.min(axis=0)])
     hi = np.maximum.reduce([xy.max(axis=0), bus.max(axis=0) + reach, ref.max(axis=0)])
@@ -137,8 +136,7 @@ def _mass_style(params: SpacecraftParams, traj: Trajectory) -> tuple[np.ndarray,
 
 
 def _box(params: SpacecraftParams) -> list[list[float]]:
-    hx = params.bus.attach_offset_x_m + BUS_HALF_WIDTH_M
-    hy = params.bus.bar_height_m / 2
+    hx, hy = params.bus.half_extent_m
     return [[-hx, -hy, 0], [hx, -hy, 0], [hx, hy, 0], [-hx, hy, 0], [-hx, -hy, 0]]
 
 

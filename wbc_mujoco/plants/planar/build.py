@@ -31,7 +31,6 @@ from wbc_mujoco.actuators.wheel import WheelParams
 from wbc_mujoco.plants.appendages.structures import add_structure
 from wbc_mujoco.plants.mjcf import (
     BUS_HALF_DEPTH_M,
-    BUS_HALF_WIDTH_M,
     RGBA,
     add_load_cell,
     add_point_mass,
@@ -57,10 +56,8 @@ def thruster_set(params: SpacecraftParams) -> ThrusterSet | None:
         return None
     if table.set:
         return ThrusterSet(table.jets())
-    half_width = params.bus.attach_offset_x_m + BUS_HALF_WIDTH_M
-    return corner_thrusters(
-        half_width, params.bus.bar_height_m / 2.0, table.max_thrust_n, table.response_time_s, table.isp_s
-    )
+    half_width, half_height = params.bus.half_extent_m
+    return corner_thrusters(half_width, half_height, table.max_thrust_n, table.response_time_s, table.isp_s)
 
 
 def add_thrusters(root: mjcf.RootElement, bus: mjcf.Element, thrusters: ThrusterSet) -> None:
@@ -147,7 +144,7 @@ def build_spacecraft(params: SpacecraftParams) -> mjcf.RootElement:
         contype=0,
         conaffinity=0,
         rgba=RGBA["bus"],
-        size=[bus_params.attach_offset_x_m + BUS_HALF_WIDTH_M, bus_params.bar_height_m / 2.0, BUS_HALF_DEPTH_M],
+        size=[*bus_params.half_extent_m, BUS_HALF_DEPTH_M],
     )
     bus.add("site", name=nm.BUS_CENTRE_SITE, pos=[0, 0, 0])
     for app in params.appendages:

@@ -12,12 +12,14 @@ from dataclasses import dataclass, field
 from typing import Any, Final
 
 from wbc_mujoco.config.checks import (
+    BUS_HALF_WIDTH_M,
     MAX_EXTENT_M,
     MAX_SEGMENTS,
     check_at_most,
     check_choice,
     check_count,
     check_extent,
+    check_list,
     check_name,
     check_non_negative,
     check_positive,
@@ -57,15 +59,23 @@ class BusParams:
         mass_kg: bus mass m0.
         bar_height_m: distance between the two attachment points of a side (the bus bar
             of Fig. 8); the attachments sit at y = +-bar_height_m / 2.
-        attach_offset_x_m: attachments sit at x = +-attach_offset_x_m (0: one bar at x = 0).
+        attach_offset_x_m: where each side's panel attaches, from the bus centre along x:
+            its two root springs start at (+-attach_offset_x_m, +-bar_height_m / 2), the
+            right panel at +, the left at - (0: both on one bar through the centre, the
+            paper's Fig. 8). A bus of width w with panels on its faces has w / 2.
         inertia_kgm2: moment of inertia about z through the bus centre, I0. ``None`` gives
             the thin-bar value mass_kg * bar_height_m**2 / 12.
+        size_m: (width along x, height along y) of the bus box [m], drawn and used for the
+            default thrusters' corners; it must hold the attachment points. ``None``: the
+            box of the attachment bar, (2 attach_offset_x_m + 0.08 m, bar_height_m) (the
+            bus has no other size then; the model files stay as they were).
     """
 
     mass_kg: float = TABLE1_BUS_MASS_KG
     bar_height_m: float = TABLE1_GAP_M
     attach_offset_x_m: float = 0.0
     inertia_kgm2: float | None = None
+    size_m: tuple[float, float] | None = None
 
     def __post_init__(self) -> None:
         p = Problems()
@@ -79,7 +89,30 @@ class BusParams:
             object.__setattr__(self, "inertia_kgm2", self.mass_kg * self.bar_height_m**2 / 12.0)
         if self.inertia_kgm2 is not None:
             p.check(check_positive, "inertia_kgm2", self.inertia_kgm2)
+        if self.size_m is not None:
+            size = p.attempt(check_list, "size_m", self.size_m, 2, 2, "lengths (width along x, height along y)")
+            if size is not None and all(
+                p.check(check_positive, f"size_m[{i}]", v) and p.check(check_at_most, f"size_m[{i}]", v, MAX_EXTENT_M)
+                for i, v in enumerate(size)
+            ):
+                object.__setattr__(self, "size_m", (float(size[0]), float(size[1])))
+                if not p and (size[0] < 2 * self.attach_offset_x_m or size[1] < self.bar_height_m):
+                    p.add(
+                        ParameterError(
+                            "size_m",
+                            list(size),
+                            f"must hold the attachment points: at least (2 attach_offset_x_m, bar_height_m) = "
+                            f"({2 * self.attach_offset_x_m:g}, {self.bar_height_m:g}) m",
+                        )
+                    )
         p.raise_if_any()
+
+    @property
+    def half_extent_m(self) -> tuple[float, float]:
+        """Half the bus box along x and y [m]: size_m / 2, or the attachment bar's box."""
+        if self.size_m is not None:
+            return self.size_m[0] / 2.0, self.size_m[1] / 2.0
+        return self.attach_offset_x_m + BUS_HALF_WIDTH_M, self.bar_height_m / 2.0
 
     @property
     def inertia(self) -> float:

@@ -8,25 +8,33 @@ from wbc_mujoco.analysis.sanity import SanityWarning
 from wbc_mujoco.plants.planar.naming import SIDES
 from wbc_mujoco.plants.planar.params import SpacecraftParams
 
-__all__ = ["LONG_GAP_M", "planar_sanity"]
+__all__ = ["LONG_GAP_M", "PER_NODE_SHARE", "planar_sanity"]
 
+PER_NODE_SHARE: Final = 0.5  # panels this heavy against the bus, each mass_kg a plausible panel: typed per node?
 LONG_GAP_M: Final = 10.0  # a lattice segment this long is a 50 m panel at five segments
 
 
 def planar_sanity(sc: SpacecraftParams, controller: Any) -> list[SanityWarning]:
-    """Panels heavy against the bus (grams meant?), one panel only, segments of tens of
-    metres (centimetres meant?), and controller design values that are not the plant's."""
+    """Panels heavy against the bus (a panel's mass typed per point mass, or grams meant?),
+    one panel only, segments of tens of metres (centimetres meant?), and controller design
+    values that are not the plant's."""
     out = []
     panels = sum(a.mass_kg * a.n_masses for a in sc.appendages)
-    if panels > sc.bus.mass_kg:
+    per_panel = all(a.mass_kg * len(sc.appendages) <= sc.bus.mass_kg for a in sc.appendages)
+    if panels > sc.bus.mass_kg or (per_panel and panels > PER_NODE_SHARE * sc.bus.mass_kg):
         fields = tuple(f"spacecraft.appendages.{a.side}.mass_kg" for a in sc.appendages)
-        out.append(
-            SanityWarning(
-                (*fields, "spacecraft.bus.mass_kg"),
-                f"the panels' point masses total {panels:g} kg, {panels / sc.bus.mass_kg:.3g} times the bus "
-                f"({sc.bus.mass_kg:g} kg): kilograms are expected; grams meant?",
+        heavy = f"the panels' point masses total {panels:g} kg, {panels / sc.bus.mass_kg:.3g} times the bus "
+        if per_panel:
+            # each value is a plausible panel mass: the likely slip is a panel's mass typed per node
+            nodes = ", ".join(f"{a.side} {a.n_masses}" for a in sc.appendages)
+            per_node = ", ".join(f"{a.mass_kg / a.n_masses:.4g} kg" for a in sc.appendages)
+            hint = (
+                f"mass_kg is each point mass's, not the panel's (point masses per panel: {nodes}); "
+                f"a panel of {sc.appendages[0].mass_kg:g} kg is mass_kg = {per_node}"
             )
-        )
+        else:
+            hint = "kilograms are expected; grams meant?"
+        out.append(SanityWarning((*fields, "spacecraft.bus.mass_kg"), f"{heavy}({sc.bus.mass_kg:g} kg): {hint}"))
     if len(sc.appendages) == 1:
         missing = next(s for s in SIDES if sc.appendage(s) is None)
         out.append(

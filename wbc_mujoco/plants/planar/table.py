@@ -95,7 +95,7 @@ def parse_spacecraft(doc: dict[str, Any], extra: dict[str, Any] | None = None) -
 
 def parameter_names(sc: SpacecraftParams) -> list[str]:
     """Every dotted parameter under the table a sweep may vary."""
-    names = [f"{TABLE}.bus.{f}" for f in fields(BusParams)]
+    names = [f"{TABLE}.bus.{f}" for f in fields(BusParams) if f != "size_m"]  # numbers only
     for app in sc.appendages:
         names += [f"{TABLE}.appendages.{app.side}.{f}" for f in fields(AppendageParams) if f != "side"]
     return names + hardware_table.parameter_names(sc)
