@@ -60,8 +60,11 @@ class LoopCheck:
     stable: bool
 
     @property
-    def holds(self) -> bool:
-        """Stable with a gain margin of at least ``tune.MARGIN``."""
+    def holds(self) -> bool | None:
+        """Stable with a gain margin of at least ``tune.MARGIN`` (None: a given gain, whose
+        margin is not searched)."""
+        if self.source != "derived":
+            return None
         return self.stable and self.upper_factor_at_least is not None
 
     def as_dict(self) -> dict[str, Any]:
@@ -144,10 +147,6 @@ def derived_gains(scenario: Scenario) -> tuple[str, ...]:
     return () if rule is None else tuple(rule(scenario.plant))
 
 
-def _holds(m: tn.LoopMargin) -> bool:
-    return m.stable_at_one and (m.upper is None or m.upper[0] >= tn.MARGIN)
-
-
 def _stable_up_to_margin(scenario: Scenario, gains: dict[str, float], name: str, at_one: bool, shared: Shared) -> bool:
     """Stable at f = 1 and at tune's grid points up to MARGIN (sqrt 2, 2): what ``tune.margin``
     walks first, without searching further (the common case costs two eigen-analyses a loop)."""
@@ -195,8 +194,9 @@ def check_gains(scenario: Scenario, shared: Shared | None = None) -> GainCheck |
     """The gains the run flies, checked (module docstring); None for a controller the
     analysis cannot judge (no linear form, timed sensors) or that offers no gains.
 
-    Each loop is first checked at f = sqrt 2 and 2 only; a derived loop that fails there has
-    its margin bisected (``tune.margin``) and is lowered; given loops are not searched."""
+    Each derived loop is first checked at f = sqrt 2 and 2 only; one that fails there has
+    its margin bisected (``tune.margin``) and is lowered. Given loops are not searched: the
+    closed loop as given is analysed once (the run's own analysis reuses its linearisation)."""
     gains = tn.loop_gains(scenario)
     if not gains or not analysable(scenario):
         return None
@@ -205,24 +205,29 @@ def check_gains(scenario: Scenario, shared: Shared | None = None) -> GainCheck |
     first = dict(gains)
     searched: dict[str, tn.LoopMargin] = {}
     holds: dict[str, bool] = {}
+    growth = math.inf
     for _ in range(ROUNDS + 1):
-        at_one = tn.growth_rate(scenario, gains, shared) < STABLE_TOL_PER_S
-        holds = {g: _stable_up_to_margin(scenario, gains, g, at_one, shared) for g in gains}
+        growth = tn.growth_rate(scenario, gains, shared)
+        at_one = growth < STABLE_TOL_PER_S
+        holds = {g: _stable_up_to_margin(scenario, gains, g, at_one, shared) for g in derived}  # given: as given
         searched = {g: tn.margin(scenario, gains, g, full=False, shared=shared) for g in derived if not holds[g]}
         short = sorted(searched, key=lambda g: searched[g].stable_at_one)  # an unstable loop first
         factors = {g: _lowered_factor(searched[g]) for g in short}
         name = next((g for g in short if (f := factors[g]) is not None and f < 1.0), None)
         if name is not None:
             gains[name] *= factors[name]  # type: ignore[operator]
+            growth = math.nan  # not yet analysed at these gains
             continue
         joint = None if at_one or not short else _joint_factor(scenario, gains, derived, shared)
         if joint is None:
             break  # all hold, or no lower gain helps: flown, and said
         for g in derived:  # several loops grow at once: no one of them alone can be judged
             gains[g] *= joint
+        growth = math.nan
     lowered = {g: gains[g] for g in derived if gains[g] != first[g]}
     flown = tn.with_gains(scenario, lowered) if lowered else scenario
-    growth = tn.growth_rate(scenario, gains, shared)
+    if math.isnan(growth):  # the rounds ran out just after a change
+        growth = tn.growth_rate(scenario, gains, shared)
     suggestion = None
     if growth >= STABLE_TOL_PER_S:
         full = [tn.margin(flown, gains, g, full=False, shared=shared) for g in gains]
@@ -234,7 +239,7 @@ def check_gains(scenario: Scenario, shared: Shared | None = None) -> GainCheck |
             source="derived" if g in derived else ("file" if f"controller.{g}" in scenario.given else "default"),
             derived_value=first[g] if gains[g] != first[g] else None,
             upper_factor=searched[g].upper_factor if g in searched else None,
-            upper_factor_at_least=tn.MARGIN if holds[g] else None,
+            upper_factor_at_least=tn.MARGIN if holds.get(g) else None,
             stable=growth < STABLE_TOL_PER_S,
         )
         for g in gains

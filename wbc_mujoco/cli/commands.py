@@ -11,12 +11,12 @@ from collections.abc import Callable
 from pathlib import Path
 
 from wbc_mujoco.analysis.damped import controlled_record, least_damped_controlled
-from wbc_mujoco.analysis.gain_check import check_gains
+from wbc_mujoco.analysis.gain_check import GainCheck, check_gains
 from wbc_mujoco.analysis.loops import scenario_loops
 from wbc_mujoco.analysis.margins import frequency_response, margins_of
 from wbc_mujoco.analysis.participation import describe_modes
 from wbc_mujoco.analysis.sanity import scenario_warnings, settling_warning
-from wbc_mujoco.analysis.stability import analyse
+from wbc_mujoco.analysis.stability import Shared, analyse
 from wbc_mujoco.cli import drive
 from wbc_mujoco.cli.progress import progress_bar
 from wbc_mujoco.cli.status import EXIT_BAD_INPUT, EXIT_DIVERGED, EXIT_OK, EXIT_STALE, EXIT_UNSTABLE
@@ -48,6 +48,17 @@ def _with_overrides(scenario: Scenario, args: argparse.Namespace) -> Scenario:
     except ParameterError as err:
         raise ParameterError("--horizon" if args.horizon is not None else "horizon_s", err.value, err.allowed) from None
     return dataclasses.replace(scenario, simulation=sim, horizon_s=horizon)
+
+
+def _checked(scenario: Scenario) -> tuple[Scenario, GainCheck | None, Shared]:
+    """The scenario with its derived gains checked (lowered where they would not hold), its
+    check, and the plant's linearisations for the run's own analysis; the check's lines said."""
+    check = check_gains(scenario)
+    if check is None:
+        return scenario, None, {}
+    for level, line in check.lines():
+        print(f"{level}: {scenario.source or scenario.id}: {line}", file=sys.stderr)
+    return check.scenario, check, check.shared
 
 
 def _overridden(args: argparse.Namespace) -> frozenset[str]:
@@ -107,12 +118,10 @@ def run(args: argparse.Namespace) -> int:
         )
     # an external controller is not the scenario's: the eigen-analysis of the latter says nothing about it
     external = getattr(args, "controller", None)
-    check = None if external else check_gains(scenario)  # derived gains lowered where they would not hold
-    shared = {} if check is None else check.shared  # the plant linearised once, for the check and the report
-    if check is not None:
-        scenario = check.scenario
-        for level, line in check.lines():
-            print(f"{level}: {scenario.source or scenario.id}: {line}", file=sys.stderr)
+    check: GainCheck | None = None
+    shared: Shared = {}
+    if not external:
+        scenario, check, shared = _checked(scenario)
     flown = resolved(
         scenario,
         lowered={c.gain: c.derived_value for c in check.lowered} if check is not None else None,  # type: ignore[misc]
@@ -191,12 +200,13 @@ def stability(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario)
     check_output_path("--json", args.json)
     check_output_path("--plot", args.plot, ".png")
-    analysis = analyse(scenario)
+    scenario, _, shared = _checked(scenario)  # the gains run would fly
+    analysis = analyse(scenario, shared=shared)
     if analysis is None:
         raise ParameterError("controller.type", type(scenario.controller).__name__, "has no linear form to analyse")
     loops = scenario_loops(scenario)
     margins = {name: m.as_dict() for name, m in margins_of(loops).items()}
-    controlled = least_damped_controlled(scenario)
+    controlled = least_damped_controlled(scenario, shared=shared)
     for w in (*scenario_warnings(scenario), *settling_warning(scenario, controlled)):
         print(f"warning: {scenario.source or scenario.id}: {w.line()}", file=sys.stderr)
     result = analysis.as_dict()
