@@ -58,6 +58,7 @@ nav:
   - Home: index.md
   - Getting started: getting_started.md
   - Your own spacecraft: your_spacecraft.md
+  - Safe defaults: safe_defaults.md
   - Reference:
       - Scenario files: scenarios.md
       - JSON summary: json_summary.md
