@@ -94,11 +94,12 @@ def tune(args: argparse.Namespace) -> int:
             bar(min(0.99, done[0] / expected))
 
     start = time.perf_counter()
-    margins = [tn.margin(scenario, gains, g, tick=tick) for g in gains]
-    before_mode = least_damped_controlled(scenario)
-    suggestion = tn.suggest(scenario, margins, tick=tick)
-    at_suggestion = [tn.margin(scenario, suggestion.gains, g, tick=tick) for g in gains]  # the figure's second curves
-    after_mode = least_damped_controlled(tn.with_gains(scenario, suggestion.gains))
+    shared: dict = {}  # the plant linearised once: the gains change only the controller's part
+    margins = [tn.margin(scenario, gains, g, tick=tick, shared=shared) for g in gains]
+    before_mode = least_damped_controlled(scenario, shared=shared)
+    suggestion = tn.suggest(scenario, margins, tick=tick, shared=shared)
+    at_suggestion = [tn.margin(scenario, suggestion.gains, g, tick=tick, shared=shared) for g in gains]  # 2nd curves
+    after_mode = least_damped_controlled(tn.with_gains(scenario, suggestion.gains), shared=shared)
     analyses, analysis_s = done[0], time.perf_counter() - start
     if bar is not None:
         bar(1.0)
