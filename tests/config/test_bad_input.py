@@ -41,7 +41,11 @@ CASES: list[tuple[str, str | bytes, str]] = [
         "horizon_s = 1.5: must be longer than the reference",
     ),
     ("horizon not whole periods", "horizon_s = 10.0005\n", "horizon_s = 10.0005: must be a whole number"),
-    ("horizon far too many steps", "horizon_s = 1e7\n", "horizon_s = 10000000.0: needs"),
+    (
+        "horizon far too many steps",
+        "horizon_s = 1e7\n",
+        "horizon_s = 10000000.0: must be a finite number > 0 s and at most 100000 s",
+    ),
     ("unknown top-level key", "horizon = 10\n", "horizon = 10: unknown field; did you mean 'horizon_s'"),
     ("simulation not a table", SC + "simulation = 5\n", "simulation = 5: must be a table"),
     ("timestep zero", SC + "[simulation]\ntimestep_s = 0\n", "simulation.timestep_s = 0"),

@@ -16,7 +16,7 @@ from dm_env import test_utils
 
 from wbc_mujoco.config.scenario import load_scenario
 from wbc_mujoco.envs import WbcEnvironment
-from wbc_mujoco.errors import ParameterError, UsageError
+from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.plants.planar.lattice import spacecraft_springs
 from wbc_mujoco.sim.run import run_scenario
 from wbc_mujoco.sinks.recording import spring_tensions
@@ -132,7 +132,7 @@ def test_commands_beyond_the_bounds_are_clipped_and_nan_is_refused():
     env.reset()
     ts = env.step(np.array([50.0]))
     assert ts.observation["applied"].tolist() == [5.0]  # the sensed force over that period: the clipped command
-    with pytest.raises(UsageError, match="finite"):
+    with pytest.raises(ParameterError, match="finite"):  # the package's one line, as for any bad argument
         env.step(np.array([np.nan]))
 
 

@@ -114,9 +114,11 @@ class ThrustAllocator:
         bases = [b for b in itertools.combinations(range(n), 3)]
         dets = np.array([abs(np.linalg.det(a[:, b])) for b in bases])
         keep = [b for b, d in zip(bases, dets, strict=True) if d > _SINGULAR * dets.max()]
-        patterns = np.array(list(itertools.product((0.0, 1.0), repeat=n - 3)))  # (P, n - 3)
-        self._basis = np.array(keep)  # (K, 3)
-        self._rest = np.array([[i for i in range(n) if i not in b] for b in keep])  # (K, n - 3)
+        # (P, n - 3), and integer indices even where three thrusters leave no rest (n - 3 = 0)
+        patterns = np.array(list(itertools.product((0.0, 1.0), repeat=n - 3)), dtype=float).reshape(2 ** (n - 3), n - 3)
+        self._basis = np.array(keep, dtype=int).reshape(len(keep), 3)  # (K, 3)
+        rest = [[i for i in range(n) if i not in b] for b in keep]
+        self._rest = np.array(rest, dtype=int).reshape(len(keep), n - 3)  # (K, n - 3)
         self._inverse = np.linalg.inv(np.stack([a[:, b] for b in keep]))  # (K, 3, 3)
         rest_f = patterns[None, :, :] * f_max[self._rest][:, None, :]  # (K, P, n - 3)
         self._rest_f = rest_f

@@ -11,7 +11,8 @@ control period it
    (``throttled``: each thruster holds its allocated thrust over the period);
 3. writes each segment's *true* thrust into the thrusters' ctrl columns and yields its
    steps. True thrust = nominal x (1 + e_i): e_i is each thruster's thrust error, a
-   common bias plus a per-thruster normal draw from the run's actuator stream;
+   common bias plus a per-thruster normal draw from the run's actuator stream, truncated
+   where the thrust would be negative (``thrust_error_problems``);
 4. books, per thruster, the true impulse, on-time and firings (valve openings), and the
    period's true average thrust (truth channels, for the metrics and the recording).
 
@@ -50,10 +51,29 @@ from wbc_mujoco.streams import ACTUATORS, generators
 if TYPE_CHECKING:
     from wbc_mujoco.sim.plant import Plant
 
-__all__ = ["KNOWLEDGE", "ThrusterDrive"]
+__all__ = ["KNOWLEDGE", "ThrusterDrive", "thrust_error_problems"]
 
 KNOWLEDGE: Final = ("measured", "commanded")
 THETA_COLUMN: Final = 2  # Observation.position: (x, y, theta)
+
+
+def thrust_error_problems(bias: float, std: float) -> list[ParameterError]:
+    """The thrust errors' range (both finite, std >= 0): a true thrust is nominal x (1 + e),
+    e = bias + a normal of that std truncated where the thrust would be negative. The bias
+    must be above -1, and zero thrust at least one std below the mean (std <= 1 + bias), so
+    that the truncation cuts at most 16 % of the normal (it stays a perturbation)."""
+    if bias <= -1:
+        return [ParameterError("thrust_error_bias", bias, "must be above -1 (-100 %)")]
+    if std > 1 + bias:
+        return [
+            ParameterError(
+                "thrust_error_std",
+                std,
+                f"must be at most 1 + thrust_error_bias (= {1 + bias:g}): the errors are a normal truncated "
+                "at -100 % (no negative thrust), cut at one standard deviation at the least",
+            )
+        ]
+    return []
 
 
 class ThrusterDrive:
@@ -84,8 +104,10 @@ class ThrusterDrive:
     ) -> None:
         p = Problems()
         p.check(check_choice, "knowledge", knowledge, KNOWLEDGE)
-        p.check(check_finite, "thrust_error_bias", thrust_error_bias)
-        p.check(check_non_negative, "thrust_error_std", thrust_error_std)
+        bias_ok = p.check(check_finite, "thrust_error_bias", thrust_error_bias)
+        if p.check(check_non_negative, "thrust_error_std", thrust_error_std) and bias_ok:
+            for err in thrust_error_problems(thrust_error_bias, thrust_error_std):
+                p.add(err)
         p.check(check_bool, "moment", moment)
         if not isinstance(modulation, (PwmParams, SchmittParams, type(None))):
             p.add(ParameterError("modulation", modulation, "must be PwmParams, SchmittParams or None"))
@@ -121,10 +143,8 @@ class ThrusterDrive:
             self._seeds = np.asarray(seeds, dtype=int)
         seeds_now = self._seeds if self._seeds is not None else np.zeros(self.nsim, dtype=int)
         n, b = self.thrusters.count, self.nsim
-        draws = np.stack([g.standard_normal(n) for g in generators(seeds_now, ACTUATORS)])
+        draws = np.stack([self._draws(g, n) for g in generators(seeds_now, ACTUATORS)])
         self.scale = 1.0 + self.error_bias + self.error_std * draws  # (B, n) true / nominal thrust
-        if (self.scale < 0).any():
-            raise ParameterError("thrust_error", float(self.scale.min() - 1), "a thrust error below -100 % was drawn")
         if self.modulator is not None:
             self.modulator.reset()
         self.thrust_n = np.zeros((b, n))  # true period-average thrust, last period [N]
@@ -135,6 +155,17 @@ class ThrusterDrive:
         self._known = np.zeros((b, 3))
         self._open = np.zeros((b, n), dtype=bool)
         self._filter = np.zeros((b, n))  # the valves' first-order state [N]
+
+    def _draws(self, generator: np.random.Generator, n: int) -> np.ndarray:
+        """(n,) standard normal draws, each redrawn while its thrust would be negative: the
+        thrust errors are a normal truncated at -100 % (``thrust_error_problems`` keeps a
+        redraw's chance at most 16 %); a draw that needs none is the plain normal's."""
+        draws = generator.standard_normal(n)
+        bad = 1.0 + self.error_bias + self.error_std * draws < 0
+        while bad.any():
+            draws[bad] = generator.standard_normal(int(bad.sum()))
+            bad = 1.0 + self.error_bias + self.error_std * draws < 0
+        return draws
 
     def channels(self) -> dict[str, Callable[[], np.ndarray]]:
         """Ground truth this model keeps, name -> () -> (B, ...), recorded every period."""

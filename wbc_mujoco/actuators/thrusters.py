@@ -39,6 +39,7 @@ __all__ = [
     "ThrusterParams",
     "ThrusterSet",
     "corner_thrusters",
+    "missing_directions",
     "propellant_mass_kg",
     "rotation",
 ]
@@ -120,6 +121,15 @@ class ThrusterSet:
             p.add(ParameterError("thrusters", names, "thruster names must differ"))
         elif np.linalg.matrix_rank(self.bus_matrix(), tol=1e-9) < 3:
             p.add(ParameterError("thrusters", names, "must span f_x, f_y and M_z (the geometry has rank < 3)"))
+        elif missing := missing_directions(self.bus_matrix()):
+            p.add(
+                ParameterError(
+                    "thrusters",
+                    names,
+                    f"cannot produce {', '.join(missing)}: thrust only pushes, so the set must "
+                    "positively span f_x, f_y and M_z (e.g. the default eight corner jets)",
+                )
+            )
         p.raise_if_any()
 
     @property
@@ -148,6 +158,38 @@ class ThrusterSet:
     def bus_matrix(self) -> np.ndarray:
         """(3, n_thr) map from thrusts [N] to (f_x [N], f_y [N], M_z [N m]) in the bus frame."""
         return np.array([[t.direction[0], t.direction[1], t.moment_arm_m] for t in self.thrusters]).T
+
+
+AXIS_NAMES: Final = ("x force", "y force", "z moment")
+
+
+def missing_directions(matrix: np.ndarray) -> list[str]:
+    """The axis directions (``+x force``, ``-z moment``, ...) that no thrusts f >= 0 give.
+
+    A set positively spans (f_x, f_y, M_z), every wrench being some ``A f`` with f >= 0,
+    exactly when it reaches all six. The thrusts reach the cone spanned by A's columns; a
+    direction d is outside it iff some facet of the cone separates it: a normal n, parallel
+    to a_i x a_k for a pair of columns, with ``n . a <= 0`` for every column and ``n . d > 0``.
+
+    Args:
+        matrix: (3, n_thr) the set's geometry, of rank 3.
+    """
+    cols = matrix.T
+    tol = 1e-9 * max(1.0, float(np.abs(cols).max()))
+    normals = []
+    for i in range(len(cols)):
+        for k in range(i + 1, len(cols)):
+            n = np.cross(cols[i], cols[k])
+            norm = np.linalg.norm(n)
+            if norm > tol:
+                normals += [n / norm, -n / norm]
+    blocking = [n for n in normals if (cols @ n).max() <= tol]  # half-spaces holding every column
+    missing = []
+    for axis, name in enumerate(AXIS_NAMES):
+        for sign in (1.0, -1.0):
+            if any(sign * n[axis] > tol for n in blocking):
+                missing.append(f"{'+' if sign > 0 else '-'}{name}")
+    return missing
 
 
 def rotation(theta_rad: np.ndarray) -> np.ndarray:

@@ -46,6 +46,7 @@ __all__ = [
     "decay",
     "growth_rate",
     "loop_gains",
+    "tunable_controllers",
     "margin",
     "suggest",
     "with_gains",
@@ -136,6 +137,18 @@ def loop_gains(scenario: Scenario) -> dict[str, float] | None:
     """The gains tune may scale (field -> value on this plant); None if the spec offers none."""
     tunable = getattr(scenario.controller, "tunable", None)
     return None if tunable is None else tunable(scenario.plant)
+
+
+def tunable_controllers() -> list[str]:
+    """``type (kind = "...")`` of every registered controller spec that offers gains to scale."""
+    from wbc_mujoco.plants import KINDS, plant_kind
+
+    return [
+        f'{name} (kind = "{kind}")'
+        for kind in KINDS
+        for name, spec in plant_kind(kind).controllers.items()
+        if getattr(spec, "tunable", None) is not None
+    ]
 
 
 def with_gains(scenario: Scenario, gains: dict[str, float]) -> Scenario:

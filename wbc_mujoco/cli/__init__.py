@@ -24,6 +24,7 @@ from wbc_mujoco.cli import compare as compare_command
 from wbc_mujoco.cli import modes as modes_command
 from wbc_mujoco.cli import tune as tune_command
 from wbc_mujoco.cli.commands import check_output_path
+from wbc_mujoco.cli.flags import check_flags
 from wbc_mujoco.cli.progress import add_progress
 from wbc_mujoco.cli.status import (
     EXIT_BAD_INPUT,
@@ -180,6 +181,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
+        check_flags(args)
         return int(args.func(args))
     except KeyboardInterrupt:
         if args.debug:

@@ -145,6 +145,10 @@ def run(args: argparse.Namespace) -> int:
             write(traj, scenario.plant, args.rrd, every=every, scenario=scenario)
 
         sinks.append(("--rrd", args.rrd, record))
+    if not traj.time_s.size:  # diverged at its first sample: no figure or recording to draw
+        for flag, path, _ in [s for s in sinks if s[0] != "--json"]:
+            print(f"error: {flag} {path}: not written: the run diverged at its first sample", file=sys.stderr)
+        sinks = [s for s in sinks if s[0] == "--json"]
     failed = _write_sinks(sinks, args.debug)
     table = format_table(summary)
     print(

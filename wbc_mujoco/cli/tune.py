@@ -82,7 +82,11 @@ def tune(args: argparse.Namespace) -> int:
         raise ParameterError("controller.type", name, "has no linear form (or a sensor is timed): tune needs one")
     gains = tn.loop_gains(scenario)
     if not gains:
-        raise ParameterError("controller.type", name, "offers no gains to scale: tune knows force_wbc")
+        raise ParameterError(
+            "controller.type",
+            name,
+            f'offers no gains to scale on kind = "{scenario.kind}"; tune knows {", ".join(tn.tunable_controllers())}',
+        )
     n_grid = 2 * round(math.log(tn.RANGE) / math.log(math.sqrt(2.0))) + 1
     expected = len(gains) * (n_grid + 12) * 3  # margins, suggestion, its checks and curves (an estimate)
     bar = progress_bar(args, f"tune {scenario.id}")

@@ -10,7 +10,7 @@ import dataclasses
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Final
 
-from wbc_mujoco.config.checks import check_choice, check_count, check_positive
+from wbc_mujoco.config.checks import MAX_SEED, check_choice, check_count, check_number, check_positive
 from wbc_mujoco.config.schema import construct, fields
 from wbc_mujoco.errors import ParameterError, Problems
 
@@ -35,7 +35,6 @@ MAX_TIMESTEP_S: Final = 0.1
 MAX_CONTROL_PERIOD_STEPS: Final = 10_000
 MAX_STEPS: Final = 100_000_000  # physics steps in one run: about an hour of wall time at 40 us/step
 MAX_DELAY_STEPS: Final = 1_000_000
-MAX_SEED: Final = 2**63 - 1
 
 
 @dataclass(frozen=True)
@@ -67,14 +66,7 @@ class SimulationParams:
 
     def __post_init__(self) -> None:
         p = Problems()
-        if p.check(check_positive, "timestep_s", self.timestep_s) and not (
-            MIN_TIMESTEP_S <= self.timestep_s <= MAX_TIMESTEP_S
-        ):
-            p.add(
-                ParameterError(
-                    "timestep_s", self.timestep_s, f"must be from {MIN_TIMESTEP_S:g} s to {MAX_TIMESTEP_S:g} s"
-                )
-            )
+        p.check(lambda: check_number("timestep_s", self.timestep_s, MIN_TIMESTEP_S, MAX_TIMESTEP_S, unit="s"))
         p.check(check_choice, "integrator", self.integrator, INTEGRATORS)
         p.check(check_count, "control_period_steps", self.control_period_steps, 1, MAX_CONTROL_PERIOD_STEPS)
         p.check(check_positive, "divergence_limit", self.divergence_limit)
@@ -91,6 +83,10 @@ class SimulationParams:
         return self.timestep_s * self.computation_delay_steps
 
 
+_HIGH_STEPS: Final = {
+    "control_period_steps": MAX_CONTROL_PERIOD_STEPS,
+    "computation_delay_steps": MAX_DELAY_STEPS,
+}
 PERIOD_TOLERANCE: Final = 1e-9  # relative: times given in decimal seconds are not exact binary multiples
 
 
@@ -101,10 +97,9 @@ def _steps_of(table: dict[str, Any], sim: SimulationParams, seconds_key: str, st
         return None
     value = table[seconds_key]
     field = f"simulation.{seconds_key}"
-    if low > 0:
-        check_positive(field, value)
-    elif not isinstance(value, (int, float)) or isinstance(value, bool) or not value >= 0:
-        raise ParameterError(field, value, "must be a finite number >= 0")
+    high = _HIGH_STEPS[steps_key] * sim.timestep_s  # what the step count can hold
+    why = f"at most {_HIGH_STEPS[steps_key]} steps of {sim.timestep_s:g} s"
+    check_number(field, value, 0.0, high, low_open=low > 0, unit="s", why=why)
     steps = round(value / sim.timestep_s)
     if steps < low or abs(steps * sim.timestep_s - value) > PERIOD_TOLERANCE * max(value, sim.timestep_s):
         raise ParameterError(field, value, f"must be a whole multiple of simulation.timestep_s ({sim.timestep_s:g} s)")
@@ -140,18 +135,14 @@ def parse_simulation(table: dict[str, Any]) -> SimulationParams:
 
 def check_horizon(horizon_s: object, sim: SimulationParams, reference: Reference | None) -> None:
     """The horizon is a whole number of control periods, of bounded length, past the reference's end."""
-    check_positive("horizon_s", horizon_s)  # type: ignore[arg-type]
+    # at most MAX_STEPS physics steps: the bound is the step count's, in seconds
+    why = f"at most {MAX_STEPS:.0e} physics steps of {sim.timestep_s:g} s"
+    check_number("horizon_s", horizon_s, 0.0, MAX_STEPS * sim.timestep_s, low_open=True, unit="s", why=why)
     assert isinstance(horizon_s, (int, float))
     period = sim.control_period_s
     n = round(horizon_s / period)
     if n < 1 or abs(n * period - horizon_s) > PERIOD_TOLERANCE * max(1.0, horizon_s):
         raise ParameterError("horizon_s", horizon_s, f"must be a whole number of control periods ({period:g} s)")
-    if n * sim.control_period_steps > MAX_STEPS:
-        raise ParameterError(
-            "horizon_s",
-            horizon_s,
-            f"needs {n * sim.control_period_steps:.3g} physics steps of {sim.timestep_s:g} s; at most {MAX_STEPS:.0e}",
-        )
     if reference is not None and horizon_s <= reference.end_s:
         raise ParameterError(
             "horizon_s", horizon_s, f"must be longer than the reference, which ends at {reference.end_s:g} s"

@@ -35,6 +35,7 @@ from wbc_mujoco.actuators.kinematic import KinematicActuator
 from wbc_mujoco.config.checks import check_choice, check_non_negative, check_positive
 from wbc_mujoco.config.scenario import Scenario, load_scenario
 from wbc_mujoco.config.simulation import check_horizon
+from wbc_mujoco.envs.actions import batch_of, check_seed
 from wbc_mujoco.errors import ParameterError, Problems, UsageError
 from wbc_mujoco.sensing.channels import Channel, ChannelLayout, command_channel, observation_layout
 from wbc_mujoco.sensing.observation import Observation
@@ -154,16 +155,14 @@ class Stepper:
         """The horizon is reached."""
         return self.session.k >= self.n_periods
 
-    def reset(self, seed: int | None = None) -> Observation:
-        self.obs = self.session.reset(seed)
+    def reset(self, seed: int | Sequence[int] | None = None) -> Observation:
+        self.obs = self.session.reset(check_seed(seed, self.nsim))
         self.terminated = np.zeros(self.nsim, dtype=bool)
         return self.obs
 
     def clip(self, command: np.ndarray) -> np.ndarray:
         """(B, n) the command within the bounds (finite; NaN is refused)."""
-        command = np.asarray(command, dtype=float).reshape(self.nsim, self.command.size)
-        if not np.isfinite(command).all():
-            raise UsageError(f"the command must be finite, got {command.tolist()}")
+        command = batch_of(command, self.nsim, self.command.size, "command")
         return np.clip(command, self.low, self.high)
 
     def step(self, command: np.ndarray) -> tuple[Observation, np.ndarray]:

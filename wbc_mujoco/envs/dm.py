@@ -25,8 +25,9 @@ import dm_env
 import numpy as np
 from dm_env import specs
 
-from wbc_mujoco.config.checks import check_at_most, check_non_negative
+from wbc_mujoco.config.checks import check_number
 from wbc_mujoco.config.scenario import Scenario
+from wbc_mujoco.envs.actions import batch_of, check_seed
 from wbc_mujoco.envs.core import RewardSpec, Stepper, load
 
 __all__ = ["WbcEnvironment"]
@@ -61,8 +62,8 @@ class WbcEnvironment(dm_env.Environment):
         command_limit: Sequence[float] | float | None = None,
         seed: int | None = None,
     ) -> None:
-        check_non_negative("discount", discount)
-        check_at_most("discount", discount, 1.0)
+        check_number("discount", discount, 0.0, 1.0)
+        check_seed(seed)
         spec = RewardSpec(reward, tracking_weight, vibration_weight, divergence_penalty)
         self._core = Stepper([load(scenario, horizon_s)], spec, command_limit)
         self._discount = float(discount)
@@ -92,7 +93,7 @@ class WbcEnvironment(dm_env.Environment):
     def step(self, action: np.ndarray) -> dm_env.TimeStep:
         if self._fresh or self._last:  # dm_env: step() on a fresh or ended episode starts one
             return self.reset()
-        _, reward = self._core.step(np.asarray(action, dtype=float)[None, :])
+        _, reward = self._core.step(batch_of(action, 1, self._core.command.size))
         r, obs = float(reward[0]), self._observation()
         if self._core.terminated[0]:
             self._last = True

@@ -30,6 +30,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from wbc_mujoco.config.scenario import Scenario
+from wbc_mujoco.envs.actions import batch_of, check_seed
 from wbc_mujoco.envs.core import RewardSpec, Stepper, load
 from wbc_mujoco.errors import UsageError
 
@@ -68,7 +69,7 @@ def _make_core(
 
 
 def _command(core: Stepper, action: np.ndarray) -> np.ndarray:
-    a = np.clip(np.asarray(action, dtype=float).reshape(core.nsim, core.command.size), -1.0, 1.0)
+    a = np.clip(batch_of(action, core.nsim, core.command.size), -1.0, 1.0)
     return core.low + 0.5 * (a + 1.0) * (core.high - core.low)
 
 
@@ -110,6 +111,7 @@ class WbcGymEnv(gym.Env):
         return (2.0 * (np.asarray(command) - core.low) / (core.high - core.low) - 1.0).astype(np.float32)
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[dict, dict]:
+        check_seed(seed)  # the package's one line, before Gymnasium's own seeding sees it
         super().reset(seed=seed)
         self._core.reset(seed)
         return self._obs(), self._core.info(0)
@@ -175,6 +177,7 @@ class WbcVectorEnv(VectorEnv):
         mask = (options or {}).get("reset_mask")
         if mask is not None and not np.all(mask):
             raise UsageError("the simulations of a batch are reset together: reset_mask must be all True")
+        check_seed(seed[0] if isinstance(seed, list) and seed else seed)
         super().reset(seed=seed)
         self._core.reset(seed[0] if isinstance(seed, list) else seed)
         return self._obs(), self._info()

@@ -135,8 +135,12 @@ def hello_payload(n_obs: int, n_cmd: int, period_s: float, n_periods: int, descr
 
 def parse_hello(payload: bytes) -> tuple[int, int, float, int, dict[str, Any]]:
     """(observation size, command size, period_s, n_periods, description) of a HELLO payload."""
-    n_obs, n_cmd, period_s, n_periods = HELLO_PREFIX.unpack_from(payload)
-    return n_obs, n_cmd, period_s, n_periods, json.loads(payload[HELLO_PREFIX.size :].decode())
+    try:
+        n_obs, n_cmd, period_s, n_periods = HELLO_PREFIX.unpack_from(payload)
+        description = json.loads(payload[HELLO_PREFIX.size :].decode())
+    except (struct.error, UnicodeDecodeError, ValueError, RecursionError):
+        raise ProtocolError("malformed HELLO: a 24-byte prefix and a UTF-8 JSON object expected") from None
+    return n_obs, n_cmd, period_s, n_periods, description
 
 
 def parse_client_hello(payload: bytes) -> dict[str, Any]:
@@ -145,7 +149,7 @@ def parse_client_hello(payload: bytes) -> dict[str, Any]:
         return {}
     try:
         value = json.loads(payload.decode("utf-8"))
-    except (UnicodeDecodeError, ValueError):
+    except (UnicodeDecodeError, ValueError, RecursionError):  # RecursionError: 4000 '[' nest too deep
         raise ProtocolError("malformed CLIENT_HELLO: its payload must be empty or a UTF-8 JSON object") from None
     if not isinstance(value, dict):
         raise ProtocolError(f"malformed CLIENT_HELLO: a JSON {type(value).__name__}, not an object")

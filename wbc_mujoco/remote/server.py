@@ -27,6 +27,7 @@ from typing import Any, Final
 import numpy as np
 
 from wbc_mujoco.actuators.kinematic import KinematicActuator
+from wbc_mujoco.config.checks import MAX_WAIT_S, check_number
 from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.errors import ParameterError, WbcError
 from wbc_mujoco.remote import protocol as p
@@ -146,9 +147,9 @@ class ControllerServer:
     """
 
     def __init__(self, endpoint: Endpoint, timeout_s: float = DEFAULT_TIMEOUT_S) -> None:
-        if not timeout_s > 0:
-            raise ParameterError("--controller-timeout", timeout_s, "must be a number of seconds > 0")
-        self.endpoint, self.timeout_s = endpoint, timeout_s
+        # a socket deadline is a C time_t: inf and 1e300 are refused as NaN is (config/checks.py)
+        check_number("--controller-timeout", timeout_s, 0.0, MAX_WAIT_S, low_open=True, unit="s")
+        self.endpoint, self.timeout_s = endpoint, float(timeout_s)
         self._listener: socket.socket | None = None
         self._conn: socket.socket | None = None
         self.n_periods, self.period_s = 0, 0.0

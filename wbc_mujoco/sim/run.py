@@ -74,6 +74,7 @@ def make_session(
         truth=truth if truth is not None else kind.truth(model, plant, params),
         delay_steps=sim.computation_delay_steps,
         seeds=[sim.seed] * plant.nsim if seeds is None else seeds,
+        command_size=len(kind.axes),
     )
 
 

@@ -34,11 +34,13 @@ import mujoco
 import numpy as np
 
 from wbc_mujoco.actuators.base import ActuatorModel
+from wbc_mujoco.config.checks import check_array
 from wbc_mujoco.errors import ParameterError, UsageError
 from wbc_mujoco.sensing.models import IdentitySensors, SensorModel
 from wbc_mujoco.sensing.observation import Observation
 from wbc_mujoco.sim.health import HealthMonitor, warnings_seen
 from wbc_mujoco.sim.plant import Plant
+from wbc_mujoco.streams import seeds_for
 
 __all__ = ["Channel", "Session"]
 
@@ -62,6 +64,8 @@ class Session:
             the controller never sees them. The actuator model's own ``channels()`` join them.
         delay_steps: computation delay between sensing and actuation, in physics steps.
         seeds: (B,) each simulation's seed for the actuator and sensor models (default 0).
+        command_size: values per simulation in a command (``step`` refuses another
+            width in one line); None: any.
     """
 
     def __init__(
@@ -79,6 +83,7 @@ class Session:
         truth: dict[str, Channel] | None = None,
         delay_steps: int = 0,
         seeds: Sequence[int] | np.ndarray | None = None,
+        command_size: int | None = None,
     ) -> None:
         if n_periods < 1:
             raise ParameterError("n_periods", n_periods, "must be at least one control period")
@@ -92,9 +97,8 @@ class Session:
         self.divergence_limit = divergence_limit
         self.coordinate_names = coordinate_names
         self.delay_steps = int(delay_steps)
-        self.seeds = np.zeros(plant.nsim, dtype=int) if seeds is None else np.asarray(seeds, dtype=int)
-        if self.seeds.shape != (plant.nsim,):
-            raise ParameterError("seeds", self.seeds.shape, f"needs one seed per simulation ({plant.nsim})")
+        self.command_size = command_size
+        self.seeds = seeds_for(0 if seeds is None else seeds, plant.nsim, "seeds")
         energy = bool(plant.model.opt.enableflags & mujoco.mjtEnableBit.mjENBL_ENERGY)
         # the work sum holds the ctrl of each period's end over the whole period: exact only undelayed
         self._energy = energy and actuator.exact_work and self.delay_steps == 0
@@ -127,8 +131,8 @@ class Session:
             self.plant.reset()
         self._started = True
         self.k = 0
-        if seeds is not None:
-            self.seeds = np.asarray(seeds, dtype=int)
+        if seeds is not None:  # one seed for every simulation, or one each
+            self.seeds = seeds_for(seeds, self.plant.nsim, "seed")
         self.actuator.reset(self.seeds)
         self.sensors.reset(self.seeds)
         self._queue: deque[Iterator[int]] = deque()
@@ -151,6 +155,8 @@ class Session:
         obs = self.observe()
         if self.k >= self.n_periods:
             raise UsageError(f"the run is over (horizon of {self.n_periods} periods reached); call reset()")
+        # one value per axis and simulation; a NaN goes on to the health check (a divergence)
+        command = check_array("command", command, self.plant.nsim, self.command_size, finite=False)
         if self.delay_steps == 0:
             for steps in self.actuator.drive(command, obs, self.period_steps):
                 self.plant.advance(steps)
@@ -188,7 +194,10 @@ class Session:
 
     def _sense(self) -> Observation:
         self.plant.sense()
-        obs = self.read(self.sensors(self.time_s, self.plant.sensordata))
+        # a sensor model that overflows (a bias of 1e308, a quantum of 1e-320) gives inf or
+        # NaN, which the health check below reports as a divergence: numpy need not warn
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+            obs = self.read(self.sensors(self.time_s, self.plant.sensordata))
         delivered = self.actuator.delivered()
         if delivered is not None:
             obs = dataclasses.replace(obs, applied=delivered)

@@ -22,7 +22,8 @@ def run_record(scenario: Scenario, traj: Trajectory, wall_time_s: float) -> dict
         "title": scenario.title,
         "kind": scenario.kind,
         "horizon_s": scenario.horizon_s,
-        "simulated_s": float(traj.time_s[-1]),
+        # a run that diverged at its first sample recorded none: it simulated nothing
+        "simulated_s": float(traj.time_s[-1]) if traj.time_s.size else 0.0,
         "timestep_s": scenario.simulation.timestep_s,
         "integrator": scenario.simulation.integrator,
         "control_period_s": traj.period_s,

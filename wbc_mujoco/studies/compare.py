@@ -16,6 +16,9 @@ time_optimal_s: the least rest-to-rest time of the plant frozen rigid moved alon
 straight line to the target by bang-bang force of the peak |f| the ``bound_from`` run used,
 2 sqrt(d M / F) (``controllers/time_optimal.py``); for a slew also 2 sqrt(|dtheta| J / tau)
 with its peak torque, the larger of the two. No controller with that force can beat it.
+The peak is what the actuators can deliver of the commanded one: on thrusters or saturated
+motors at most their capability along the line (``actuators/capability.py``), not the
+519 N a controller may ask of 20 N-per-axis jets.
 
 Robustness: each controller is designed once, on the nominal plant, and flown on every
 dispersed plant of the Monte Carlo (planar spacecraft: in one ``mujoco.batch.Batch`` per
@@ -35,6 +38,7 @@ from typing import Any, Final
 
 import numpy as np
 
+from wbc_mujoco.actuators.capability import capability
 from wbc_mujoco.analysis.margins import scenario_margins, worst
 from wbc_mujoco.analysis.stability import StabilityResult, analyse
 from wbc_mujoco.config.compare import Compare
@@ -99,13 +103,21 @@ def time_optimal_s(compare: Compare, row: dict[str, Any], torque: bool = True) -
     kind, plant, final = compare.base.plant_kind, compare.base.plant, compare.base.reference.final
     body = kind.rigid_body(plant)
     bounds = []
-    distance = float(np.linalg.norm(final[: min(2, final.size)]))
+    line = final[: min(2, final.size)]
+    distance = float(np.linalg.norm(line))
+    actuators, n_command = kind.actuator(plant), len(kind.axes)
+
+    def delivered(peak: float, direction: np.ndarray) -> float:  # no more than the actuators can give
+        limit = capability(actuators, np.pad(direction, (0, max(0, n_command - direction.size)))[:n_command])
+        return peak if limit is None else min(peak, limit)
+
     force = row.get("force_peak_n")
     if distance > 0 and force:
-        bounds.append(rest_to_rest_time_s(distance, body.mass_kg, force))
+        bounds.append(rest_to_rest_time_s(distance, body.mass_kg, delivered(force, line / distance)))
     peak_torque = row.get("torque_peak_nm")
     if torque and final.size == 3 and final[2] != 0 and peak_torque and body.inertia_kgm2 is not None:
-        bounds.append(rest_to_rest_time_s(float(final[2]), body.inertia_kgm2, peak_torque))
+        spin = np.array([0.0, 0.0, float(np.sign(final[2]))])
+        bounds.append(rest_to_rest_time_s(float(final[2]), body.inertia_kgm2, delivered(peak_torque, spin)))
     return max(bounds) if bounds else None
 
 

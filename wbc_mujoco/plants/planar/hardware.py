@@ -19,7 +19,7 @@ from typing import Final
 from wbc_mujoco.actuators.allocation import PRIORITIES
 from wbc_mujoco.actuators.modulation import ALIGNMENTS, PwmParams, SchmittParams
 from wbc_mujoco.actuators.saturation import SaturationParams
-from wbc_mujoco.actuators.thruster_drive import KNOWLEDGE
+from wbc_mujoco.actuators.thruster_drive import KNOWLEDGE, thrust_error_problems
 from wbc_mujoco.actuators.thrusters import DEFAULT_MAX_THRUST_N, NITROGEN_ISP_S, ThrusterParams, ThrusterSet
 from wbc_mujoco.actuators.wheel import WheelParams
 from wbc_mujoco.config.checks import check_bool, check_choice, check_finite, check_non_negative, check_positive
@@ -58,7 +58,8 @@ class ThrustersParams:
             average thrust) or ``commanded`` (commanded on-time x nominal thrust).
         thrust_error_bias: every thruster's true thrust is off by this fraction.
         thrust_error_std: and each by its own normal draw of this standard deviation
-            (per run, from its seed).
+            (per run, from its seed), truncated where the thrust would be negative; at
+            most 1 + thrust_error_bias.
         priority: at saturation, the allocation keeps the ``moment`` first (what an
             attitude control system does) or the whole wrench's ``direction``.
         set: an explicit thruster set; empty: eight at the corners of the bus box.
@@ -88,9 +89,10 @@ class ThrustersParams:
         p.check(check_choice, "alignment", self.alignment, ALIGNMENTS)
         p.check(check_bool, "carry_remainder", self.carry_remainder)
         p.check(check_choice, "knowledge", self.knowledge, KNOWLEDGE)
-        if p.check(check_finite, "thrust_error_bias", self.thrust_error_bias) and self.thrust_error_bias <= -1:
-            p.add(ParameterError("thrust_error_bias", self.thrust_error_bias, "must be above -1 (-100 %)"))
-        p.check(check_non_negative, "thrust_error_std", self.thrust_error_std)
+        bias_ok = p.check(check_finite, "thrust_error_bias", self.thrust_error_bias)
+        if p.check(check_non_negative, "thrust_error_std", self.thrust_error_std) and bias_ok:
+            for err in thrust_error_problems(self.thrust_error_bias, self.thrust_error_std):
+                p.add(err)
         p.check(check_choice, "priority", self.priority, PRIORITIES)
         try:
             self.modulator()
@@ -100,8 +102,12 @@ class ThrustersParams:
                 p.add(ParameterError(name, e.value, e.allowed))
         if not isinstance(self.set, tuple) or not all(isinstance(t, ThrusterParams) for t in self.set):
             p.add(ParameterError("set", self.set, "must be a tuple of ThrusterParams"))
-        elif self.set:
-            p.attempt(ThrusterSet, self.set, prefix="set")  # distinct names, spanning f_x, f_y, M_z
+        elif self.set:  # distinct names, positively spanning f_x, f_y, M_z; named as the file's "set"
+            try:
+                ThrusterSet(self.set)
+            except ParameterError as err:
+                for e in err.problems:
+                    p.add(ParameterError("set" if e.field == "thrusters" else f"set.{e.field}", e.value, e.allowed))
         p.raise_if_any()
 
     def modulator(self) -> PwmParams | SchmittParams | None:

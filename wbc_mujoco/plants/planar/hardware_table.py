@@ -53,6 +53,14 @@ def _thrusters(raw: dict[str, Any], where: str) -> ThrustersParams:
     thrusters: list[ThrusterParams] = []
     if not isinstance(entries, list) or not all(isinstance(e, dict) for e in entries):
         problems.add(ParameterError(f"{where}.set", entries, f"must be an array of tables [[{where}.set]]"))
+    elif "set" in raw and not entries:  # an empty set is not the default: say so, not guess
+        problems.add(
+            ParameterError(
+                f"{where}.set",
+                entries,
+                "is empty: list at least four thrusters, or leave set out for the eight corner jets",
+            )
+        )
     else:
         for i, entry in enumerate(entries):
             path = f"{where}.set[{i}]"
