@@ -136,6 +136,7 @@ def test_a_client_that_sends_no_hello(scenario):
         (p.HEADER.pack(p.MAGIC, 1, p.COMMAND, 32), "expected CLIENT_HELLO, got frame type COMMAND"),
         (p.frame(p.CLIENT_HELLO, b"[1, 2]"), "a JSON list, not an object"),
         (p.frame(p.CLIENT_HELLO, b"\xff\xfe"), "malformed CLIENT_HELLO"),
+        (p.frame(p.CLIENT_HELLO, b"[" * 4000), "malformed CLIENT_HELLO"),  # nested past Python's recursion limit
     ],
 )
 def test_a_bad_hello_ends_the_run_at_once(scenario, raw, message):
