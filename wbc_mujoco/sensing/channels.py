@@ -136,7 +136,7 @@ class ChannelLayout:
             position=parts["position"],
             applied=parts["applied"],
             interface=parts["interface"],
-            interface_moment_bus=None if moment is None else moment[:, 0],
+            interface_moment_bus=None if moment is None else (moment[:, 0] if moment.shape[1] == 1 else moment),
             system_com=parts["system_com"],
         )
 
@@ -151,7 +151,9 @@ def observation_layout(axes: Sequence[str], sample: Observation) -> ChannelLayou
         Channel("applied", axes, _load_units(axes), "force/torque the actuators applied over the last period"),
         Channel("interface", axes, _load_units(axes), "load the bus applies to the flexible system, f0 (M0 about COM)"),
     ]
-    if sample.interface_moment_bus is not None:
-        channels.append(Channel("interface_moment_bus", ("M0_bus",), ("N m",), "M0 about the bus centre"))
+    if sample.interface_moment_bus is not None:  # (B,) on a planar bus, (B, 3) on a six-DOF one
+        n_moment = 1 if np.ndim(sample.interface_moment_bus) < 2 else np.shape(sample.interface_moment_bus)[-1]
+        labels = ("M0_bus",) if n_moment == 1 else tuple(f"M0{a}_bus" for a in ("x", "y", "z")[:n_moment])
+        channels.append(Channel("interface_moment_bus", labels, ("N m",) * n_moment, "M0 about the bus centre"))
     channels.append(Channel("system_com", com_labels, ("m",) * n_com, "system mass centre"))
     return ChannelLayout(tuple(channels))
