@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -52,6 +53,8 @@ DEFAULT_COMMAND_LIMITS: Final = {"N": 1000.0, "N m": 100.0, "m": 10.0, "rad": ma
 
 def load(scenario: str | Path | Scenario, horizon_s: float | None = None) -> Scenario:
     """A scenario (a file or a loaded one), with its horizon replaced if asked (checked)."""
+    if not isinstance(scenario, (Scenario, str, os.PathLike)):
+        raise ParameterError("scenario", scenario, "must be a scenario file's path or a loaded Scenario")
     loaded = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
     if horizon_s is None:
         return loaded
@@ -87,7 +90,11 @@ class RewardSpec:
 def _limits(channel: Channel, limit: Sequence[float] | float | None) -> np.ndarray:
     if limit is None:
         return np.array([DEFAULT_COMMAND_LIMITS[u] for u in channel.units])
-    values = np.broadcast_to(np.asarray(limit, dtype=float), (channel.size,)) if np.ndim(limit) == 0 else limit
+    try:
+        array = np.asarray(limit, dtype=float)
+    except (TypeError, ValueError, OverflowError):
+        raise ParameterError("command_limit", limit, "must be a number > 0 or one per axis") from None
+    values = np.broadcast_to(array, (channel.size,)) if array.ndim == 0 else array.reshape(-1)
     if len(values) != channel.size:
         raise ParameterError("command_limit", list(values), f"needs one value per axis ({channel.size})")
     problems = Problems()

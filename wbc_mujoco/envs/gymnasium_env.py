@@ -29,12 +29,15 @@ from gymnasium import spaces
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
+from wbc_mujoco.config.checks import check_count
 from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.envs.actions import batch_of, check_seed
 from wbc_mujoco.envs.core import RewardSpec, Stepper, load
 from wbc_mujoco.errors import UsageError
 
-__all__ = ["DEFAULT_SCENARIOS", "WbcGymEnv", "WbcVectorEnv", "default_scenario"]
+__all__ = ["DEFAULT_SCENARIOS", "MAX_ENVS", "WbcGymEnv", "WbcVectorEnv", "default_scenario"]
+
+MAX_ENVS: Final = 100_000  # simulations in one batch: far more than memory allows for a lattice
 
 _ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_SCENARIOS: Final = {
@@ -111,9 +114,9 @@ class WbcGymEnv(gym.Env):
         return (2.0 * (np.asarray(command) - core.low) / (core.high - core.low) - 1.0).astype(np.float32)
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[dict, dict]:
-        check_seed(seed)  # the package's one line, before Gymnasium's own seeding sees it
-        super().reset(seed=seed)
-        self._core.reset(seed)
+        seeds = check_seed(seed)  # the package's one line, before Gymnasium's own seeding sees it
+        super().reset(seed=None if seeds is None else int(seeds[0]))  # Gymnasium takes a Python int only
+        self._core.reset(seeds)
         return self._obs(), self._core.info(0)
 
     def step(self, action: np.ndarray) -> tuple[dict, float, bool, bool, dict]:
@@ -152,6 +155,7 @@ class WbcVectorEnv(VectorEnv):
         nthread: int = 1,
     ) -> None:
         if variants is None:
+            check_count("num_envs", num_envs, 1, MAX_ENVS)
             base = load(scenario or default_scenario(kind))
             variants = [base] * num_envs
         self._core = _make_core(list(variants), horizon_s, reward, command_limit, nthread)
@@ -177,9 +181,9 @@ class WbcVectorEnv(VectorEnv):
         mask = (options or {}).get("reset_mask")
         if mask is not None and not np.all(mask):
             raise UsageError("the simulations of a batch are reset together: reset_mask must be all True")
-        check_seed(seed[0] if isinstance(seed, list) and seed else seed)
-        super().reset(seed=seed)
-        self._core.reset(seed[0] if isinstance(seed, list) else seed)
+        seeds = check_seed(seed, self.num_envs)  # one for all, or a list of one per simulation
+        super().reset(seed=None if seeds is None else int(seeds[0]))  # Gymnasium takes a Python int only
+        self._core.reset(seeds)
         return self._obs(), self._info()
 
     def step(self, actions: np.ndarray) -> tuple[dict, np.ndarray, np.ndarray, np.ndarray, dict]:

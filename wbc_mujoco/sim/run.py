@@ -11,6 +11,7 @@ import mujoco
 from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.config.simulation import SimulationParams, n_periods
 from wbc_mujoco.controllers.base import Controller
+from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.plants.base import PlantKind
 from wbc_mujoco.references import Reference
 from wbc_mujoco.sensing.oracle import is_oracle
@@ -122,6 +123,8 @@ def run_scenario(
         SimulationDiverged: the run diverged (time, quantity, and the trajectory up to
             then), unless allow_divergence, which returns that trajectory instead.
     """
+    if not isinstance(scenario, Scenario):
+        raise ParameterError("scenario", scenario, "must be a loaded Scenario (wbc_mujoco.load_scenario(path))")
     traj = simulate(
         scenario.plant_kind,
         scenario.plant,
