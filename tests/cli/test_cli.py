@@ -86,7 +86,7 @@ def test_the_json_metrics_are_the_librarys_numbers(tmp_path: Path) -> None:
     ("args", "fragment"),
     [
         (("run", "missing.toml"), "missing.toml: no such scenario file"),
-        (("run", str(FIG09), "--timestep", "-1"), "--timestep = -1.0: must be a finite number > 0"),
+        (("run", str(FIG09), "--timestep", "-1"), "--timestep = -1.0: must be a finite number from 1e-06 s to 0.1 s"),
         (("run", str(FIG09), "--horizon", "0.0005"), "--horizon = 0.0005: must be a whole number of control periods"),
         (("run", str(FIG09), "--integrator", "leapfrog"), "invalid choice: 'leapfrog'"),
         (("fly",), "invalid choice: 'fly'"),
@@ -106,7 +106,7 @@ def test_bad_input_exits_2_with_one_line(args: tuple[str, ...], fragment: str) -
         (("--plot", "/dev/null/x.png"), "--plot = '/dev/null/x.png': cannot be created: /dev/null is not a directory"),
         (("--rrd", "out/x.txt"), "--rrd = 'out/x.txt': must be a .rrd file"),
         (("--json", "."), "--json = '.': is a directory; give a file path"),
-        (("--rrd", "out/x.rrd", "--rrd-every", "0"), "--rrd-every = 0: must be a whole number of control periods >= 1"),
+        (("--rrd", "out/x.rrd", "--rrd-every", "0"), "--rrd-every = 0: must be an integer from 1 to 1000000000"),
         (("--rrd-every", "5"), "--rrd-every = 5: needs --rrd PATH"),
     ],
 )

@@ -18,14 +18,13 @@ import dataclasses
 import hashlib
 import itertools
 import json
-import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Final
 
 import numpy as np
 
-from wbc_mujoco.config.checks import check_bool, check_count, check_positive
+from wbc_mujoco.config.checks import check_bool, check_count, check_number, check_positive
 from wbc_mujoco.config.parameters import apply_parameters, get_parameter, parameter_names
 from wbc_mujoco.config.scenario import Scenario, load_scenario
 from wbc_mujoco.config.schema import read_toml, suggest
@@ -127,9 +126,7 @@ def _grid(table: Any, base: Scenario, allowed: list[str]) -> tuple[tuple[str, ..
 
 
 def _number(where: str, value: object) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise ParameterError(where, value, "must be a finite number")
-    return float(value)
+    return check_number(where, value)  # the one rule (config/checks.py): 10**400 too, not an OverflowError
 
 
 def _draw(where: str, spec: Any, base_value: Any, n: int, rng: np.random.Generator) -> np.ndarray:

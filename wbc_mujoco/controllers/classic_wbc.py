@@ -21,13 +21,12 @@ is where it was placed one control period earlier (the explicit form of x0 = c).
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
-from wbc_mujoco.config.checks import check_positive
+from wbc_mujoco.config.checks import check_non_negative, check_positive
 from wbc_mujoco.controllers.linear import Layout, LinearForm
 from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.references import Reference
@@ -50,9 +49,7 @@ class PidGains:
 
     def __post_init__(self) -> None:
         for name in ("kp", "ki", "kd"):
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0):
-                raise ParameterError(name, value, "must be a finite number >= 0")
+            check_non_negative(name, getattr(self, name))
 
     @classmethod
     def triple_pole(cls, mass_kg: float, omega_rad_s: float) -> PidGains:
