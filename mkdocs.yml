@@ -62,6 +62,7 @@ nav:
       - Scenario files: scenarios.md
       - JSON summary: json_summary.md
       - Errors and exit codes: errors.md
+      - Input validation: input_validation.md
   - The paper:
       - The paper's cases and the report: paper_cases.md
       - The model and the controller: model.md
