@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -35,6 +36,7 @@ from wbc_mujoco.actuators.kinematic import KinematicActuator
 from wbc_mujoco.config.checks import check_choice, check_non_negative, check_positive
 from wbc_mujoco.config.scenario import Scenario, load_scenario
 from wbc_mujoco.config.simulation import check_horizon
+from wbc_mujoco.envs.actions import batch_of, check_seed
 from wbc_mujoco.errors import ParameterError, Problems, UsageError
 from wbc_mujoco.sensing.channels import Channel, ChannelLayout, command_channel, observation_layout
 from wbc_mujoco.sensing.observation import Observation
@@ -51,6 +53,8 @@ DEFAULT_COMMAND_LIMITS: Final = {"N": 1000.0, "N m": 100.0, "m": 10.0, "rad": ma
 
 def load(scenario: str | Path | Scenario, horizon_s: float | None = None) -> Scenario:
     """A scenario (a file or a loaded one), with its horizon replaced if asked (checked)."""
+    if not isinstance(scenario, (Scenario, str, os.PathLike)):
+        raise ParameterError("scenario", scenario, "must be a scenario file's path or a loaded Scenario")
     loaded = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
     if horizon_s is None:
         return loaded
@@ -86,7 +90,11 @@ class RewardSpec:
 def _limits(channel: Channel, limit: Sequence[float] | float | None) -> np.ndarray:
     if limit is None:
         return np.array([DEFAULT_COMMAND_LIMITS[u] for u in channel.units])
-    values = np.broadcast_to(np.asarray(limit, dtype=float), (channel.size,)) if np.ndim(limit) == 0 else limit
+    try:
+        array = np.asarray(limit, dtype=float)
+    except (TypeError, ValueError, OverflowError):
+        raise ParameterError("command_limit", limit, "must be a number > 0 or one per axis") from None
+    values = np.broadcast_to(array, (channel.size,)) if array.ndim == 0 else array.reshape(-1)
     if len(values) != channel.size:
         raise ParameterError("command_limit", list(values), f"needs one value per axis ({channel.size})")
     problems = Problems()
@@ -154,16 +162,14 @@ class Stepper:
         """The horizon is reached."""
         return self.session.k >= self.n_periods
 
-    def reset(self, seed: int | None = None) -> Observation:
-        self.obs = self.session.reset(seed)
+    def reset(self, seed: int | Sequence[int] | None = None) -> Observation:
+        self.obs = self.session.reset(check_seed(seed, self.nsim))
         self.terminated = np.zeros(self.nsim, dtype=bool)
         return self.obs
 
     def clip(self, command: np.ndarray) -> np.ndarray:
         """(B, n) the command within the bounds (finite; NaN is refused)."""
-        command = np.asarray(command, dtype=float).reshape(self.nsim, self.command.size)
-        if not np.isfinite(command).all():
-            raise UsageError(f"the command must be finite, got {command.tolist()}")
+        command = batch_of(command, self.nsim, self.command.size, "command")
         return np.clip(command, self.low, self.high)
 
     def step(self, command: np.ndarray) -> tuple[Observation, np.ndarray]:
