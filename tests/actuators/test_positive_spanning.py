@@ -108,7 +108,7 @@ def test_three_jets_allocate_without_crashing():
     """The LP's enumeration with no thruster left out of a basis (n - 3 = 0): integer indices."""
     params = _params([(0.1, 0.05, math.pi, 10.0), (-0.1, 0.1, -0.9273, 10.0), (0.1, -0.1, 0.9273, 10.0)])
     unchecked = object.__new__(ThrusterSet)  # the set's own check refuses three jets; the allocator must not crash
-    object.__setattr__(unchecked, "thrusters", tuple(params))
+    object.__setattr__(unchecked, "thrusters", tuple(t.inheriting(10.0, 0.0, 65.0) for t in params))
     allocator = ThrustAllocator(unchecked, frame="bus")
     target = _matrix(params) @ np.array([1.0, 2.0, 3.0])  # inside the attainable set
     result = allocator(target[None, :])

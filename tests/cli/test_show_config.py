@@ -28,14 +28,15 @@ torque = "thrusters"
 max_thrust_n = 22.0
 isp_s = 220.0
 """
-JETS = [("a", (0.3, 0.2), (-1.0, 0.0)), ("b", (-0.3, 0.2), (0.0, -1.0)), ("c", (-0.3, -0.2), (1.0, 0.0))]
+S = 0.7071067811865476  # four jets at the vertices of a tetrahedron in (f_x, f_y, M_z): they positively span
+JETS = [("a", (0.3, -0.2), (S, S)), ("b", (-0.3, 0.2), (-S, -S)), ("c", (-0.3, -0.2), (-S, S))]
 
 
 def test_jets_inherit_the_group_and_a_jets_own_value_is_shown_as_the_files(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     text = THRUSTERS
-    for name, p, d in [*JETS, ("d", (0.3, -0.2), (0.0, 1.0))]:
+    for name, p, d in [*JETS, ("d", (0.3, 0.2), (S, -S))]:
         text += f'[[actuators.thrusters.set]]\nname = "{name}"\nposition_m = [{p[0]}, {p[1]}]\n'
         text += f"direction = [{d[0]}, {d[1]}]\n"
     text += "max_thrust_n = 5.0\n"  # the last jet's own

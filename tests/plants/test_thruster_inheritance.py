@@ -97,11 +97,12 @@ def test_the_propellant_is_the_impulse_over_the_groups_isp() -> None:
 
 
 def test_a_set_made_without_a_group_keeps_the_defaults_and_a_jets_own_value_wins() -> None:
+    # four jets at the vertices of a tetrahedron in (f_x, f_y, M_z): the fewest that positively span
     jets = (
-        ThrusterParams("a", (0.1, 0.1), (-1.0, 0.0)),
-        ThrusterParams("b", (-0.1, 0.1), (0.0, -1.0), isp_s=100.0),
-        ThrusterParams("c", (-0.1, -0.1), (1.0, 0.0)),
-        ThrusterParams("d", (0.1, -0.1), (0.0, 1.0)),
+        ThrusterParams("a", (0.1, -0.1), (0.7071067811865476, 0.7071067811865476)),
+        ThrusterParams("b", (-0.1, 0.1), (-0.7071067811865476, -0.7071067811865476), isp_s=100.0),
+        ThrusterParams("c", (-0.1, -0.1), (-0.7071067811865476, 0.7071067811865476)),
+        ThrusterParams("d", (0.1, 0.1), (0.7071067811865476, -0.7071067811865476)),
     )
     alone = ThrusterSet(jets)
     assert alone.max_thrust_n.tolist() == [10.0] * 4 and alone.isp_s.tolist() == [65.0, 100.0, 65.0, 65.0]
