@@ -7,7 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from wbc_mujoco.analysis.metrics import point_metrics, residual, settling_time
+from wbc_mujoco.analysis.metrics import point_metrics, residual
+from wbc_mujoco.analysis.settling import settling_time
 from wbc_mujoco.plants.planar.targets import rigid_target
 
 DT = 1e-4
@@ -18,7 +19,7 @@ def test_first_order_approach_settles_at_tau_ln_50() -> None:
     tau = 0.7
     t = np.arange(0, 10, DT)
     p = 1 - np.exp(-t / tau)
-    m = point_metrics(t, p, np.array([1.0]))
+    m = point_metrics(t, p, np.array([1.0]), band=0.02)
     assert m.settling_time_s == pytest.approx(tau * math.log(50), abs=2 * DT)
     assert m.overshoot_pct == 0.0
     assert m.final_error == pytest.approx(math.exp(-10 / tau), rel=1e-3)
@@ -30,21 +31,21 @@ def test_second_order_overshoot_formula() -> None:
     wd = wn * math.sqrt(1 - zeta**2)
     t = np.arange(0, 20, DT)
     p = 1 - np.exp(-zeta * wn * t) * (np.cos(wd * t) + zeta / math.sqrt(1 - zeta**2) * np.sin(wd * t))
-    m = point_metrics(t, np.column_stack([p, 2 * p]), np.array([1.0, 2.0]))  # a 2-D point along (1, 2)
+    m = point_metrics(t, np.column_stack([p, 2 * p]), np.array([1.0, 2.0]), band=0.02)  # a 2-D point along (1, 2)
     assert m.overshoot_pct == pytest.approx(100 * math.exp(-zeta * math.pi / math.sqrt(1 - zeta**2)), rel=1e-4)
 
 
 def test_never_settling_and_no_motion() -> None:
     t = np.arange(0, 5, 0.01)
-    assert point_metrics(t, np.sin(t), np.array([1.0])).settling_time_s is None
-    still = point_metrics(t, np.zeros_like(t), np.array([0.0]))
+    assert point_metrics(t, np.sin(t), np.array([1.0]), band=0.02).settling_time_s is None
+    still = point_metrics(t, np.zeros_like(t), np.array([0.0]), band=0.0)  # a manoeuvre that moves nothing
     assert still.settling_time_s is None and still.overshoot_pct is None
 
 
 def test_settling_time_is_after_the_last_excursion() -> None:
     t = np.arange(10.0)
     err = np.array([5, 4, 0.1, 0.1, 3, 0.1, 0.1, 0.1, 0.1, 0.1])
-    assert settling_time(t, err, 1.0) == 5.0
+    assert settling_time(t, err, 1.0, dwell=1.0) == 5.0
 
 
 def test_residual_of_a_sinusoid_is_its_amplitude() -> None:
@@ -68,43 +69,24 @@ def test_small_values_print_their_size_not_zero() -> None:
     assert fmt(None, 1.0, 3, "s") == "never"
 
 
-def test_a_runs_settling_time_is_the_latest_of_its_moving_points() -> None:
-    """One definition for the report, the sweeps and the run's table: every point that moves
-    stays within 2 % of its own move from then on; a point that does not move has no 2 %
-    band and is left out; one that never settles makes the run unsettled."""
-    from wbc_mujoco.analysis.metrics import PointMetrics, run_settling_time
-
-    t = np.arange(0, 10, DT)
-    fast = point_metrics(t, 1 - np.exp(-t / 0.5), np.array([1.0]))
-    slow = point_metrics(t, 1 - np.exp(-t / 1.5), np.array([1.0]))
-    still = point_metrics(t, np.zeros_like(t), np.array([0.0]))
-    never = point_metrics(t, np.sin(t), np.array([1.0]))
-    assert run_settling_time({"bus": fast, "tip": slow}) == pytest.approx(1.5 * math.log(50), abs=2 * DT)
-    assert run_settling_time({"bus": still, "tip": fast}) == fast.settling_time_s
-    assert run_settling_time({"bus": fast, "tip": never}) is None
-    assert run_settling_time({"bus": fast, "tip": slow}, names=["bus"]) == fast.settling_time_s
-    assert run_settling_time({"bus": still}) is None
-    assert isinstance(fast, PointMetrics)
-
-
 def test_the_runs_table_json_and_sweep_row_give_one_settling_time(tmp_path) -> None:  # type: ignore[no-untyped-def]
     """The text table of ``wbc-mujoco run`` prints the JSON's settling_time_s, and a sweep row
-    of the same run carries the same number (Fig. 9 at 4 s: the tips and the bus settle)."""
+    of the same run carries the same number (Fig. 9 at 5 s: the tips and the bus settle by
+    3.3 s and stay inside for the 1 s dwell)."""
     import dataclasses
 
     from conftest import FIG09
 
-    from wbc_mujoco.analysis.metrics import fmt
     from wbc_mujoco.config.scenario import load_scenario
     from wbc_mujoco.plants import plant_kind
     from wbc_mujoco.sim.run import run_scenario
     from wbc_mujoco.sinks.summary import format_table, summarize
     from wbc_mujoco.studies.sweep import _row
 
-    scenario = dataclasses.replace(load_scenario(FIG09), horizon_s=4.0)
+    scenario = dataclasses.replace(load_scenario(FIG09), horizon_s=5.0)
     traj = run_scenario(scenario)
     summary = summarize(scenario, traj, None, 0.0)
     settling = summary["metrics"]["settling_time_s"]
     assert settling == max(summary["metrics"][p]["settling_time_s"] for p in ("bus", "tip_left", "tip_right"))
-    assert f"from {fmt(settling, 1, 3, 's')}" in format_table(summary)
+    assert f"settled at {settling:.3f} s" in format_table(summary)
     assert _row(0, {}, traj, None, plant_kind("spacecraft"))["settling_time_s"] == settling

@@ -11,7 +11,7 @@ from conftest import SCENARIOS
 from wbc_mujoco.analysis.linearise import LinearisedPlant
 from wbc_mujoco.analysis.modes import Mode
 from wbc_mujoco.analysis.stability import analyse, close_loop
-from wbc_mujoco.analysis.verdict import ASYMPTOTICALLY_STABLE, MARGINAL, UNSTABLE, LoopMatrix, classify, judge
+from wbc_mujoco.analysis.verdict import MARGINAL, STABLE, UNSTABLE, LoopMatrix, classify, judge
 from wbc_mujoco.config.scenario import load_scenario
 from wbc_mujoco.controllers.linear import Layout, LinearForm
 from wbc_mujoco.sensing.observation import Observation
@@ -64,10 +64,10 @@ def test_an_undamped_oscillator_is_marginal() -> None:
     assert abs(top.growth_rate_per_s) <= top.growth_rate_error_per_s  # type: ignore[operator]
 
 
-def test_a_damped_oscillator_is_asymptotically_stable_and_a_pumped_one_unstable() -> None:
+def test_a_damped_oscillator_is_stable_and_a_pumped_one_unstable() -> None:
     """Kd = 2 N s/m: sigma ~ -Kd / (2 m) = -1 1/s, far outside its error; Kd < 0 pumps energy."""
     damped = _judge(0.01, kd=2.0)
-    assert damped.verdict == ASYMPTOTICALLY_STABLE
+    assert damped.verdict == STABLE
     assert damped.max_growth_rate_per_s == pytest.approx(-1.0, rel=0.05)
     assert damped.growth_rate_error_per_s < 0.05  # first order in the step: ~ Kd dt
     assert _judge(0.01, kd=-2.0).verdict == UNSTABLE
@@ -78,7 +78,7 @@ def _mode(growth: float, error: float) -> Mode:
 
 
 def test_classify_each_growth_rate_against_its_own_error() -> None:
-    assert classify([_mode(-1e-3, 1e-5), _mode(-0.5, 1e-3)]) == ASYMPTOTICALLY_STABLE
+    assert classify([_mode(-1e-3, 1e-5), _mode(-0.5, 1e-3)]) == STABLE
     assert classify([_mode(-1e-7, 5e-7), _mode(-0.5, 1e-3)]) == MARGINAL
     assert classify([_mode(2e-7, 5e-7)]) == MARGINAL  # growing by less than the analysis can tell
     assert classify([_mode(2e-3, 5e-4), _mode(-1e-7, 5e-7)]) == UNSTABLE
@@ -90,9 +90,9 @@ def test_classify_each_growth_rate_against_its_own_error() -> None:
     ("name", "verdict"),
     [
         ("fig05_force_wbc_k0_200", UNSTABLE),  # +0.046 1/s
-        ("fig07_force_wbc_components_no_f0", ASYMPTOTICALLY_STABLE),  # -1.9e-5 +- 1e-6: slow but damped by the loop
-        ("fig01_ideal_actuator", ASYMPTOTICALLY_STABLE),
-        ("fig03_pid_subcontroller_m0_2", ASYMPTOTICALLY_STABLE),
+        ("fig07_force_wbc_components_no_f0", STABLE),  # -1.9e-5 +- 1e-6: slow but damped by the loop
+        ("fig01_ideal_actuator", STABLE),
+        ("fig03_pid_subcontroller_m0_2", STABLE),
         ("fig03_pid_subcontroller_m0_5", UNSTABLE),
     ],
 )

@@ -63,13 +63,23 @@ def test_an_unstable_loop_that_happens_to_settle_gets_no_bare_settling_time(tmp_
     assert cli("run", str(case)).returncode == EXIT_OK
 
 
-def test_modes_the_bus_sees_within_their_error_are_marginal_without_blame() -> None:
+def test_modes_the_bus_sees_within_their_error_are_marginal_without_blame(tmp_path: Path) -> None:
     """Fig. 9's undamped panels: some marginal modes are seen by the bus, so the verdict does
-    not say the controller cannot damp them; the JSON names the least-damped controlled mode."""
-    result = cli("stability", str(SCENARIOS / "fig09_xy_translation.toml"), "--fail-on-unstable")
+    not say only that the bus cannot see them; its counts are the analysis's, and it says
+    why in words: Table 1's springs have no damping."""
+    out = tmp_path / "s.json"
+    result = cli("stability", str(SCENARIOS / "fig09_xy_translation.toml"), "--fail-on-unstable", "--json", str(out))
     assert result.returncode == EXIT_OK, result.stderr
+    written = json.loads(out.read_text())
+    marginal = written["marginal"]
+    unseen = sum(m["bus_sees"] is False for m in marginal)
+    assert 0 < unseen < len(marginal)
     line = _last(result)
-    assert line.startswith("verdict: marginal (") and "not damped by the controller" not in line
+    assert line.startswith(f"verdict: marginal — {len(marginal)} undamped flexible modes (")
+    assert f"the bus can neither see nor damp {unseen} of them" in line
+    assert f"the controller damps the other {len(marginal) - unseen} too little to measure" in line
+    assert line.endswith("the structure has no damping of its own")
+    assert written["structurally_damped"] is False and written["verdict_line"] == line.removeprefix("verdict: ")
 
 
 def test_a_run_the_analysis_cannot_judge_says_so_last(tmp_path: Path) -> None:
@@ -93,9 +103,12 @@ def test_an_undamped_panel_mode_the_bus_cannot_see_is_marginal_not_damped(tmp_pa
     result = cli("stability", str(case), "--fail-on-unstable", "--json", str(tmp_path / "s.json"))
     assert result.returncode == EXIT_OK, result.stderr
     line = _last(result)
-    assert line.startswith("verdict: marginal — not damped by the controller (") and "bus cannot see" in line
     written = json.loads((tmp_path / "s.json").read_text())
     assert written["verdict"] == "marginal" and all(m["bus_sees"] is False for m in written["marginal"])
+    n = len(written["marginal"])
+    assert line.startswith(f"verdict: marginal — {n} undamped flexible mode{'s' if n > 1 else ''} (")
+    assert "the bus can neither see nor damp" in line and "of them" not in line  # every one of them
+    assert line.endswith("the structure has no damping of its own")
     assert all("participation" in m for m in written["modes"])
 
 

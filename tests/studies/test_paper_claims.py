@@ -13,7 +13,7 @@ import pytest
 from conftest import SCENARIOS
 
 from wbc_mujoco.analysis.stability import analyse
-from wbc_mujoco.analysis.verdict import ASYMPTOTICALLY_STABLE, UNSTABLE
+from wbc_mujoco.analysis.verdict import STABLE, UNSTABLE
 from wbc_mujoco.config.parameters import apply_parameters
 from wbc_mujoco.config.scenario import Scenario, load_scenario
 from wbc_mujoco.plants.chain.metrics import ChainMetrics, chain_metrics
@@ -61,7 +61,7 @@ def test_fig5_force_wbc_k0_threshold_is_the_continuous_models() -> None:
     verdicts = {
         k0: analyse(load_scenario(SCENARIOS / f"fig05_force_wbc_k0_{k0}.toml")).verdict for k0 in (100, 200, 500)
     }  # type: ignore[union-attr]
-    assert verdicts == {100: ASYMPTOTICALLY_STABLE, 200: UNSTABLE, 500: UNSTABLE}
+    assert verdicts == {100: STABLE, 200: UNSTABLE, 500: UNSTABLE}
 
 
 def test_fig6_more_actuator_mass_more_delay_no_instability() -> None:
@@ -74,7 +74,7 @@ def test_fig6_more_actuator_mass_more_delay_no_instability() -> None:
     assert _increasing(rise[1:])  # type: ignore[arg-type]
     assert rise[0] > rise[1]  # type: ignore[operator]
     for m0, m in zip(masses, runs, strict=True):
-        assert analyse(load_scenario(SCENARIOS / f"fig06_force_wbc_m0_{m0}.toml")).verdict == ASYMPTOTICALLY_STABLE  # type: ignore[union-attr]
+        assert analyse(load_scenario(SCENARIOS / f"fig06_force_wbc_m0_{m0}.toml")).verdict == STABLE  # type: ignore[union-attr]
         assert m.settling_time_s is not None and m.settling_time_s < CHAIN_HORIZON_S
 
 

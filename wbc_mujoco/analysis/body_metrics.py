@@ -1,7 +1,8 @@
 """What every spacecraft kind's run metrics share: the points against their rigid targets,
 an attitude (the kind's own type), the commanded effort, the final energy and the bus's
-tracking of r(t); the run's one settling time, the JSON layout and the table's common
-lines. The planar (``plants/planar/metrics.py``) and six-DOF (``plants/spacecraft6/metrics.py``)
+tracking of r(t); the run's one settling (``analysis/settling.py``: the points against 2 % of
+the largest move, the attitude against 2 % of the slew), the JSON layout and the table's
+common lines. The planar (``plants/planar/metrics.py``) and six-DOF (``plants/spacecraft6/metrics.py``)
 kinds add their attitude and what else they have.
 """
 
@@ -12,7 +13,8 @@ from typing import Any, Final
 
 import numpy as np
 
-from wbc_mujoco.analysis.metrics import PointMetrics, Tracking, fmt, point_rows, run_settling_time
+from wbc_mujoco.analysis.metrics import PointMetrics, Tracking, point_rows
+from wbc_mujoco.analysis.settling import Settling
 
 __all__ = ["POINTS", "SpacecraftRunMetrics", "effort"]
 
@@ -40,6 +42,7 @@ class SpacecraftRunMetrics:
         torque_peak_nm, torque_impulse_nms: peak and integral of |M_c| commanded.
         energy_final_j: mechanical energy at the end.
         tracking: |bus - r(t)| while the reference moves.
+        settling: the run's settling against the manoeuvre's bands (``analysis/settling.py``).
     """
 
     points: dict[str, PointMetrics]
@@ -50,6 +53,7 @@ class SpacecraftRunMetrics:
     torque_impulse_nms: float
     energy_final_j: float
     tracking: Tracking
+    settling: Settling
 
     @property
     def furthest(self) -> list[str]:
@@ -58,8 +62,8 @@ class SpacecraftRunMetrics:
 
     @property
     def settling_time_s(self) -> float | None:
-        """The run's 2 % settling time: the latest over the bus and the tips that move."""
-        return run_settling_time(self.points)
+        """The run's settling time: the latest over the bus, the tips and (in a slew) the attitude."""
+        return self.settling.time_s
 
     def as_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {name: p.as_dict("m") for name, p in self.points.items()}
@@ -73,6 +77,7 @@ class SpacecraftRunMetrics:
             energy_final_j=self.energy_final_j,
         )
         out["tracking"] = self.tracking.as_dict()
+        out.update(self.settling.as_dict())
         return out
 
     @staticmethod
@@ -86,6 +91,7 @@ class SpacecraftRunMetrics:
             "torque_impulse_nms": d["torque_impulse_nms"],
             "energy_final_j": d["energy_final_j"],
             "tracking": Tracking(**d["tracking"]),
+            "settling": Settling.from_dict(d),
         }
 
     def table(self, attitude_line: str) -> list[str]:
@@ -99,5 +105,5 @@ class SpacecraftRunMetrics:
             f" torque peak {self.torque_peak_nm:.4g} N m, impulse {self.torque_impulse_nms:.4g} N m s;"
             f" final energy {self.energy_final_j:.3g} J",
             f"  tracking |bus - r| until {tr.until_s:g} s: RMS {tr.rms_m * 1e3:.1f} mm, max {tr.max_m * 1e3:.1f} mm",
-            f"  settled (bus and tips within 2 % of their moves) from {fmt(self.settling_time_s, 1, 3, 's')}",
+            self.settling.line("bus and tips"),
         ]

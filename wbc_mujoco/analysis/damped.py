@@ -14,6 +14,11 @@ loop mode predicts 2.2 s; the least-damped seen mode, a 45 Hz panel mode, 1081 s
 The predicted settling time of a mode decaying at sigma < 0 into the 2 % band is
 ln(50) / |sigma| (= 3.9 / |sigma|): the time its envelope takes from the full move to 2 %
 of it, the worst case of a mode excited at the full move.
+
+Whether the structure damps itself (``structurally_damped``): any damping in the compiled
+model, on a joint (``dof_damping``) or a spring (``tendon_damping``). Without it the only
+damping a flexible mode gets is the controller's, through the bus: a mode the bus cannot
+see is undamped, the reason a marginal verdict gives (``sinks/verdict_text.py``).
 """
 
 from __future__ import annotations
@@ -21,6 +26,8 @@ from __future__ import annotations
 import dataclasses
 import math
 from typing import Any, Final
+
+import numpy as np
 
 from wbc_mujoco.analysis.linearise import FD_STEP
 from wbc_mujoco.analysis.modes import Mode, modes_of
@@ -38,6 +45,7 @@ __all__ = [
     "least_damped_controlled",
     "loop_modes",
     "predicted_settling_s",
+    "structurally_damped",
 ]
 
 SETTLING_DECADES: Final = math.log(50.0)  # e-foldings from the full move to the 2 % band
@@ -97,6 +105,12 @@ def predicted_settling_s(mode: Mode | None) -> float:
     if mode is None or mode.growth_rate_per_s >= 0:
         return math.inf
     return SETTLING_DECADES / -mode.growth_rate_per_s
+
+
+def structurally_damped(scenario: Scenario) -> bool:
+    """The compiled model has damping of its own: on a joint or on a spring (tendon)."""
+    model = scenario.plant_kind.compile(scenario.plant, scenario.simulation)
+    return bool(np.any(model.dof_damping > 0) or np.any(model.tendon_damping > 0))
 
 
 def controlled_record(mode: Mode | None) -> dict[str, Any] | None:

@@ -5,12 +5,10 @@ are built from these.
 Definitions (for a point p with start p0 and target p*, over samples t_0..T):
 
 * Delta = |p* - p0|; final error |p(T) - p*|.
-* 2 % settling time: the first t after which |p - p*| <= 0.02 Delta holds until T
-  (None if it does not hold at T, or if Delta = 0).
-* a run's settling time (``run_settling_time``; the report, the sweeps' ``settling_time_s``
-  and the run's table all use it): the latest 2 % settling time over every point that
-  moves (Delta > 0), so the first t after which every point stays within 2 % of its own
-  move; None if any of them never settles.
+* settling time: the first t after which |p - p*| <= band holds until T, with at least the
+  dwell left (``analysis/settling.py``: the band is 2 % of the manoeuvre's largest move, the
+  same for every point, given by the kind; the run's settling time is the latest over the
+  points and the attitude, ``settling.run_settling``).
 * overshoot % = 100 max(0, max_t ((p - p0) . (p* - p0)) / Delta^2 - 1).
 * residual: max over [T - 5 s, T] of |p - mean p| (the whole run if shorter).
 * rise time: from 10 % to 90 % of the way to the target along p* - p0.
@@ -19,28 +17,26 @@ Definitions (for a point p with start p0 and target p*, over samples t_0..T):
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Final
 
 import numpy as np
 
+from wbc_mujoco.analysis.settling import settling_time
+
 __all__ = [
     "RESIDUAL_WINDOW_S",
-    "SETTLING_FRACTION",
     "PointMetrics",
     "Tracking",
     "fmt",
     "point_metrics",
     "point_rows",
+    "move",
     "residual",
     "rise_time",
-    "run_settling_time",
-    "settling_time",
     "tracking_error",
 ]
 
-SETTLING_FRACTION: Final = 0.02
 RESIDUAL_WINDOW_S: Final = 5.0
 
 
@@ -69,23 +65,10 @@ def _as_points(p: np.ndarray) -> np.ndarray:
     return p[:, None] if p.ndim == 1 else p
 
 
-def settling_time(time_s: np.ndarray, error: np.ndarray, band: float) -> float | None:
-    """First time after which error <= band holds to the end, or None."""
-    if band <= 0 or error[-1] > band:
-        return None
-    outside = np.flatnonzero(error > band)
-    return float(time_s[0]) if outside.size == 0 else float(time_s[outside[-1] + 1])
-
-
-def run_settling_time(points: Mapping[str, PointMetrics], names: Sequence[str] | None = None) -> float | None:
-    """The latest 2 % settling time over the points (all of them unless names are given)
-    that move; None if one of them never settles (or none moves)."""
-    chosen = [points[n] for n in (names if names is not None else list(points))]
-    moving = [p for p in chosen if p.overshoot_pct is not None]  # Delta > 0: overshoot is defined
-    times = [p.settling_time_s for p in moving]
-    if not times or any(t is None for t in times):
-        return None
-    return max(times)  # type: ignore[type-var]
+def move(p: np.ndarray, target: np.ndarray) -> float:
+    """|p* - p0|: how far a point's path p (N,) or (N, d) is to move to its target (d,)."""
+    p = _as_points(p)
+    return float(np.linalg.norm(np.atleast_1d(np.asarray(target, dtype=float)) - p[0]))
 
 
 def residual(time_s: np.ndarray, p: np.ndarray, window_s: float = RESIDUAL_WINDOW_S) -> float:
@@ -95,8 +78,9 @@ def residual(time_s: np.ndarray, p: np.ndarray, window_s: float = RESIDUAL_WINDO
     return float(np.linalg.norm(tail - tail.mean(axis=0), axis=1).max())
 
 
-def point_metrics(time_s: np.ndarray, p: np.ndarray, target: np.ndarray) -> PointMetrics:
-    """Metrics of one point's path p (N,) or (N, d) towards a target (d,)."""
+def point_metrics(time_s: np.ndarray, p: np.ndarray, target: np.ndarray, *, band: float) -> PointMetrics:
+    """Metrics of one point's path p (N,) or (N, d) towards a target (d,), its settling time
+    against the manoeuvre's band (``analysis/settling.py``; the unit of p)."""
     p = _as_points(p)
     target = np.atleast_1d(np.asarray(target, dtype=float))
     p0 = p[0]
@@ -109,7 +93,7 @@ def point_metrics(time_s: np.ndarray, p: np.ndarray, target: np.ndarray) -> Poin
         overshoot = None
     return PointMetrics(
         final_error=float(error[-1]),
-        settling_time_s=settling_time(time_s, error, SETTLING_FRACTION * delta),
+        settling_time_s=settling_time(time_s, error, band),
         overshoot_pct=overshoot,
         residual=residual(time_s, p),
     )

@@ -83,7 +83,7 @@ class StabilityResult:
         max_growth_rate_per_s: largest ln|z| / T over the rest.
         stable: max growth rate below STABLE_TOL_PER_S (docs/numerics.md's ``stable``).
         least_damped: the modes with the largest growth rates.
-        verdict: ``analysis.verdict.VERDICTS`` (None if not judged): asymptotically
+        verdict: ``analysis.verdict.VERDICTS`` (None if not judged): (asymptotically)
             stable, marginal or unstable, each growth rate against its stated error.
         growth_rate_error_per_s: the stated error of the largest growth rate (None if not
             judged).

@@ -13,7 +13,7 @@ xi_k = A xi_(k-1) + B y_k, u_k = C xi_k + D y_k, the closed loop on (x_k, xi_(k-
     [          B H                   A     ]
 
 Its eigenvalues give the modes (``modes.py``). ``analyse`` also judges them
-(``verdict.py``: asymptotically stable, marginal or unstable, each growth rate against its
+(``verdict.py``: stable, marginal or unstable, each growth rate against its
 stated error) from the same loop analysed in physically equivalent ways
 (``equivalent_loops``).
 

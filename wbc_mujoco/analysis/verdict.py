@@ -19,7 +19,13 @@ Then:
 * **unstable**: some mode grows by more than its error (sigma > error);
 * **marginal**: none does, but some mode is within its error of |z| = 1 (|sigma| <= error):
   the analysis cannot tell it from an undamped or slowly growing mode;
-* **asymptotically stable**: every mode decays by more than its error.
+* **stable** (asymptotically): every mode decays by more than its error.
+
+These three words are the project's whole vocabulary for stability, in the text, the JSON,
+the report, the sweep tables and ``compare`` (``stability_word``). An analysis that was not
+judged (sweeps and comparisons skip the three extra analyses) is given the same words from
+its largest growth rate against ``STABLE_TOL_PER_S`` (1e-6 1/s): above it unstable, within
+it of zero marginal, below it stable.
 
 Whether the bus sees a mode: ``bus_visibility`` is the largest |H_j v| / (|H_j| |v|) over
 the controller's measurement rows H_j, v the mode's plant eigenvector, taken from the
@@ -42,11 +48,11 @@ from typing import Final
 
 import numpy as np
 
-from wbc_mujoco.analysis.modes import Mode, StabilityResult, modes_of
+from wbc_mujoco.analysis.modes import STABLE_TOL_PER_S, Mode, StabilityResult, modes_of
 
 __all__ = [
-    "ASYMPTOTICALLY_STABLE",
     "MARGINAL",
+    "STABLE",
     "UNSTABLE",
     "VERDICTS",
     "VISIBILITY_TOL",
@@ -54,13 +60,14 @@ __all__ = [
     "classify",
     "judge",
     "match_errors",
+    "stability_word",
     "visibility",
 ]
 
-ASYMPTOTICALLY_STABLE: Final = "asymptotically stable"
+STABLE: Final = "stable"  # asymptotically: every mode decays by more than its error
 MARGINAL: Final = "marginal"
 UNSTABLE: Final = "unstable"
-VERDICTS: Final = (ASYMPTOTICALLY_STABLE, MARGINAL, UNSTABLE)
+VERDICTS: Final = (STABLE, MARGINAL, UNSTABLE)
 RICHARDSON: Final = 2.0  # sigma(dt) - sigma(0) ~ 2 (sigma(dt) - sigma(dt/2)) for first order
 RESOLVED: Final = 0.5  # |s| T below this: a mode the step resolves (it has a continuous limit)
 VISIBILITY_TOL: Final = 1e-6  # seen modes here are >= 3e-3; round-off gives 1e-9..1e-4
@@ -138,7 +145,19 @@ def classify(modes: Sequence[Mode]) -> str:
         return UNSTABLE
     if any(abs(m.growth_rate_per_s) <= e for m, e in zip(modes, errors, strict=True)):  # type: ignore[operator]
         return MARGINAL
-    return ASYMPTOTICALLY_STABLE
+    return STABLE
+
+
+def stability_word(verdict: str | None, max_growth_rate_per_s: float | None) -> str | None:
+    """stable / marginal / unstable: the judged verdict, else (an analysis not judged) the
+    largest growth rate against ``STABLE_TOL_PER_S``; None where there is no analysis."""
+    if verdict is not None:
+        return verdict
+    if max_growth_rate_per_s is None:
+        return None
+    if max_growth_rate_per_s > STABLE_TOL_PER_S:
+        return UNSTABLE
+    return MARGINAL if max_growth_rate_per_s >= -STABLE_TOL_PER_S else STABLE
 
 
 def _with_visibility(modes: Sequence[Mode], nominal: LoopMatrix, coarse_fd: LoopMatrix) -> list[Mode]:

@@ -8,7 +8,9 @@ with its time and the quantity that failed), 4 the external controller (``run
 partial run is reported and nothing is written, 5 ``view`` found no display, 6 the analysis
 calls the closed loop unstable and ``--fail-on-unstable`` was given (``run``, ``stability``,
 ``sweep``: any of its runs; a marginal loop exits 0; ``tune``: its suggestion does not
-settle), 130 interrupted (Ctrl-C). ``--debug`` shows the traceback instead of the one-line message.
+settle), 7 the run did not settle within its horizon and ``--fail-on-unsettled`` was given
+(``run``; ``docs/settling_and_verdicts.md``), 130 interrupted (Ctrl-C). ``--debug`` shows the
+traceback instead of the one-line message.
 """
 
 from __future__ import annotations
@@ -34,6 +36,7 @@ from wbc_mujoco.cli.status import (
     EXIT_NO_DISPLAY,
     EXIT_OK,
     EXIT_STALE,
+    EXIT_UNSETTLED,
     EXIT_UNSTABLE,
 )
 from wbc_mujoco.config.simulation import INTEGRATORS
@@ -50,6 +53,7 @@ __all__ = [
     "EXIT_NO_DISPLAY",
     "EXIT_OK",
     "EXIT_STALE",
+    "EXIT_UNSETTLED",
     "EXIT_UNSTABLE",
     "build_parser",
     "check_output_path",
@@ -102,6 +106,11 @@ def build_parser() -> argparse.ArgumentParser:
         help="print every effective parameter and its source (file, default, derived, inherited) and stop",
     )
     _fail_on_unstable(run)
+    run.add_argument(
+        "--fail-on-unsettled",
+        action="store_true",
+        help=f"exit {EXIT_UNSETTLED} when the run does not settle within its horizon (docs/settling_and_verdicts.md)",
+    )
     add_progress(run)
     drive.add_arguments(run)
     run.set_defaults(func=commands.run)

@@ -10,7 +10,7 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from wbc_mujoco.analysis.damped import controlled_record, least_damped_controlled
+from wbc_mujoco.analysis.damped import controlled_record, least_damped_controlled, structurally_damped
 from wbc_mujoco.analysis.gain_check import GainCheck, check_gains
 from wbc_mujoco.analysis.loops import scenario_loops
 from wbc_mujoco.analysis.margins import frequency_response, margins_of
@@ -19,7 +19,7 @@ from wbc_mujoco.analysis.sanity import scenario_warnings, settling_warning
 from wbc_mujoco.analysis.stability import Shared, analyse
 from wbc_mujoco.cli import drive
 from wbc_mujoco.cli.progress import progress_bar
-from wbc_mujoco.cli.status import EXIT_BAD_INPUT, EXIT_DIVERGED, EXIT_OK, EXIT_STALE, EXIT_UNSTABLE
+from wbc_mujoco.cli.status import EXIT_BAD_INPUT, EXIT_DIVERGED, EXIT_OK, EXIT_STALE, EXIT_UNSETTLED, EXIT_UNSTABLE
 from wbc_mujoco.config.scenario import Scenario, load_scenario
 from wbc_mujoco.config.simulation import check_horizon
 from wbc_mujoco.errors import ParameterError, SimulationDiverged
@@ -30,7 +30,7 @@ from wbc_mujoco.sinks import RECORDED_DRAWINGS, recorder
 from wbc_mujoco.sinks.margins_text import margin_lines
 from wbc_mujoco.sinks.resolved import format_resolved, resolved
 from wbc_mujoco.sinks.summary import format_stability, format_table, summarize
-from wbc_mujoco.sinks.verdict_text import is_unstable, mode_text, verdict_line
+from wbc_mujoco.sinks.verdict_text import is_unsettled, is_unstable, mode_text, verdict_line
 
 __all__ = ["check_output_path", "models", "report", "run", "stability", "sweep"]
 
@@ -153,7 +153,8 @@ def run(args: argparse.Namespace) -> int:
     wall = time.perf_counter() - start
     if traj.meta.get("engine_note"):
         print(f"note: {scenario.id}: ran the Python loop: {traj.meta['engine_note']}", file=sys.stderr)
-    summary = summarize(scenario, traj, analysis, wall, warnings, modes, controlled_record(controlled))
+    damped = None if analysis is None else structurally_damped(scenario)
+    summary = summarize(scenario, traj, analysis, wall, warnings, modes, controlled_record(controlled), damped)
     summary["run"].update(extra)
     if check is not None:
         summary["gain_check"] = check.as_dict()
@@ -197,7 +198,9 @@ def run(args: argparse.Namespace) -> int:
         return EXIT_DIVERGED
     if failed:
         return EXIT_BAD_INPUT
-    return EXIT_UNSTABLE if args.fail_on_unstable and is_unstable(summary["stability"]) else EXIT_OK
+    if args.fail_on_unstable and is_unstable(summary["stability"]):
+        return EXIT_UNSTABLE
+    return EXIT_UNSETTLED if args.fail_on_unsettled and is_unsettled(summary["metrics"]) else EXIT_OK
 
 
 def stability(args: argparse.Namespace) -> int:
@@ -216,9 +219,11 @@ def stability(args: argparse.Namespace) -> int:
     result = analysis.as_dict()
     modes = describe_modes(scenario, analysis)
     damped = controlled_record(controlled)
+    own_damping = structurally_damped(scenario)
     if args.json:
         record = {"scenario": scenario.id, **result, "modes": modes, "least_damped_controlled": damped}
-        write_json(args.json, {**record, "margins": margins})
+        record["verdict_line"] = verdict_line(result, modes, structurally_damped=own_damping).removeprefix("verdict: ")
+        write_json(args.json, {**record, "margins": margins, "structurally_damped": own_damping})
     if args.plot:
         from wbc_mujoco.sinks.margins_figure import write_margins_figure  # matplotlib only when asked
 
@@ -235,7 +240,7 @@ def stability(args: argparse.Namespace) -> int:
             f"   {seen}{mode_text(mode)}"
         )
     print("\n".join(margin_lines(margins)))
-    print(verdict_line(result, modes))
+    print(verdict_line(result, modes, structurally_damped=own_damping))
     return EXIT_UNSTABLE if args.fail_on_unstable and is_unstable(result) else EXIT_OK
 
 

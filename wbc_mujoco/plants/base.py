@@ -60,7 +60,7 @@ class Metrics(Protocol):
 
     @property
     def settling_time_s(self) -> float | None:
-        """The run's 2 % settling time (``analysis.metrics.run_settling_time``: every point)."""
+        """The run's settling time (``analysis/settling.py``: against the manoeuvre's bands, with the dwell)."""
         ...
 
     def as_dict(self) -> dict[str, Any]:

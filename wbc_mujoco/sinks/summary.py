@@ -11,7 +11,15 @@ from wbc_mujoco.analysis.stability import StabilityResult
 from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.plants import plant_kind
 from wbc_mujoco.sim.trajectory import Trajectory
-from wbc_mujoco.sinks.verdict_text import TRANSIENT_NOTE, described_mode, is_unstable, mode_text, verdict_line
+from wbc_mujoco.sinks.verdict_text import (
+    TRANSIENT_NOTE,
+    described_mode,
+    is_unstable,
+    marginal_reason,
+    mode_text,
+    verdict_line,
+    verdict_word,
+)
 
 __all__ = ["controller_record", "format_stability", "format_table", "run_record", "summarize"]
 
@@ -57,11 +65,18 @@ def summarize(
     warnings: list[str] | None = None,
     modes: list[dict[str, Any]] | None = None,
     controlled: dict[str, Any] | None = None,
+    structurally_damped: bool | None = None,
 ) -> dict[str, Any]:
-    """``{"scenario", "stable", "verdict", "max_growth_rate_per_s", "metrics", "stability",
-    "modes", "controller", "pointing", "run"}`` (see docs/json_summary.md; ``pointing``: the
-    ECSS indices after the manoeuvre, ``analysis.pointing``, outside the regression
-    baseline's record like ``modes``).
+    """``{"scenario", "stable", "verdict", "settled", "verdict_line", "marginal_reason",
+    "max_growth_rate_per_s", "metrics", "stability", "modes", "least_damped_controlled",
+    "structurally_damped", "controller", "pointing", "run"}`` (docs/json_summary.md,
+    docs/settling_and_verdicts.md; ``pointing``: the ECSS indices after the manoeuvre,
+    ``analysis.pointing``, outside the regression baseline's record like ``modes``).
+
+    ``verdict`` is the one word (stable, marginal, unstable); ``settled`` whether the run
+    settled within its horizon (``analysis/settling.py``; null where it diverged);
+    ``verdict_line`` the last line ``wbc-mujoco run`` prints, without its ``verdict: ``;
+    ``marginal_reason`` the words of a marginal verdict (null otherwise).
 
     ``modes`` are the reported modes with the coordinates taking part
     (``analysis.participation.describe_modes``); a block of their own beside ``stability``,
@@ -72,18 +87,28 @@ def summarize(
     controller without a linear form has no analysis: ``stable``, ``verdict`` and
     ``stability`` are null.
     """
+    st = None if stability is None else stability.as_dict()
+    metrics = None if traj.diverged else scenario.plant_kind.metrics(traj).as_dict()
+    run = {**run_record(scenario, traj, wall_time_s), "warnings": list(warnings or [])}
+    word = verdict_word(st)
+    reason = marginal_reason(st, modes, structurally_damped) if st is not None and word == "marginal" else ""
+    line = verdict_line(st, modes, run, metrics=metrics, controlled=controlled, structurally_damped=structurally_damped)
     return {
         "scenario": scenario.id,
         "stable": None if stability is None else stability.stable,
-        "verdict": None if stability is None else stability.verdict,
+        "verdict": word,
+        "settled": None if metrics is None else metrics["settled"],
+        "verdict_line": line.removeprefix("verdict: "),
+        "marginal_reason": reason or None,
         "max_growth_rate_per_s": None if stability is None else stability.max_growth_rate_per_s,
-        "metrics": None if traj.diverged else scenario.plant_kind.metrics(traj).as_dict(),
-        "stability": None if stability is None else stability.as_dict(),
+        "metrics": metrics,
+        "stability": st,
         "modes": modes,
         "least_damped_controlled": controlled,
+        "structurally_damped": structurally_damped,
         "controller": controller_record(scenario),
         "pointing": run_pointing(scenario, traj, stability),
-        "run": {**run_record(scenario, traj, wall_time_s), "warnings": list(warnings or [])},
+        "run": run,
     }
 
 
@@ -94,9 +119,10 @@ def format_stability(
     taking part where ``modes`` describes them) and, where judged, the three-way verdict."""
     if st is None:
         return ["  closed loop: not analysed (the controller has no linear form)"]
-    verdict = "stable" if st["stable"] else "UNSTABLE"
+    word = verdict_word(st)
+    shown = "UNSTABLE" if word == "unstable" else word
     lines = [
-        f"  closed loop: {verdict}, max growth rate {st['max_growth_rate_per_s']:+.4g} 1/s "
+        f"  closed loop: {shown}, max growth rate {st['max_growth_rate_per_s']:+.4g} 1/s "
         f"({st['n_states']} states, {st['invariants_removed']} exact invariants removed)"
     ]
     for mode in st["least_damped"][:3]:
@@ -171,7 +197,16 @@ def format_table(summary: dict[str, Any]) -> str:
     if summary.get("controller"):
         lines.append(_controller_line(summary["controller"]))
     lines += format_stability(summary["stability"], summary.get("modes"), summary.get("least_damped_controlled"))
-    lines.append(verdict_line(summary["stability"], summary.get("modes"), run))
+    lines.append(
+        verdict_line(
+            summary["stability"],
+            summary.get("modes"),
+            run,
+            metrics=m,
+            controlled=summary.get("least_damped_controlled"),
+            structurally_damped=summary.get("structurally_damped"),
+        )
+    )
     return "\n".join(lines)
 
 

@@ -1,7 +1,8 @@
 """Typed metrics of a 1-D chain run (the JSON summary's ``metrics``).
 
 Points: the actuator and every mass, each against its rest position moved by the final
-reference, with its rise time; the interface force f0, the force the actuator exerts on the
+reference, with its rise time, and settling against 2 % of the largest move (a chain has no
+attitude: ``analysis/settling.py``); the interface force f0, the force the actuator exerts on the
 chain through the first spring, for every actuator (the kinematic one included): int f0 dt
 (the chain's momentum, zero at rest), its peak |f0| and int |f0| dt; the peak and impulse of
 the motor's commanded force (none for the kinematic actuator, which has no motor: its
@@ -15,7 +16,8 @@ from typing import Any
 
 import numpy as np
 
-from wbc_mujoco.analysis.metrics import PointMetrics, fmt, point_metrics, point_rows, rise_time, run_settling_time
+from wbc_mujoco.analysis.metrics import PointMetrics, move, point_metrics, point_rows, rise_time
+from wbc_mujoco.analysis.settling import Settling, band_of, run_settling
 from wbc_mujoco.sim.trajectory import Trajectory
 
 __all__ = ["ChainMetrics", "chain_metrics"]
@@ -34,6 +36,7 @@ class ChainMetrics:
         force_peak_n, force_impulse_ns: of |the motor's commanded force| (None for the
             ideal actuator, which has no motor).
         energy_final_j, energy_peak_j: mechanical energy at the end, and its peak.
+        settling: the run's settling against 2 % of the largest move.
     """
 
     points: dict[str, PointMetrics]
@@ -45,6 +48,7 @@ class ChainMetrics:
     force_impulse_ns: float | None
     energy_final_j: float
     energy_peak_j: float
+    settling: Settling
 
     @property
     def furthest(self) -> list[str]:
@@ -53,8 +57,8 @@ class ChainMetrics:
 
     @property
     def settling_time_s(self) -> float | None:
-        """The run's 2 % settling time: the latest over the actuator and every mass."""
-        return run_settling_time(self.points)
+        """The run's settling time: the latest over the actuator and every mass."""
+        return self.settling.time_s
 
     def as_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {}
@@ -70,6 +74,7 @@ class ChainMetrics:
             energy_final_j=self.energy_final_j,
             energy_peak_j=self.energy_peak_j,
         )
+        out.update(self.settling.as_dict())
         return out
 
     @classmethod
@@ -85,6 +90,7 @@ class ChainMetrics:
             force_impulse_ns=d["force_impulse_ns"],
             energy_final_j=d["energy_final_j"],
             energy_peak_j=d["energy_peak_j"],
+            settling=Settling.from_dict(d),
         )
 
     def lines(self) -> list[str]:
@@ -96,7 +102,7 @@ class ChainMetrics:
         )
         return [
             *point_rows(self.points, self.rise_time_s),
-            f"  settled (every point within 2 % of its move) from {fmt(self.settling_time_s, 1, 3, 's')}",
+            self.settling.line("every point"),
             f"  {force}f0 on the chain: peak {self.f0_peak_n:.3f} N, int |f0| dt {self.f0_abs_impulse_ns:.3f} N s,"
             f" int f0 dt {self.f0_impulse_ns:+.3g} N s; final energy {self.energy_final_j:.3g} J",
         ]
@@ -111,11 +117,10 @@ def chain_metrics(traj: Trajectory) -> ChainMetrics:
         "actuator": traj.truth["actuator_x"],
         **{f"m{i + 1}": traj.truth["mass_x"][:, i] for i in range(traj.truth["mass_x"].shape[1])},
     }
-    points, rise = {}, {}
-    for (name, p), x_rest in zip(paths.items(), rest, strict=True):
-        target = np.array([x_rest + r_final])
-        points[name] = point_metrics(t, p, target)
-        rise[name] = rise_time(t, p, target)
+    targets = {name: np.array([x_rest + r_final]) for name, x_rest in zip(paths, rest, strict=True)}
+    band = band_of(move(p, targets[name]) for name, p in paths.items())
+    points = {name: point_metrics(t, p, targets[name], band=band) for name, p in paths.items()}
+    rise = {name: rise_time(t, p, targets[name]) for name, p in paths.items()}
     f0 = traj.interface[:, 0]
     trapezoid = 0.5 * traj.period_s
     force_peak = force_impulse = None
@@ -133,4 +138,5 @@ def chain_metrics(traj: Trajectory) -> ChainMetrics:
         force_impulse_ns=force_impulse,
         energy_final_j=float(traj.truth["energy_j"][-1]),
         energy_peak_j=float(traj.truth["energy_j"].max()),
+        settling=run_settling([p.settling_time_s for p in points.values()], band_m=band, band_rad=None, time_s=t),
     )

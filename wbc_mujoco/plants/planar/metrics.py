@@ -13,7 +13,8 @@ from typing import Any
 import numpy as np
 
 from wbc_mujoco.analysis.body_metrics import POINTS, SpacecraftRunMetrics, effort
-from wbc_mujoco.analysis.metrics import fmt, point_metrics, residual, tracking_error
+from wbc_mujoco.analysis.metrics import fmt, move, point_metrics, residual, tracking_error
+from wbc_mujoco.analysis.settling import band_of, run_settling
 from wbc_mujoco.plants.planar.hardware_metrics import ThrusterMetrics, WheelMetrics, thruster_metrics, wheel_metrics
 from wbc_mujoco.plants.planar.targets import rigid_target, tip_positions
 from wbc_mujoco.sim.trajectory import Trajectory
@@ -86,10 +87,11 @@ class SpacecraftMetrics(SpacecraftRunMetrics):
 
 
 def attitude_metrics(traj: Trajectory) -> AttitudeMetrics:
+    """theta against its final reference; its settling against 2 % of the slew (none without one)."""
     t, theta, ref = traj.time_s, traj.position[:, 2], traj.reference[:, 2]
     settling, overshoot = None, None
     if ref[-1] != theta[0]:
-        rotation = point_metrics(t, theta, np.array([ref[-1]]))
+        rotation = point_metrics(t, theta, np.array([ref[-1]]), band=band_of([ref[-1] - theta[0]]))
         settling, overshoot = rotation.settling_time_s, rotation.overshoot_pct
     return AttitudeMetrics(
         final_error_rad=float(theta[-1] - ref[-1]),
@@ -107,12 +109,20 @@ def spacecraft_metrics(traj: Trajectory) -> SpacecraftMetrics:
     bus0 = bus[0]
     final_ref = traj.reference[-1]
     paths = {"bus": bus, **tip_positions(traj)}
+    targets = {name: rigid_target(p[0], bus0, final_ref) for name, p in paths.items()}
+    band_m = band_of(move(p, targets[name]) for name, p in paths.items())
+    points = {name: point_metrics(t, p, targets[name], band=band_m) for name, p in paths.items()}
+    attitude = attitude_metrics(traj)
+    slews = attitude.overshoot_pct is not None
+    times = [p.settling_time_s for p in points.values()] + ([attitude.settling_time_s] if slews else [])
+    band_rad = band_of([traj.reference[-1, 2] - traj.position[0, 2]]) if slews else None
     return SpacecraftMetrics(
-        points={name: point_metrics(t, p, rigid_target(p[0], bus0, final_ref)) for name, p in paths.items()},
-        attitude=attitude_metrics(traj),
+        points=points,
+        attitude=attitude,
         **effort(np.linalg.norm(traj.command[:, :2], axis=1), np.abs(traj.command[:, 2]), dt),
         energy_final_j=float(traj.truth["energy_j"][-1]),
         tracking=tracking_error(t, bus, traj.reference[:, :2]),
+        settling=run_settling(times, band_m=band_m, band_rad=band_rad, time_s=t),
         thrusters=thruster_metrics(traj),
         wheel=wheel_metrics(traj),
     )

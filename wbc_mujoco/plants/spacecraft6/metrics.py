@@ -4,7 +4,8 @@ Points: the bus and each panel tip (3-D), against their rigid targets (``targets
 Attitude, on SO(3): the error e(t) = the rotation vector of q_f^-1 q(t) in world axes,
 q_f = exp(r_f) the final reference; the final error is reported as an angle |e(T)| and
 an axis e(T) / |e(T)|. For a slew (e(0) != 0) the settling time is the first t after which
-|e| <= 2 % of the slew angle |e(0)| holds, and the overshoot is 100 max(0, max_t
+|e| <= 2 % of the slew angle |e(0)| holds, with the dwell left (``analysis/settling.py``; the
+points against 2 % of the largest move of any of them), and the overshoot is 100 max(0, max_t
 -e.e(0) / |e(0)|^2): for a slew about a fixed axis these are the planar theta metrics. The
 peak deviation is the largest angle between q(t) and the moving reference q_ref(t). Effort:
 peak and impulse of |f_c| and |M_c| (3-vectors); the final energy; the bus's tracking of
@@ -19,7 +20,8 @@ from typing import Any, Final
 import numpy as np
 
 from wbc_mujoco.analysis.body_metrics import POINTS, SpacecraftRunMetrics, effort
-from wbc_mujoco.analysis.metrics import SETTLING_FRACTION, fmt, point_metrics, residual, settling_time, tracking_error
+from wbc_mujoco.analysis.metrics import fmt, move, point_metrics, residual, tracking_error
+from wbc_mujoco.analysis.settling import band_of, run_settling, settling_time
 from wbc_mujoco.controllers.so3 import attitude_error_world, quat_exp
 from wbc_mujoco.plants.spacecraft6.targets import rigid_target
 from wbc_mujoco.sim.trajectory import Trajectory
@@ -99,7 +101,7 @@ def attitude_metrics(traj: Trajectory) -> Attitude6Metrics:
     slew = float(angle[0])  # from the start to the final reference
     settling, overshoot = None, None
     if slew > 0.0:
-        settling = settling_time(t, angle, SETTLING_FRACTION * slew)
+        settling = settling_time(t, angle, band_of([slew]))
         overshoot = 100.0 * max(0.0, float((error @ -error[0]).max()) / slew**2)
     final = float(angle[-1])
     return Attitude6Metrics(
@@ -119,12 +121,21 @@ def spacecraft6_metrics(traj: Trajectory) -> Spacecraft6Metrics:
     bus0 = bus[0]
     final_ref = traj.reference[-1]
     paths = {"bus": bus, **{name: traj.truth[name] for name in POINTS[1:] if name in traj.truth}}
+    targets = {name: rigid_target(p[0], bus0, final_ref) for name, p in paths.items()}
+    band_m = band_of(move(p, targets[name]) for name, p in paths.items())
+    points = {name: point_metrics(t, p, targets[name], band=band_m) for name, p in paths.items()}
+    attitude = attitude_metrics(traj)
+    slews = attitude.overshoot_pct is not None
+    times = [p.settling_time_s for p in points.values()] + ([attitude.settling_time_s] if slews else [])
+    start = traj.truth["bus_qpos"][:1, 3:7]
+    slew = float(np.linalg.norm(attitude_error_world(quat_exp(final_ref[3:6])[None, :], start)))
     force = np.linalg.norm(traj.command[:, :3], axis=1)
     torque = np.linalg.norm(traj.command[:, 3:6], axis=1)
     return Spacecraft6Metrics(
-        points={name: point_metrics(t, p, rigid_target(p[0], bus0, final_ref)) for name, p in paths.items()},
-        attitude=attitude_metrics(traj),
+        points=points,
+        attitude=attitude,
         **effort(force, torque, dt),
         energy_final_j=float(traj.truth["energy_j"][-1]),
         tracking=tracking_error(t, bus, traj.reference[:, :3]),
+        settling=run_settling(times, band_m=band_m, band_rad=band_of([slew]) if slews else None, time_s=t),
     )
