@@ -30,8 +30,9 @@ def test_run_writes_the_summary_the_recording_and_the_figure(tmp_path: Path, cap
     args += ["--rrd", str(out / "s.rrd"), "--plot", str(out / "s.png")]
     assert cli.main(args) == 0
     text = capsys.readouterr().out
-    assert "tip_right" in text and "closed loop: stable" in text
     summary = json.loads((out / "s.json").read_text())
+    # one word for the loop in the text and the JSON: Table 1's undamped panels make it marginal
+    assert "tip_right" in text and f"closed loop: {summary['verdict']}, " in text and summary["verdict"] == "marginal"
     assert summary["run"]["kind"] == "spacecraft6" and summary["stable"] is True
     attitude = summary["metrics"]["attitude"]
     assert set(attitude) == {

@@ -13,11 +13,20 @@ import numpy as np
 import pytest
 from conftest import SCENARIOS, png_size, quick_fig09
 
+from wbc_mujoco.analysis.settling import SETTLING_FRACTION
 from wbc_mujoco.analysis.stability import analyse
 from wbc_mujoco.cli import EXIT_OK, main
 from wbc_mujoco.config.compare import Compare, load_compare
 from wbc_mujoco.sim.run import simulate
-from wbc_mujoco.studies.compare import compare_json, compare_metrics, run_compare, run_robustness
+from wbc_mujoco.studies.compare import (
+    P95_MIN_RUNS,
+    compare_json,
+    compare_metrics,
+    p95_is_max,
+    run_compare,
+    run_nominal,
+    run_robustness,
+)
 
 CHAIN = f"""base = "{SCENARIOS / "fig05_force_wbc_k0_50.toml"}"
 horizon_s = 30.0
@@ -42,6 +51,8 @@ seed = 4
 """
 METRIC_KEYS = {
     "settling_time_s",
+    "settling_after_reference_s",
+    "stability",
     "residual_m",
     "force_peak_n",
     "force_impulse_ns",
@@ -66,7 +77,7 @@ def chain_outcome(chain_compare: Compare):  # type: ignore[no-untyped-def]
 
 def test_the_json_has_exactly_the_issues_layout(chain_outcome) -> None:  # type: ignore[no-untyped-def]
     report = json.loads(json.dumps(compare_json(chain_outcome)))
-    assert set(report) == {"scenario", "controllers", "time_optimal_s", "robustness", "margins"}
+    assert set(report) == {"scenario", "controllers", "time_optimal_s", "reference_end_s", "bound_s", "robustness", "margins"}
     assert list(report["margins"]) == list(report["controllers"])
     for name, worst in report["margins"].items():  # every controller here has a linear form
         assert worst["delay_s"] > 0 and worst["modulus_db"] >= 0, name
@@ -75,7 +86,7 @@ def test_the_json_has_exactly_the_issues_layout(chain_outcome) -> None:  # type:
     for metrics in report["controllers"].values():
         assert set(metrics) == METRIC_KEYS
     for summary in report["robustness"].values():
-        assert set(summary) == {"settling_time_s", "stable_fraction", "residual_m"}
+        assert set(summary) == {"runs", "p95_is_max", "settling_time_s", "stable_fraction", "residual_m"}
         assert set(summary["settling_time_s"]) == set(summary["residual_m"]) == {"p50", "p95", "max"}
 
 
@@ -84,6 +95,8 @@ def test_the_bound_is_the_rigid_closed_form(chain_outcome) -> None:  # type: ign
     report = compare_json(chain_outcome)
     force = report["controllers"]["force_wbc"]["force_peak_n"]
     assert report["time_optimal_s"] == pytest.approx(2 * math.sqrt(1.0 * 52.0 / force), rel=1e-12)
+    assert report["reference_end_s"] == 2.0  # the base's 1 m ramp over 2 s
+    assert report["bound_s"] == max(report["time_optimal_s"], 2.0)
 
 
 def test_quantiles_are_the_empirical_ones(chain_outcome) -> None:  # type: ignore[no-untyped-def]
@@ -95,6 +108,8 @@ def test_quantiles_are_the_empirical_ones(chain_outcome) -> None:  # type: ignor
             for label, p in (("p50", 50), ("p95", 95), ("max", 100)):
                 v = values[math.ceil(p * len(values) / 100) - 1]
                 assert report["robustness"][name][key][label] == (None if math.isinf(v) else v)
+            assert report["robustness"][name]["p95_is_max"]  # 3 runs: the p95 is the largest
+            assert report["robustness"][name][key]["p95"] == report["robustness"][name][key]["max"]
         assert report["robustness"][name]["stable_fraction"] == sum(r["stable"] for r in rows) / len(rows)
 
 
@@ -173,7 +188,41 @@ def test_the_command_end_to_end(chain_compare: Compare, tmp_path: Path, capsys: 
     assert set(report["controllers"]) == {"force_wbc", "pd_notch", "lqr"}
     assert png_size(png) == (1200, 560)  # 12 in x 2 panels of 2.8 in, at 100 dpi
     text = capsys.readouterr().out
-    assert "rigid time-optimal bound with the peak |f| of force_wbc" in text and "robustness" in text
+    assert "rigid time-optimal with the peak |f| of force_wbc" in text and "robustness" in text
     bound = report["time_optimal_s"]
-    assert f"{bound:.3g} s" in text
+    assert f"{bound:.3g} s" in text and f"bound for the manoeuvre flown: {report['bound_s']:.3g} s" in text
     assert np.isfinite(bound)
+    assert "p95 =max: over 1 runs" in text  # one run: its p95 is its only value
+
+
+def test_p95_is_marked_the_maximum_exactly_when_it_is() -> None:
+    """numpy's inverted-CDF p95 of n distinct values is the largest for n < 20, not beyond."""
+    for n in range(1, 60):
+        largest = np.percentile(np.arange(n, dtype=float), 95, method="inverted_cdf") == n - 1
+        assert p95_is_max(n) == bool(largest), n
+    assert not p95_is_max(P95_MIN_RUNS) and p95_is_max(P95_MIN_RUNS - 1)
+
+
+def test_the_bound_is_for_the_reference_flown(tmp_path: Path) -> None:
+    """The chain's 1 m move as a 20 s ramp: the rigid bang-bang bound (about 4.5 s with the WBC's
+    peak) says nothing of a manoeuvre whose command takes 20 s; the bound for it is the
+    reference's end, and the WBC, which follows the reference, is not inside the 2 % band
+    before the reference is (at 98 % of its ramp)."""
+    slow = tmp_path / "slow.toml"
+    text = (SCENARIOS / "fig05_force_wbc_k0_50.toml").read_text(encoding="utf-8")
+    slow.write_text(text.replace("duration_s = 2.0", "duration_s = 20.0"), encoding="utf-8")
+    path = tmp_path / "c.toml"
+    path.write_text(
+        f'base = "{slow}"\nhorizon_s = 60.0\n[controllers.force_wbc]\ntype = "force_wbc"\nk0_n_per_m = 50.0\n',
+        encoding="utf-8",
+    )
+    spec = load_compare(path)
+    nominal = run_nominal(spec, "force_wbc")
+    from wbc_mujoco.studies.compare import CompareOutcome
+
+    report = compare_json(CompareOutcome(spec, {"force_wbc": nominal}, {"force_wbc": []}))
+    assert report["reference_end_s"] == 20.0
+    assert report["time_optimal_s"] < 20.0 and report["bound_s"] == 20.0
+    m = nominal["metrics"]
+    assert m["settling_time_s"] >= (1 - SETTLING_FRACTION) * 20.0
+    assert m["settling_after_reference_s"] == pytest.approx(max(0.0, m["settling_time_s"] - 20.0), abs=1e-12)

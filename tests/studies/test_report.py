@@ -9,6 +9,7 @@ import numpy as np
 from conftest import SCENARIOS
 
 from wbc_mujoco.analysis.metrics import PointMetrics, Tracking
+from wbc_mujoco.analysis.settling import run_settling
 from wbc_mujoco.analysis.stability import StabilityResult
 from wbc_mujoco.config.claims import PaperClaim
 from wbc_mujoco.config.scenario import load_scenario
@@ -32,6 +33,12 @@ def _point(error: float, settling: float | None) -> PointMetrics:
     return PointMetrics(final_error=error, settling_time_s=settling, overshoot_pct=1.0, residual=0.0)
 
 
+def _settling(points: dict[str, PointMetrics]):  # type: ignore[no-untyped-def]
+    """The run's settling of hand-made points (a 40 s run, a 1 m move)."""
+    times = [p.settling_time_s for p in points.values()]
+    return run_settling(times, band_m=0.02, band_rad=None, time_s=np.array([0.0, 40.0]))
+
+
 def _spacecraft(points: dict[str, PointMetrics], attitude_rad: float) -> SpacecraftMetrics:
     return SpacecraftMetrics(
         points=points,
@@ -42,6 +49,7 @@ def _spacecraft(points: dict[str, PointMetrics], attitude_rad: float) -> Spacecr
         torque_impulse_nms=0.0,
         energy_final_j=0.0,
         tracking=Tracking(0.0, 0.0, 0.0),
+        settling=_settling(points),
     )
 
 
@@ -56,6 +64,7 @@ def _chain(points: dict[str, PointMetrics]) -> ChainMetrics:
         force_impulse_ns=1.0,
         energy_final_j=0.0,
         energy_peak_j=1.0,
+        settling=_settling(points),
     )
 
 

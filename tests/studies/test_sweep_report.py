@@ -106,3 +106,5 @@ def test_the_summary_has_the_torque_peak_the_growth_rate_and_for_a_grid_a_run_ta
     table = text.split("## Runs", 1)[1].strip().splitlines()
     assert len(table) == 2 + len(rows)
     assert table[3].split(" | ")[3] == "diverged"
+    # the loop's word beside the status, from its growth rate: -0.5 1/s stable, +2 1/s unstable
+    assert table[2].split(" | ")[4] == "stable" and table[5].split(" | ")[4] == "unstable"

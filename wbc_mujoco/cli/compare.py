@@ -30,36 +30,52 @@ def format_compare(
 ) -> str:
     """The terminal table of a compare JSON (``studies.compare.compare_json``), with each
     controller's worst growth rate over the Monte Carlo when given."""
+    end = report["reference_end_s"]
     head = (
-        f"  {'controller':<14} {'settling s':>10} {'residual mm':>11} {'|f| peak N':>10} {'impulse Ns':>10}"
-        f" {'M peak Nm':>9} {'att. mrad':>9} {'stable':>6}"
+        f"  {'controller':<14} {'settling s':>10} {'after ref s':>11} {'residual mm':>11} {'|f| peak N':>10}"
+        f" {'impulse Ns':>10} {'M peak Nm':>9} {'att. mrad':>9} {'stability':>9}"
     )
     lines = [f"{report['scenario']}: {title}", head]
     for name, m in report["controllers"].items():
+        word = m["stability"] or "-"
         lines.append(
-            f"  {name:<14} {_time(m['settling_time_s']):>10} {_num(m['residual_m'], 1e3):>11}"
-            f" {_num(m['force_peak_n']):>10} {_num(m['force_impulse_ns']):>10} {_num(m['torque_peak_nm']):>9}"
-            f" {_num(m['attitude_error_rad'], 1e3):>9} {'yes' if m['stable'] else 'NO':>6}"
+            f"  {name:<14} {_time(m['settling_time_s']):>10} {_time(m['settling_after_reference_s']):>11}"
+            f" {_num(m['residual_m'], 1e3):>11} {_num(m['force_peak_n']):>10} {_num(m['force_impulse_ns']):>10}"
+            f" {_num(m['torque_peak_nm']):>9} {_num(m['attitude_error_rad'], 1e3):>9}"
+            f" {word.upper() if word in ('unstable', 'diverged') else word:>9}"
+        )
+    lines.append(
+        f"  settling: the run's (docs/settling_and_verdicts.md); after ref: from the reference's end at {end:g} s"
+    )
+    rigid, bound = report["time_optimal_s"], report["bound_s"]
+    if rigid is not None:
+        later = "the reference's end" if bound > rigid else "the rigid bound"
+        lines.append(
+            f"  bound for the manoeuvre flown: {bound:.3g} s ({later}; rigid time-optimal with the peak |f| of "
+            f"{bound_from}: {rigid:.3g} s, the reference ends at {end:g} s)"
         )
     margins = report.get("margins") or {}
     if any(margins.values()):
         lines.append("  worst loop margins (gain dB / phase deg / delay ms / sensitivity peak dB):")
         for name, m in margins.items():
             lines.append(f"  {name:<14} {worst_text(m)}" + ("" if m else " (no linear form)"))
-    bound = report["time_optimal_s"]
-    if bound is not None:
-        lines.append(f"  rigid time-optimal bound with the peak |f| of {bound_from}: {bound:.3g} s")
     if report["robustness"]:
         lines.append(
             f"  robustness (designed on nominal):  {'settling s p50 / p95 / max':>28}  {'stable':>7}"
             f"  {'residual mm p50 / p95 / max':>28}  worst growth 1/s"
         )
+        few = [r["runs"] for r in report["robustness"].values() if r["p95_is_max"]]
         for name, r in report["robustness"].items():
             s, res = r["settling_time_s"], r["residual_m"]
+            p95 = "=max" if r["p95_is_max"] else None
             lines.append(
-                f"  {name:<33} {_time(s['p50']):>8} / {_time(s['p95']):>6} / {_time(s['max']):>6}"
-                f"  {100 * r['stable_fraction']:6.1f}%  {_num(res['p50'], 1e3):>8} / {_num(res['p95'], 1e3):>6}"
+                f"  {name:<33} {_time(s['p50']):>8} / {p95 or _time(s['p95']):>6} / {_time(s['max']):>6}"
+                f"  {100 * r['stable_fraction']:6.1f}%  {_num(res['p50'], 1e3):>8} / {p95 or _num(res['p95'], 1e3):>6}"
                 f" / {_num(res['max'], 1e3):>6}  {_num((worst or {}).get(name)):>8}"
+            )
+        if few:
+            lines.append(
+                f"  p95 =max: over {min(few)} runs the 95th percentile is the largest run (it needs at least 20 runs)"
             )
     return "\n".join(lines)
 

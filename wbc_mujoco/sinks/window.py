@@ -63,11 +63,8 @@ def reference_end_s(time_s: np.ndarray, reference: np.ndarray) -> float:
 
 
 def _settled_s(traj: Trajectory) -> float | None:
-    m = spacecraft_metrics(traj)
-    times = [m.points[p].settling_time_s for p in POINTS if p in m.points]
-    if m.attitude.overshoot_pct is not None:  # it rotates: its settling counts too
-        times.append(m.attitude.settling_time_s)
-    return None if any(s is None for s in times) else max(times)  # type: ignore[type-var]
+    """The run's settling time (``analysis/settling.py``: the bus, the tips and, in a slew, the attitude)."""
+    return spacecraft_metrics(traj).settling_time_s
 
 
 def manoeuvre_window(traj: Trajectory, margin: float = WINDOW_MARGIN) -> Window:

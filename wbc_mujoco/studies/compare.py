@@ -3,14 +3,19 @@ the rigid time-optimal bound, and each design's robustness to model error.
 
 Per controller (``compare_metrics``; the JSON's ``controllers.NAME``):
 
-* settling_time_s: the latest 2 % settling time of the furthest points (the tips; the
-  chain's last mass), None if one never settles or the run diverged;
+* settling_time_s: the run's settling time (``analysis/settling.py``: every point within 2 %
+  of the manoeuvre's largest move, the attitude within 2 % of its slew, held for the dwell),
+  None if it did not settle within the horizon or the run diverged;
+* settling_after_reference_s: the same counted from the end of the reference (its last
+  ramp's end): the time the controller itself takes once the command stops moving;
 * residual_m: the residual vibration after the move, the largest over those points of
   max |p - mean p| over the last 5 s of the run (``analysis/metrics.residual``);
 * force_peak_n, force_impulse_ns, torque_peak_nm: of the commanded |f| and |M_c|;
 * attitude_error_rad: the final attitude error (None for a chain);
-* stable: the linearised closed loop at the target is stable (``analysis/stability``) and
-  the run did not diverge.
+* stable: the linearised closed loop at the target is not unstable (``analysis/stability``)
+  and the run did not diverge;
+* stability: the one vocabulary (``verdict.stability_word``): stable, marginal or unstable
+  (from the largest growth rate: the comparison does not judge), or diverged.
 
 time_optimal_s: the least rest-to-rest time of the plant frozen rigid moved along the
 straight line to the target by bang-bang force of the peak |f| the ``bound_from`` run used,
@@ -19,6 +24,12 @@ with its peak torque, the larger of the two. No controller with that force can b
 The peak is what the actuators can deliver of the commanded one: on thrusters or saturated
 motors at most their capability along the line (``actuators/capability.py``), not the
 519 N a controller may ask of 20 N-per-axis jets.
+reference_end_s: when the reference flown reaches its final value; bound_s: the bound for
+the manoeuvre as flown, the later of the two: a controller that follows the reference is
+not at rest at the target before the reference is (a 20 s ramp cannot be finished in 2 s).
+
+Quantiles: ``runs`` and ``p95_is_max``: with fewer than ``P95_MIN_RUNS`` (20) runs the
+inverted-CDF p95, the ceil(0.95 n)-th smallest, is the largest, and is marked so.
 
 Robustness: each controller is designed once, on the nominal plant, and flown on every
 dispersed plant of the Monte Carlo (planar spacecraft: in one ``mujoco.batch.Batch`` per
@@ -41,6 +52,7 @@ import numpy as np
 from wbc_mujoco.actuators.capability import capability
 from wbc_mujoco.analysis.margins import scenario_margins, worst
 from wbc_mujoco.analysis.stability import StabilityResult, analyse
+from wbc_mujoco.analysis.verdict import stability_word
 from wbc_mujoco.config.compare import Compare
 from wbc_mujoco.controllers.time_optimal import rest_to_rest_time_s
 from wbc_mujoco.sim.batch import run_batch
@@ -51,10 +63,12 @@ from wbc_mujoco.studies.pool import default_executor, stop_now
 
 __all__ = [
     "CHUNK_RUNS",
+    "P95_MIN_RUNS",
     "QUANTILES",
     "CompareOutcome",
     "compare_json",
     "compare_metrics",
+    "p95_is_max",
     "run_compare",
     "summarize_runs",
     "time_optimal_s",
@@ -62,18 +76,24 @@ __all__ = [
 
 CHUNK_RUNS: Final = 8  # Monte Carlo runs per task (one Batch)
 QUANTILES: Final = {"p50": 50.0, "p95": 95.0, "max": 100.0}
+P95_MIN_RUNS: Final = 20  # ceil(0.95 n) < n: below this many runs the p95 is the maximum
 FIGURE_POINTS: Final = 2000  # samples kept per line for the overlay figure
 
 Progress = Callable[[float], None]
 
 
-def compare_metrics(kind: Any, traj: Trajectory, stability: StabilityResult | None) -> dict[str, Any]:
-    """The issue's seven numbers of one run (see the module docstring)."""
-    stable = (stability is None or stability.stable) and not traj.diverged
+def compare_metrics(
+    kind: Any, traj: Trajectory, stability: StabilityResult | None, reference_end_s: float = 0.0
+) -> dict[str, Any]:
+    """The numbers of one run (see the module docstring); ``reference_end_s``: when the
+    reference stops moving."""
+    word = None if stability is None else stability_word(stability.verdict, stability.max_growth_rate_per_s)
+    stable = word != "unstable" and not traj.diverged
     if traj.diverged:
         return dict.fromkeys(
             (
                 "settling_time_s",
+                "settling_after_reference_s",
                 "residual_m",
                 "force_peak_n",
                 "force_impulse_ns",
@@ -81,19 +101,21 @@ def compare_metrics(kind: Any, traj: Trajectory, stability: StabilityResult | No
                 "attitude_error_rad",
             ),
             None,
-        ) | {"stable": False}
+        ) | {"stable": False, "stability": "diverged"}
     metrics = kind.metrics(traj)
     d = metrics.as_dict()
-    settling = [d[p]["settling_time_s"] for p in metrics.furthest]
+    settling = metrics.settling_time_s
     attitude = d.get("attitude")
     return {
-        "settling_time_s": None if any(s is None for s in settling) else max(settling),
+        "settling_time_s": settling,
+        "settling_after_reference_s": None if settling is None else max(0.0, settling - reference_end_s),
         "residual_m": max(d[p]["residual_m"] for p in metrics.furthest),
         "force_peak_n": d.get("force_peak_n"),
         "force_impulse_ns": d.get("force_impulse_ns"),
         "torque_peak_nm": d.get("torque_peak_nm"),
         "attitude_error_rad": None if attitude is None else attitude["final_error_rad"],
         "stable": bool(stable),
+        "stability": word,
     }
 
 
@@ -140,7 +162,7 @@ def run_nominal(compare: Compare, name: str) -> dict[str, Any]:
     return {
         "name": name,
         "margins": None if margins is None else worst(margins),
-        "metrics": compare_metrics(scenario.plant_kind, traj, stability),
+        "metrics": compare_metrics(scenario.plant_kind, traj, stability, scenario.reference.end_s),
         "max_growth_rate_per_s": None if stability is None else stability.max_growth_rate_per_s,
         "diverged_at_s": traj.diverged_at_s,
         "figure": figure_data(traj, FIGURE_POINTS),
@@ -160,7 +182,7 @@ def run_robustness(compare: Compare, name: str, runs: Sequence[int]) -> list[dic
     out = []
     for run, variant, traj in zip(runs, variants, trajectories, strict=True):
         stability = analyse(variant, verdict=False, controller=controller)
-        row = compare_metrics(kind, traj, stability)
+        row = compare_metrics(kind, traj, stability, variant.reference.end_s)
         growth = None if stability is None else stability.max_growth_rate_per_s
         out.append(
             {"run": run, **{k: row[k] for k in ("settling_time_s", "residual_m", "stable")}, "growth_per_s": growth}
@@ -177,12 +199,20 @@ def _quantiles(values: list[float]) -> dict[str, float | None]:
     return out
 
 
+def p95_is_max(runs: int) -> bool:
+    """The inverted-CDF p95 of this many values is their largest (fewer than ``P95_MIN_RUNS``)."""
+    return math.ceil(0.95 * runs) >= runs
+
+
 def summarize_runs(rows: list[dict[str, Any]]) -> dict[str, Any]:
-    """``{"settling_time_s": {p50, p95, max}, "stable_fraction", "residual_m": {p50, p95, max}}``."""
+    """``{"runs", "p95_is_max", "settling_time_s": {p50, p95, max}, "stable_fraction",
+    "residual_m": {p50, p95, max}}``."""
     inf = math.inf
     settling = [inf if r["settling_time_s"] is None else r["settling_time_s"] for r in rows]
     residual = [inf if r["residual_m"] is None else r["residual_m"] for r in rows]
     return {
+        "runs": len(rows),
+        "p95_is_max": p95_is_max(len(rows)),
         "settling_time_s": _quantiles(settling),
         "stable_fraction": sum(bool(r["stable"]) for r in rows) / len(rows),
         "residual_m": _quantiles(residual),
@@ -216,15 +246,28 @@ class CompareOutcome:
         name = self.compare.bound_from
         return None if name is None else time_optimal_s(self.compare, self.nominal[name]["metrics"])
 
+    @property
+    def reference_end_s(self) -> float:
+        """When the reference flown reaches its final value (s)."""
+        return float(self.compare.base.reference.end_s)
+
+    @property
+    def bound_s(self) -> float | None:
+        """The bound for the manoeuvre as flown: the later of the rigid bound and the reference's end."""
+        rigid = self.time_optimal_s
+        return None if rigid is None else max(rigid, self.reference_end_s)
+
 
 def compare_json(outcome: CompareOutcome) -> dict[str, Any]:
-    """The issue's layout, exactly: scenario, controllers, time_optimal_s, robustness; and
+    """scenario, controllers, time_optimal_s, reference_end_s, bound_s, robustness; and
     margins: each controller's worst loop margins (``analysis.margins.worst``; None: no
     linear form)."""
     return {
         "scenario": outcome.compare.base.id,
         "controllers": {name: r["metrics"] for name, r in outcome.nominal.items()},
         "time_optimal_s": outcome.time_optimal_s,
+        "reference_end_s": outcome.reference_end_s,
+        "bound_s": outcome.bound_s,
         "robustness": {name: summarize_runs(rows) for name, rows in outcome.robustness.items() if rows},
         "margins": {name: r.get("margins") for name, r in outcome.nominal.items()},
     }

@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Final
 
 from wbc_mujoco.analysis.stability import StabilityResult, analyse
+from wbc_mujoco.analysis.verdict import stability_word
 from wbc_mujoco.config.claims import DEFAULT_TARGET_TOLERANCE_M, Threshold
 from wbc_mujoco.config.parameters import apply_parameters
 from wbc_mujoco.config.scenario import Scenario, load_scenario, scenario_files
@@ -157,7 +158,7 @@ def moved(base: Scenario, spec: Threshold, value: float) -> Scenario:
 
 def _case_line(i: int, n: int, row: Row) -> str:
     st = row.stability
-    state = f"{st.verdict or ('stable' if st.stable else 'unstable')}, max growth {st.max_growth_rate_per_s:+.3g} 1/s"
+    state = f"{stability_word(st.verdict, st.max_growth_rate_per_s)}, max growth {st.max_growth_rate_per_s:+.3g} 1/s"
     if row.diverged_at_s is not None:
         state += f", diverged at {row.diverged_at_s:.4g} s"
     return f"report [{i}/{n}] {row.scenario.id}: {state} ({row.wall_time_s:.1f} s)"

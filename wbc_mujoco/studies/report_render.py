@@ -11,6 +11,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from wbc_mujoco.analysis.stability import StabilityResult
+from wbc_mujoco.analysis.verdict import stability_word
 
 if TYPE_CHECKING:
     from wbc_mujoco.studies.report import Row
@@ -27,8 +28,8 @@ def _s(x: float | None) -> str:
 
 
 def verdict_cell(st: StabilityResult) -> str:
-    """'asymptotically stable (-0.33 ± 0.0034)', 'marginal (...; N not seen by the bus)', '**unstable** (...)'."""
-    name = st.verdict or ("stable" if st.stable else "unstable")
+    """'stable (-0.33 ± 0.0034)', 'marginal (...; N not seen by the bus)', '**unstable** (...)'."""
+    name = stability_word(st.verdict, st.max_growth_rate_per_s)
     error = "" if st.growth_rate_error_per_s is None else f" ± {st.growth_rate_error_per_s:.2g}"
     text = f"{name} ({st.max_growth_rate_per_s:+.2g}{error})"
     unseen = [m for m in st.marginal if m.bus_sees is False]
@@ -166,9 +167,12 @@ def render(
         "",
         f"Every scenario in `{source}`, run headless and analysed (`wbc-mujoco report`). "
         "Verdict: the eigen-analysis of the linearised closed loop at the target, each growth rate against "
-        "its stated error (asymptotically stable, marginal, unstable), with the largest growth rate and its "
+        "its stated error (stable, marginal, unstable), with the largest growth rate and its "
         "error (1/s). Final error: the largest over the bus/actuator and the tips/masses (mm). "
-        "Settling: 2 % settling time of every point (s). Attitude: final attitude error (mrad). "
+        "Settling: the run's settling time (s): every point within 2 % of the manoeuvre's largest move "
+        "and the attitude within 2 % of its slew, held for max(1 s, 10 % of the horizon) before it ends "
+        "(docs/settling_and_verdicts.md); never: not settled within the horizon. "
+        "Attitude: final attitude error (mrad). "
         "Claims: whether the paper's testable claims hold, and which were checked.",
         "",
         "| scenario | paper | verdict (max growth ± error, 1/s) | final error mm | settling s | overshoot % | "

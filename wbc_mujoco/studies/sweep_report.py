@@ -22,6 +22,7 @@ from matplotlib.colors import LogNorm, Normalize
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
+from wbc_mujoco.analysis.verdict import stability_word
 from wbc_mujoco.config.sweep import Sweep
 from wbc_mujoco.io import atomic_write, atomic_write_text
 from wbc_mujoco.sinks.palette import hex_colour
@@ -150,13 +151,17 @@ def status(row: dict[str, Any]) -> str:
 
 
 def run_table(names: list[str], rows: list[dict[str, Any]]) -> list[str]:
-    """Markdown lines: one row per run (at most MAX_TABLE_ROWS) with its status and key metrics."""
-    head = ["run", *names, "status", *TABLE_COLUMNS]
+    """Markdown lines: one row per run (at most MAX_TABLE_ROWS) with its status, its loop's
+    stability in the one vocabulary (``verdict.stability_word`` of its largest growth rate: a
+    sweep does not judge) and key metrics."""
+    head = ["run", *names, "status", "stability", *TABLE_COLUMNS]
     out = ["## Runs", "", "| " + " | ".join(f"`{h}`" if "." in h else h for h in head) + " |"]
     out.append("|" + "---|" * len(head))
     for r in rows[:MAX_TABLE_ROWS]:
         cells = [str(r["run"]), *(_g(r[n]) if isinstance(r.get(n), float) else str(r.get(n)) for n in names)]
         cells.append(status(r))
+        growth = r.get("max_growth_rate_per_s")
+        cells.append(stability_word(None, growth if isinstance(growth, float) else None) or "-")
         cells += [_g(r[c]) if isinstance(r.get(c), float) else "" for c in TABLE_COLUMNS]
         out.append("| " + " | ".join(cells) + " |")
     if len(rows) > MAX_TABLE_ROWS:
