@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import os
 import subprocess
 import sys
@@ -51,6 +52,14 @@ def test_run_writes_the_documented_json(tmp_path: Path) -> None:
     }
     for key in ("force_peak_n", "force_impulse_ns", "torque_peak_nm", "torque_impulse_nms", "energy_final_j"):
         assert isinstance(m[key], float)
+    # the settling against the manoeuvre's band (docs/settling_and_verdicts.md): a pure translation
+    # has no attitude band; 3 s is too short to show the 3.2 s settling held for 1 s
+    assert m["settled"] is False and m["settling_time_s"] is None and m["settling_band_rad"] is None
+    assert m["settling_band_m"] == pytest.approx(0.02 * math.hypot(0.6, 1.0), rel=1e-9)  # 2 % of the (0.6, 1) m move
+    assert m["settling_dwell_s"] == 1.0 and m["settling_horizon_s"] == 3.0
+    assert summary["settled"] is False and summary["verdict"] == "marginal"
+    assert summary["verdict_line"].startswith("marginal, not settled within 3 s")
+    assert result.stdout.strip().splitlines()[-1] == "verdict: " + summary["verdict_line"]
     assert summary["run"]["simulated_s"] == 3.0
     assert [p.name for p in out.parent.iterdir()] == ["summary.json"]  # no temporary files left
 

@@ -121,7 +121,7 @@ def test_nominal_rows_are_single_runs(chain_compare: Compare, chain_outcome) -> 
             scenario.plant_kind, scenario.plant, controller, scenario.reference, scenario.horizon_s, scenario.simulation
         )
         assert chain_outcome.nominal[name]["metrics"] == compare_metrics(
-            scenario.plant_kind, traj, analyse(scenario, verdict=False, controller=controller)
+            scenario.plant_kind, traj, analyse(scenario, verdict=False, controller=controller), scenario.reference.end_s
         )
 
 

@@ -178,6 +178,7 @@ def test_report_command_logs_each_case_and_agrees_with_its_json(tmp_path: Path) 
         worst = max(v["final_error_m"] for v in entry["metrics"].values() if isinstance(v, dict))
         line = next(x for x in md.splitlines() if x.startswith(f"| {sid} "))
         assert line.split("|")[4].strip() == f"{worst * 1e3:.3g}"  # the table's final error is the JSON's
-        assert line.split("|")[5].strip() == f"{entry['metrics']['settling_time_s']:.3g}"
+        settled = entry["metrics"]["settling_time_s"]  # null: not settled within the 10 s (the dwell is 1 s)
+        assert line.split("|")[5].strip() == ("never" if settled is None else f"{settled:.3g}")
     assert "## Thresholds" not in md  # the thresholds live in fig03_..._m0_1 and fig05_..._k0_10, not here
     assert "Force WBC" in md and "Moment axis" not in md
