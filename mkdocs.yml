@@ -70,6 +70,7 @@ nav:
   - Analysis:
       - Stability analysis: stability.md
       - Margins and pointing: margins.md
+      - Settling and verdicts: settling_and_verdicts.md
       - Numerics and convergence: numerics.md
   - Plants and hardware:
       - Describing your appendages: appendages.md
