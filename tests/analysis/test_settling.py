@@ -87,3 +87,29 @@ def test_a_manoeuvre_that_moves_nothing_has_no_band() -> None:
     t = np.arange(0.0, 5.0, DT)
     assert band_of([0.0, 0.0]) == 0.0
     assert settling_time(t, np.zeros_like(t), 0.0) is None
+
+
+def test_a_sensed_attitude_offset_is_not_a_slew_and_a_true_slew_has_its_own_band() -> None:
+    """The planar attitude's band is 2 % of the true attitude's move: a bias of 4 mrad in the
+    sensed theta(0) with no rotation commanded is no slew (no settling, no overshoot); a 1 rad
+    slew theta = 1 - exp(-t / tau) settles into 20 mrad at tau ln 50."""
+    from types import SimpleNamespace
+
+    from wbc_mujoco.plants.planar.metrics import attitude_metrics
+
+    t = np.arange(0.0, 10.0 + DT / 2, DT)
+    still = np.zeros((t.size, 3))
+    biased = SimpleNamespace(
+        time_s=t,
+        position=np.column_stack([still[:, :2], 0.004 * np.exp(-t)]),
+        reference=still,
+        truth={"bus_qpos": still},
+    )
+    a = attitude_metrics(biased)
+    assert a.overshoot_pct is None and a.settling_time_s is None
+    tau = 0.4
+    theta = 1.0 - np.exp(-t / tau)
+    path = np.column_stack([still[:, :2], theta])
+    reference = np.column_stack([still[:, :2], np.ones_like(t)])
+    slew = SimpleNamespace(time_s=t, position=path, reference=reference, truth={"bus_qpos": path})
+    assert attitude_metrics(slew).settling_time_s == pytest.approx(tau * math.log(50), abs=2 * DT)  # type: ignore[arg-type]

@@ -86,12 +86,20 @@ class SpacecraftMetrics(SpacecraftRunMetrics):
         return [*self.table(attitude), *(part.line() for part in (self.thrusters, self.wheel) if part is not None)]
 
 
+def slew_rad(traj: Trajectory) -> float:
+    """The attitude's move: the final reference angle less the true starting angle (rad)."""
+    return float(traj.reference[-1, 2] - traj.truth["bus_qpos"][0, 2])
+
+
 def attitude_metrics(traj: Trajectory) -> AttitudeMetrics:
-    """theta against its final reference; its settling against 2 % of the slew (none without one)."""
+    """theta against its final reference; its settling against 2 % of the slew (none without
+    one). The slew is the true attitude's move (``slew_rad``): a sensed theta that starts off
+    by its noise or bias is not a commanded rotation."""
     t, theta, ref = traj.time_s, traj.position[:, 2], traj.reference[:, 2]
     settling, overshoot = None, None
-    if ref[-1] != theta[0]:
-        rotation = point_metrics(t, theta, np.array([ref[-1]]), band=band_of([ref[-1] - theta[0]]))
+    slew = slew_rad(traj)
+    if slew != 0.0:
+        rotation = point_metrics(t, theta, np.array([ref[-1]]), band=band_of([slew]))
         settling, overshoot = rotation.settling_time_s, rotation.overshoot_pct
     return AttitudeMetrics(
         final_error_rad=float(theta[-1] - ref[-1]),
@@ -115,7 +123,7 @@ def spacecraft_metrics(traj: Trajectory) -> SpacecraftMetrics:
     attitude = attitude_metrics(traj)
     slews = attitude.overshoot_pct is not None
     times = [p.settling_time_s for p in points.values()] + ([attitude.settling_time_s] if slews else [])
-    band_rad = band_of([traj.reference[-1, 2] - traj.position[0, 2]]) if slews else None
+    band_rad = band_of([slew_rad(traj)]) if slews else None
     return SpacecraftMetrics(
         points=points,
         attitude=attitude,
