@@ -77,7 +77,15 @@ def chain_outcome(chain_compare: Compare):  # type: ignore[no-untyped-def]
 
 def test_the_json_has_exactly_the_issues_layout(chain_outcome) -> None:  # type: ignore[no-untyped-def]
     report = json.loads(json.dumps(compare_json(chain_outcome)))
-    assert set(report) == {"scenario", "controllers", "time_optimal_s", "reference_end_s", "bound_s", "robustness", "margins"}
+    assert set(report) == {
+        "scenario",
+        "controllers",
+        "time_optimal_s",
+        "reference_end_s",
+        "bound_s",
+        "robustness",
+        "margins",
+    }
     assert list(report["margins"]) == list(report["controllers"])
     for name, worst in report["margins"].items():  # every controller here has a linear form
         assert worst["delay_s"] > 0 and worst["modulus_db"] >= 0, name
