@@ -21,6 +21,12 @@ state holds the n + 1 last commands P = (u_(k-1), ..., u_(k-n-1)); over period k
 is P_n for the first d steps and u_(k-n) (P_(n-1), or the new command when n = 0) for the
 rest; the applied-force sensors read the last substep's, P_n at the next sample; and P
 shifts by one each period. With D = 0 this is the held command of above, unchanged.
+
+The perturbed periods are stepped together in C (``rollout_fd.py``: ``mujoco.rollout``, the
+same ``mj_step`` on the same states and inputs, checked bitwise on the nominal period) or,
+where that is refused or ``path="python"`` is asked for, one by one in Python (the
+reference); ``path`` says which ran and ``path_note`` why Python did. The measurement map
+is differenced from the sensors of every perturbed state read by the kind's reader in one batch.
 """
 
 from __future__ import annotations
@@ -33,13 +39,15 @@ import numpy as np
 
 from wbc_mujoco.actuators.base import ActuatorModel
 from wbc_mujoco.controllers.linear import Layout
+from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.sensing.observation import Observation
 from wbc_mujoco.sim.oracle import oracle_layout, oracle_reader
 from wbc_mujoco.sim.plant import SinglePlant
 
-__all__ = ["FD_STEP", "LinearisedPlant"]
+__all__ = ["FD_STEP", "PATHS", "LinearisedPlant"]
 
 FD_STEP: Final = 1e-6  # central differences: truncation ~1e-12, round-off ~1e-10 (relative)
+PATHS: Final = ("auto", "rollout", "python")  # auto: the rollout where it is not refused
 
 
 class LinearisedPlant:
@@ -57,6 +65,7 @@ class LinearisedPlant:
         fd_step: the central-difference step (tangent-space units: m, rad, m/s, ...).
         oracle: also measure the full state (qpos, qvel), as an ORACLE controller reads it
             (``sim/oracle.py``): the layout gets nq + nv ground-truth entries.
+        path: how the perturbed periods are stepped (``PATHS``; module docstring).
     """
 
     def __init__(
@@ -71,12 +80,17 @@ class LinearisedPlant:
         delay_steps: int = 0,
         fd_step: float = FD_STEP,
         oracle: bool = False,
+        path: str = "auto",
     ) -> None:
         from wbc_mujoco.actuators.motors import IdealMotors
 
+        if path not in PATHS:
+            raise ParameterError("path", path, f"must be one of {', '.join(PATHS)}")
         self.plant = SinglePlant(model)
         self.data = self.plant.data
         self.model, self.read, self.layout = model, read, layout
+        self._read_batch = read
+        self.oracle = oracle
         if oracle:
             self.read = oracle_reader(read, self.plant)
             self.layout = oracle_layout(layout, model.nq, model.nv)
@@ -90,6 +104,9 @@ class LinearisedPlant:
         self.lag, self.split = divmod(int(delay_steps), period_steps)  # n whole periods, d steps
         pipeline = np.tile(self.u0, self.lag + 1)  # P_0 .. P_n, each the held command
         self.x0 = np.concatenate([np.zeros(self.nv), np.zeros(self.nv), pipeline])  # tangent-space state
+        self.asked = path
+        self.path: str = "python"  # which path stepped the periods (set by jacobians)
+        self.path_note: str | None = None  # why the Python path ran where the rollout was not asked off
 
     def _qpos(self, dq: np.ndarray) -> np.ndarray:
         qpos = self.qpos_eq.copy()
@@ -150,34 +167,86 @@ class LinearisedPlant:
         """The measurement vector y = H x (the layout's flattening of the observation)."""
         return self.layout.vector(self.measure_observation(x))[0]
 
+    def measure_many(self, xs: np.ndarray) -> np.ndarray:
+        """(B, layout.size) the measurement vectors of (B, n) states, read in one batch."""
+        m, d = self.model, self.data
+        sensors = np.empty((len(xs), m.nsensordata))
+        state = _State(np.empty((len(xs), m.nq)), np.empty((len(xs), m.nv)))
+        for b, x in enumerate(xs):
+            self._load(x)
+            self._hold(self._pipeline(x, self.lag))  # the command of the last substep before this sample
+            mujoco.mj_forward(m, d)
+            sensors[b], state.qpos[b], state.qvel[b] = d.sensordata, d.qpos, d.qvel
+        read = oracle_reader(self._read_batch, state) if self.oracle else self._read_batch
+        return self.layout.vector(read(sensors))
+
+    def _stepper(self) -> Callable[[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]:
+        """(B, n) states, (B, n_command) commands -> (B, nq), (B, nv) one period later."""
+        from wbc_mujoco.analysis.rollout_fd import Refused, Rollout
+
+        if self.asked != "python":
+            try:
+                rollout = Rollout(self)
+                rollout.check()
+            except Refused as why:
+                if self.asked == "rollout":
+                    raise
+                self.path_note = str(why)
+            else:
+                self.path, self.path_note = "rollout", None
+                return rollout.periods
+
+        def one_by_one(xs: np.ndarray, us: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+            ends = [self._step(x, u) for x, u in zip(xs, us, strict=True)]
+            return np.array([e[0] for e in ends]), np.array([e[1] for e in ends])
+
+        return one_by_one
+
     def jacobians(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Phi, Gamma, H of x_(k+1) = Phi x_k + Gamma u_k, y_k = H x_k (x in tangent space).
 
         The held command is replaced by each new command: its rows of Phi are zero and of
         Gamma the identity (differenced like the rest), and it enters only through H.
         """
-        x0, u0 = self.x0, self.u0
+        x0, u0, h_step = self.x0, self.u0, self.fd_step
         n, nq = x0.size, 2 * self.nv
-        phi = np.zeros((n, n))
-        h = np.empty((self.layout.size, n))
-        acting = set(range(nq))  # the columns that move the physics over one period
+        acting = list(range(nq))  # the columns that move the physics over one period
         for i in (self.lag, self.lag - 1):
             if i >= 0 and (i == self.lag - 1 or self.split or self.lag == 0):
-                acting.update(range(nq + i * self.nu, nq + (i + 1) * self.nu))
-        for j in range(n):
-            e = np.zeros(n)
-            e[j] = self.fd_step
-            if j in acting:
-                phi[:nq, j] = self._difference(self._step(x0 + e, u0), self._step(x0 - e, u0)) / (2 * self.fd_step)
-            h[:, j] = (self.measure(x0 + e) - self.measure(x0 - e)) / (2 * self.fd_step)
+                acting += [c for c in range(nq + i * self.nu, nq + (i + 1) * self.nu) if c not in acting]
+        acting.sort()
+        eye = np.eye(n) * h_step
+        # the perturbed periods: +-e_j for each acting column, then +-e_j of the command (no lag)
+        xs = [x0 + eye[j] for j in acting] + [x0 - eye[j] for j in acting]
+        us = [u0] * len(xs)
+        if self.lag == 0:
+            du = np.eye(self.nu) * h_step
+            xs += [x0] * (2 * self.nu)
+            us += [u0 + du[j] for j in range(self.nu)] + [u0 - du[j] for j in range(self.nu)]
+        qpos, qvel = self._stepper()(np.array(xs), np.array(us))
+        na = len(acting)
+
+        def central(a: int, b: int) -> np.ndarray:
+            return self._difference((qpos[a], qvel[a]), (qpos[b], qvel[b])) / (2 * h_step)
+
+        phi = np.zeros((n, n))
+        for c, j in enumerate(acting):
+            phi[:nq, j] = central(c, na + c)
+        ys = self.measure_many(np.concatenate([x0 + eye, x0 - eye]))
+        h = ((ys[:n] - ys[n:]) / (2 * h_step)).T
         for i in range(1, self.lag + 1):  # P_i <- P_(i-1)
             rows, cols = nq + i * self.nu, nq + (i - 1) * self.nu
             phi[rows : rows + self.nu, cols : cols + self.nu] = np.eye(self.nu)
         gamma = np.zeros((n, self.nu))
         for j in range(self.nu):
-            e = np.zeros(self.nu)
-            e[j] = self.fd_step
             if self.lag == 0:
-                gamma[:nq, j] = self._difference(self._step(x0, u0 + e), self._step(x0, u0 - e)) / (2 * self.fd_step)
-            gamma[nq + j, j] = ((u0 + e) - (u0 - e))[j] / (2 * self.fd_step)  # P_0 <- u
+                gamma[:nq, j] = central(2 * na + j, 2 * na + self.nu + j)
+            gamma[nq + j, j] = ((u0[j] + h_step) - (u0[j] - h_step)) / (2 * h_step)  # P_0 <- u
         return phi, gamma, h
+
+
+class _State:
+    """Stacked (B, nq) qpos and (B, nv) qvel, read as an ORACLE reader reads a plant."""
+
+    def __init__(self, qpos: np.ndarray, qvel: np.ndarray) -> None:
+        self.qpos, self.qvel = qpos, qvel

@@ -28,11 +28,13 @@ the period, and such a scenario is not analysed (``analyse`` gives None).
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Hashable
+from collections.abc import Callable, Hashable
 from typing import Any, Final
 
 import numpy as np
 
+from wbc_mujoco.analysis import cache
+from wbc_mujoco.analysis.blas import one_thread
 from wbc_mujoco.analysis.linearise import FD_STEP, LinearisedPlant
 from wbc_mujoco.analysis.modes import (
     DEADBEAT_TOL,
@@ -106,7 +108,7 @@ def scenario_plant(
     gives each run's from its batch's shared model, ``sim.batch.variant_model``).
     """
     kind, sim = scenario.plant_kind, scenario.simulation
-    model = kind.compile(scenario.plant, sim) if model is None else model
+    model = cache.compiled(scenario.kind, kind, scenario.plant, sim) if model is None else model
     final = scenario.reference.final if move is None else scenario.reference.final + move
     actuator = getattr(kind, "analysis_actuator", kind.actuator)
     return LinearisedPlant(
@@ -121,6 +123,13 @@ def scenario_plant(
         fd_step=fd_step,
         oracle=oracle,
     )
+
+
+def _plant_key(scenario: Scenario, move: np.ndarray | None, fd_step: float, oracle: bool) -> Hashable:
+    """What a linearisation depends on (``cache.py``): never the controller's gains."""
+    final = np.asarray(scenario.reference.final, dtype=float)
+    moved = None if move is None else np.asarray(move, dtype=float).tobytes()
+    return (scenario.kind, scenario.plant, scenario.simulation, final.tobytes(), moved, fd_step, oracle)
 
 
 def closed_loop(
@@ -154,12 +163,17 @@ def closed_loop(
     if not has_linear_form(controller):
         raise UsageError(f"{type(controller).__name__} has no linear form: its closed loop cannot be analysed")
     period = scenario.simulation.control_period_s
+    oracle = is_oracle(controller)
+
+    def linearise() -> tuple[Any, ...]:
+        plant = scenario_plant(scenario, move, fd_step, oracle=oracle, model=model)
+        return plant.layout, plant.measure_observation(), plant.jacobians()
+
     if shared is not None and key in shared:
         layout, at, (phi, gamma, h) = shared[key]
-    else:
-        plant = scenario_plant(scenario, move, fd_step, oracle=is_oracle(controller), model=model)
-        layout, at = plant.layout, plant.measure_observation()
-        phi, gamma, h = plant.jacobians()
+    else:  # the plant's part of a loop this process analysed before is kept (``cache.py``)
+        key_now = _plant_key(scenario, move, fd_step, oracle)
+        layout, at, (phi, gamma, h) = linearise() if model is not None else cache.linearisation(key_now, linearise)
         if shared is not None:
             shared[key] = (layout, at, (phi, gamma, h))
     form = controller.linear_form(period, layout, at)  # type: ignore[attr-defined]
@@ -186,23 +200,34 @@ def equivalent_move(axes: tuple[str, ...]) -> np.ndarray:
 
 
 def equivalent_loops(
-    scenario: Scenario, controller: Controller | None = None, shared: Shared | None = None
+    scenario: Scenario,
+    controller: Controller | None = None,
+    shared: Shared | None = None,
+    progress: Callable[[float], None] | None = None,
 ) -> tuple[LoopMatrix, LoopMatrix, LoopMatrix | None]:
     """The same closed loop analysed in physically equivalent ways (``verdict.py``): at the
     equilibrium moved by ``EQUIVALENT_MOVE``, with the FD step x10, and at half the physics
     step (None where the step cannot be halved). ``shared``: this plant's linearisations
-    already made (``MOVED_KEY``, ``COARSE_KEY``, ``HALF_STEP_KEY``)."""
+    already made (``MOVED_KEY``, ``COARSE_KEY``, ``HALF_STEP_KEY``); ``progress``: called
+    with 1/3, 2/3, 1."""
+    tick = progress if progress is not None else (lambda fraction: None)
     move = equivalent_move(scenario.plant_kind.axes)
     moved = closed_loop(scenario, move=move, controller=controller, shared=shared, key=MOVED_KEY)
+    tick(1 / 3)
     coarse = closed_loop(
         scenario, fd_step=FD_STEP * FD_STEP_FACTOR, controller=controller, shared=shared, key=COARSE_KEY
     )
+    tick(2 / 3)
     try:
         sim = dataclasses.replace(scenario.simulation, timestep_s=0.5 * scenario.simulation.timestep_s)
     except ParameterError:  # already at the smallest step a scenario may have
+        tick(1.0)
         return moved, coarse, None
-    half = dataclasses.replace(scenario, simulation=sim)
-    return moved, coarse, closed_loop(half, controller=controller, shared=shared, key=HALF_STEP_KEY)
+    half = closed_loop(
+        dataclasses.replace(scenario, simulation=sim), controller=controller, shared=shared, key=HALF_STEP_KEY
+    )
+    tick(1.0)
+    return moved, coarse, half
 
 
 def analysable(scenario: Scenario, controller: Controller | None = None) -> bool:
@@ -220,6 +245,7 @@ def analyse(
     model: Any = None,
     shared: dict[Hashable, Any] | None = None,
     key: Hashable = None,
+    progress: Callable[[float], None] | None = None,
 ) -> StabilityResult | None:
     """Eigen-analysis of a scenario's closed loop at its target (with ``controller``, or the
     scenario's own); None if the controller has no linear form (the analysis is an option
@@ -238,14 +264,21 @@ def analyse(
         shared: as ``model``. Without ``key``, it holds one scenario's plant under
             ``NOMINAL_KEY`` and the equivalent loops' keys (the gains may differ between calls).
         key: as ``model``.
+        progress: called with the fraction of the loops analysed (four with the verdict).
     """
     own = scenario.make_controller() if controller is None else controller
     if not analysable(scenario, own):
         return None
     own_plant = shared is not None and key is None  # one scenario's plant: every linearisation shared
-    loop = closed_loop(scenario, controller=own, model=model, shared=shared, key=NOMINAL_KEY if own_plant else key)
-    if not verdict:
-        return modes_of(loop.matrix, loop.period_s)
-    # the scenario's own controller is designed again for each equivalent loop (a discrete
-    # design follows the halved step); a given one is kept as given
-    return judge(loop, *equivalent_loops(scenario, controller, shared if own_plant else None))
+    with one_thread():
+        loop = closed_loop(scenario, controller=own, model=model, shared=shared, key=NOMINAL_KEY if own_plant else key)
+        if not verdict:
+            if progress is not None:
+                progress(1.0)
+            return modes_of(loop.matrix, loop.period_s)
+        if progress is not None:
+            progress(0.25)
+        rest = None if progress is None else (lambda fraction: progress(0.25 + 0.75 * fraction))
+        # the scenario's own controller is designed again for each equivalent loop (a discrete
+        # design follows the halved step); a given one is kept as given
+        return judge(loop, *equivalent_loops(scenario, controller, shared if own_plant else None, rest))

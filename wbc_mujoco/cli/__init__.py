@@ -21,6 +21,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
+from wbc_mujoco.analysis.blas import one_thread
 from wbc_mujoco.cli import commands, drive, viewer
 from wbc_mujoco.cli import compare as compare_command
 from wbc_mujoco.cli import modes as modes_command
@@ -62,8 +63,9 @@ __all__ = [
 
 
 ENGINE_HELP = (
-    "the closed loop in python (default, the reference) or compiled (numba, the extra [compiled]; "
-    "falls back to python, saying why, where a piece of the loop has no compiled form)"
+    "the closed loop compiled (default: numba, the extra [compiled]; bitwise the Python loop where it runs, "
+    "and the Python loop, saying why on one line, where numba is missing or a piece of the loop has no "
+    "compiled form) or python (the reference loop)"
 )
 
 
@@ -99,7 +101,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--timestep", type=float, metavar="S", help="override simulation.timestep_s")
     run.add_argument("--integrator", choices=INTEGRATORS, help="override simulation.integrator")
     run.add_argument("--horizon", type=float, metavar="S", help="override horizon_s")
-    run.add_argument("--engine", choices=ENGINES, default="python", help=ENGINE_HELP)
+    run.add_argument("--engine", choices=ENGINES, default="compiled", help=ENGINE_HELP)
     run.add_argument(
         "--show-config",
         action="store_true",
@@ -128,6 +130,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--plot", type=Path, metavar="PATH", help="write the Bode and Nichols charts of every loop (.png) here"
     )
     _fail_on_unstable(stability)
+    add_progress(stability)
     stability.set_defaults(func=commands.stability)
 
     tune = sub.add_parser("tune", help="gain margins of each loop and a suggested gain set, confirmed by simulation")
@@ -160,7 +163,12 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument("--dask-timeout", type=float, default=30.0, metavar="S", help=argparse.SUPPRESS)
     sweep.add_argument("--workers", type=int, metavar="N", help="local worker processes (default: the cores)")
     sweep.add_argument("--threads", type=int, metavar="T", help="threads per batch (default 1)")
-    sweep.add_argument("--engine", choices=ENGINES, default="python", help=ENGINE_HELP)
+    sweep.add_argument(
+        "--engine",
+        choices=ENGINES,
+        default=None,
+        help=ENGINE_HELP + "; a resumed sweep keeps the engine it started with",
+    )
     sweep.add_argument(
         "--table-format", choices=TABLE_FORMATS, default="csv", help="results table: csv (default) or parquet"
     )
@@ -175,6 +183,7 @@ def build_parser() -> argparse.ArgumentParser:
     compare.add_argument("--json", type=Path, metavar="PATH", help="write the comparison as JSON here (atomically)")
     compare.add_argument("--plot", type=Path, metavar="PATH", help="write the overlay figure (.png) here (atomically)")
     compare.add_argument("--workers", type=int, metavar="N", help="local worker processes (default: the cores)")
+    compare.add_argument("--engine", choices=ENGINES, default="compiled", help=ENGINE_HELP)
     add_progress(compare)
     compare.set_defaults(func=compare_command.compare)
 
@@ -196,7 +205,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         check_flags(args)
-        return int(args.func(args))
+        with one_thread():  # every command's matrices are small (analysis/blas.py)
+            return int(args.func(args))
     except KeyboardInterrupt:
         if args.debug:
             raise

@@ -208,7 +208,7 @@ def stability(args: argparse.Namespace) -> int:
     check_output_path("--json", args.json)
     check_output_path("--plot", args.plot, ".png")
     scenario, _, shared = _checked(scenario)  # the gains run would fly
-    analysis = analyse(scenario, shared=shared)
+    analysis = analyse(scenario, shared=shared, progress=progress_bar(args, f"stability {scenario.id}"))
     if analysis is None:
         raise ParameterError("controller.type", type(scenario.controller).__name__, "has no linear form to analyse")
     loops = scenario_loops(scenario)
@@ -260,7 +260,7 @@ def report(args: argparse.Namespace) -> int:
 
 def sweep(args: argparse.Namespace) -> int:
     from wbc_mujoco.config.sweep import load_sweep
-    from wbc_mujoco.studies.sweep import run_sweep  # imported only when asked: matplotlib, dask
+    from wbc_mujoco.studies.sweep import run_sweep, started_engine  # imported only when asked: matplotlib, dask
     from wbc_mujoco.studies.sweep_report import format_summary, write_report
 
     sweep = load_sweep(args.sweep)
@@ -280,7 +280,8 @@ def sweep(args: argparse.Namespace) -> int:
         except OSError as err:
             raise ParameterError("--dask", args.dask, f"no Dask scheduler answered there ({err})") from None
         executor = client.get_executor()
-    if args.engine == "compiled":
+    engine = args.engine or started_engine(out) or "compiled"
+    if engine == "compiled":
         from wbc_mujoco.sim.compiled import scenario_refusal
 
         note = scenario_refusal(sweep.base)
@@ -295,7 +296,7 @@ def sweep(args: argparse.Namespace) -> int:
             nthread=args.threads or 1,
             workers=args.workers,
             progress=None if bar is None else lambda done, total: bar(done / total),
-            engine=args.engine,
+            engine=engine,
             table_format=args.table_format,
         )
     finally:

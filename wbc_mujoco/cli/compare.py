@@ -92,7 +92,7 @@ def compare(args: argparse.Namespace) -> int:
     runs = len(spec.names) * (1 + (spec.robustness.runs if spec.robustness else 0))
     bar = progress_bar(args, f"{spec.id} ({runs} runs)")
     start = time.perf_counter()
-    outcome = run_compare(spec, workers=args.workers, progress=bar)
+    outcome = run_compare(spec, workers=args.workers, progress=bar, engine=args.engine)
     wall = time.perf_counter() - start
     report = compare_json(outcome)
     if args.json:

@@ -163,8 +163,8 @@ def run_batch(
         controller: one batch-first controller that drives every variant (e.g. designed
             once on nominal parameters); by default each variant's own spec makes its row.
         engine: ``python`` (one ``mujoco.batch.Batch``, the loop in numpy) or ``compiled``
-            (independent simulations on nthread threads; the python batch, saying why, if
-            a piece of the loop has no compiled form, or a shared ``controller`` is given).
+            (independent simulations on nthread threads, a shared ``controller`` copied to
+            each; the python batch, saying why, if a piece of the loop has no compiled form).
 
     Returns:
         One trajectory per variant, each cut where that variant diverged, with the meta a
@@ -180,11 +180,9 @@ def run_batch(
     recorded = kind.recorded_masses(base.plant, all_masses)
     meta = run_meta(kind, sim, kind.meta(base.plant, recorded))
     note = ""
-    if check_engine(engine) == "compiled" and controller is not None:
-        note = "one controller shared by the variants has no compiled form (each compiled run has its own)"
-    elif engine == "compiled":
+    if check_engine(engine) == "compiled":
         model = kind.compile(base.plant, sim)
-        outcome = _run_compiled(scenarios, model, recorded, max(nthread, 1), progress)
+        outcome = _run_compiled(scenarios, model, recorded, max(nthread, 1), progress, controller)
         if not isinstance(outcome, str):
             return [_trajectory(record, tap, 0, s, meta) for s, (record, tap) in zip(scenarios, outcome, strict=True)]
         note = outcome
@@ -208,9 +206,16 @@ def _trajectory(record: LoopRecord, tap: Any, i: int, scenario: Scenario, meta: 
 
 
 def _run_compiled(
-    scenarios: Sequence[Scenario], model: mujoco.MjModel, recorded: list[str], nthread: int, progress: Progress | None
+    scenarios: Sequence[Scenario],
+    model: mujoco.MjModel,
+    recorded: list[str],
+    nthread: int,
+    progress: Progress | None,
+    controller: Controller | None = None,
 ) -> list[tuple[LoopRecord, Any]] | str:
-    """Each variant compiled on its own model copy, on threads; or why that cannot be."""
+    """Each variant compiled on its own model copy, on threads; or why that cannot be.
+    A shared ``controller`` flies each variant as its own copy (reset at the start of the
+    run, as the shared one is: the same design, the same state)."""
     from wbc_mujoco.sim.compiled import unavailable
 
     reason = unavailable()
@@ -225,7 +230,7 @@ def _run_compiled(
     for s in scenarios:
         m = variant_model(model, kind.batch_model_fields(model, s.plant))
         plant = SinglePlant(m)
-        own = s.make_controller()
+        own = s.make_controller() if controller is None else copy.deepcopy(controller)
         session = make_session(
             kind,
             s.plant,

@@ -59,7 +59,7 @@ from wbc_mujoco.sim.batch import run_batch
 from wbc_mujoco.sim.run import simulate
 from wbc_mujoco.sim.trajectory import Trajectory
 from wbc_mujoco.sinks.compare_figure import figure_data
-from wbc_mujoco.studies.pool import default_executor, stop_now
+from wbc_mujoco.studies.pool import default_executor, single_threaded_blas, stop_now
 
 __all__ = [
     "CHUNK_RUNS",
@@ -143,9 +143,10 @@ def time_optimal_s(compare: Compare, row: dict[str, Any], torque: bool = True) -
     return max(bounds) if bounds else None
 
 
-def run_nominal(compare: Compare, name: str) -> dict[str, Any]:
+def run_nominal(compare: Compare, name: str, engine: str = "python") -> dict[str, Any]:
     """One controller on the nominal plant: its metrics, its analysis and its figure data.
-    A module-level function of picklable arguments (any executor can run it)."""
+    A module-level function of picklable arguments (any executor can run it); ``engine``:
+    the closed loop's (``sim.loop.run_loop``)."""
     scenario = compare.scenario(name)
     controller = scenario.make_controller()
     traj = simulate(
@@ -156,6 +157,7 @@ def run_nominal(compare: Compare, name: str) -> dict[str, Any]:
         scenario.horizon_s,
         scenario.simulation,
         meta={"scenario": scenario.id},
+        engine=engine,
     )
     stability = analyse(scenario, verdict=False, controller=controller)
     margins = scenario_margins(scenario, controller, modes=False)
@@ -169,16 +171,18 @@ def run_nominal(compare: Compare, name: str) -> dict[str, Any]:
     }
 
 
-def run_robustness(compare: Compare, name: str, runs: Sequence[int]) -> list[dict[str, Any]]:
+def run_robustness(compare: Compare, name: str, runs: Sequence[int], engine: str = "python") -> list[dict[str, Any]]:
     """The nominal design of one controller flown on some dispersed plants: per run its
     settling time, residual and stability. Module-level and picklable, like ``run_nominal``."""
     controller = compare.scenario(name).make_controller()  # designed once, on the nominal plant
     variants = [compare.variant(name, run) for run in runs]
     kind = compare.base.plant_kind
     if hasattr(kind, "batch_structure"):
-        trajectories = run_batch(variants, controller=controller)
+        trajectories = run_batch(variants, controller=controller, engine=engine)
     else:
-        trajectories = [simulate(kind, v.plant, controller, v.reference, v.horizon_s, v.simulation) for v in variants]
+        trajectories = [
+            simulate(kind, v.plant, controller, v.reference, v.horizon_s, v.simulation, engine=engine) for v in variants
+        ]
     out = []
     for run, variant, traj in zip(runs, variants, trajectories, strict=True):
         stability = analyse(variant, verdict=False, controller=controller)
@@ -289,6 +293,7 @@ def run_compare(
     executor: Executor | None = None,
     workers: int | None = None,
     progress: Progress | None = None,
+    engine: str = "python",
 ) -> CompareOutcome:
     """Run every controller, nominal and dispersed, on an executor (default: a process pool
     over the cores, closed here; Ctrl-C stops it at once).
@@ -298,12 +303,16 @@ def run_compare(
         executor: where the tasks run.
         workers: size of the default pool.
         progress: called with the fraction of runs done (each run weighs its simulated time).
+        engine: the closed loop's (``sim.loop.run_loop``; ``compiled`` falls back to python,
+            run by run, where a piece has no compiled form).
     """
     tasks = _tasks(compare)
     total = sum(len(runs) for _, _, runs in tasks)
     nominal: dict[str, dict[str, Any]] = {}
     robustness: dict[str, list[dict[str, Any]]] = {name: [] for name in compare.names}
     own = executor is None
+    blas = single_threaded_blas(own)  # the workers' environment: they inherit it when they start
+    blas.__enter__()
     pool = default_executor(len(tasks), workers) if executor is None else executor
     futures: dict[Future[Any], tuple[str, str, list[int]]] = {}
     done, interrupted = 0, False
@@ -313,7 +322,7 @@ def run_compare(
         for task in tasks:
             what, name, runs = task
             call = (run_nominal, compare, name) if what == "nominal" else (run_robustness, compare, name, runs)
-            futures[pool.submit(*call)] = task
+            futures[pool.submit(*call, engine)] = task
         for future in as_completed(futures):
             what, name, runs = futures[future]
             if what == "nominal":
@@ -333,6 +342,7 @@ def run_compare(
             stop_now(pool)
         elif own:
             pool.shutdown(wait=True, cancel_futures=True)
+        blas.__exit__(None, None, None)
     for name in robustness:
         robustness[name].sort(key=lambda r: r["run"])
     return CompareOutcome(compare, {name: nominal[name] for name in compare.names}, robustness)

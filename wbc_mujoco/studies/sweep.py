@@ -59,6 +59,7 @@ __all__ = [
     "run_chunk",
     "run_chunk_timed",
     "run_sweep",
+    "started_engine",
 ]
 
 POINTS: Final = ("bus", "tip_left", "tip_right")
@@ -215,6 +216,15 @@ def _check_manifest(out: Path, sweep: Sweep, engine: str, table_format: str) -> 
                 )
         return
     write_json(path, manifest)
+
+
+def started_engine(out: Path) -> str | None:
+    """The engine the sweep in ``out`` was started with (None: none started there, or unreadable)."""
+    try:
+        manifest = json.loads((out / MANIFEST_NAME).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    return manifest.get("engine", "python") if isinstance(manifest, dict) else None
 
 
 def chunk_path(out: Path, chunk: int, table_format: str = "csv") -> Path:
