@@ -21,7 +21,8 @@ from __future__ import annotations
 
 import copy
 from collections import OrderedDict
-from collections.abc import Callable, Hashable
+from collections.abc import Callable, Hashable, Iterator
+from contextlib import contextmanager
 from typing import Any, Final
 
 import mujoco
@@ -30,7 +31,7 @@ import numpy as np
 from wbc_mujoco.config.simulation import SimulationParams
 from wbc_mujoco.plants.mjcf import configure
 
-__all__ = ["LINEARISATIONS", "MODELS", "clear", "compiled", "linearisation"]
+__all__ = ["LINEARISATIONS", "MODELS", "clear", "compiled", "disabled", "linearisation"]
 
 MODELS: Final = 8  # compiled models kept (a sweep's variants give their own)
 LINEARISATIONS: Final = 64  # linearised plants kept (tune: one; a verdict: four)
@@ -41,8 +42,11 @@ class _Lru:
         self.size = size
         self.items: OrderedDict[Hashable, Any] = OrderedDict()
         self.hits = self.misses = 0
+        self.off = False
 
     def get(self, key: Hashable, make: Callable[[], Any]) -> Any:
+        if self.off:
+            return make()
         if key in self.items:
             self.items.move_to_end(key)
             self.hits += 1
@@ -90,6 +94,16 @@ def linearisation(key: Hashable, make: Callable[[], tuple[Any, ...]]) -> tuple[A
         return out
 
     return _linearisations.get(key, kept)
+
+
+@contextmanager
+def disabled() -> Iterator[None]:
+    """Nothing kept or found inside (what the analyses cost without the caches)."""
+    _models.off = _linearisations.off = True
+    try:
+        yield
+    finally:
+        _models.off = _linearisations.off = False
 
 
 def clear() -> None:

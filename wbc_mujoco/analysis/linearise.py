@@ -180,27 +180,24 @@ class LinearisedPlant:
         read = oracle_reader(self._read_batch, state) if self.oracle else self._read_batch
         return self.layout.vector(read(sensors))
 
-    def _stepper(self) -> Callable[[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]:
-        """(B, n) states, (B, n_command) commands -> (B, nq), (B, nv) one period later."""
+    def _periods(self, xs: np.ndarray, us: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(B, nq) qpos and (B, nv) qvel one period after (B, n) states with (B, n_command)
+        commands: rolled out in C, or one by one in Python (module docstring)."""
         from wbc_mujoco.analysis.rollout_fd import Refused, Rollout
 
         if self.asked != "python":
             try:
-                rollout = Rollout(self)
-                rollout.check()
+                out = Rollout(self).checked(xs, us)
             except Refused as why:
                 if self.asked == "rollout":
                     raise
                 self.path_note = str(why)
             else:
                 self.path, self.path_note = "rollout", None
-                return rollout.periods
-
-        def one_by_one(xs: np.ndarray, us: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-            ends = [self._step(x, u) for x, u in zip(xs, us, strict=True)]
-            return np.array([e[0] for e in ends]), np.array([e[1] for e in ends])
-
-        return one_by_one
+                return out
+        self.path = "python"
+        ends = [self._step(x, u) for x, u in zip(xs, us, strict=True)]
+        return np.array([e[0] for e in ends]), np.array([e[1] for e in ends])
 
     def jacobians(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Phi, Gamma, H of x_(k+1) = Phi x_k + Gamma u_k, y_k = H x_k (x in tangent space).
@@ -223,7 +220,7 @@ class LinearisedPlant:
             du = np.eye(self.nu) * h_step
             xs += [x0] * (2 * self.nu)
             us += [u0 + du[j] for j in range(self.nu)] + [u0 - du[j] for j in range(self.nu)]
-        qpos, qvel = self._stepper()(np.array(xs), np.array(us))
+        qpos, qvel = self._periods(np.array(xs), np.array(us))
         na = len(acting)
 
         def central(a: int, b: int) -> np.ndarray:

@@ -51,6 +51,17 @@ class Refused(WbcError):
     """The rollout cannot stand for the Python path here (the reason names what)."""
 
 
+_pools: dict[int, mujoco.rollout.Rollout] = {}
+
+
+def _pool(nthread: int) -> mujoco.rollout.Rollout:
+    """This process's rollout thread pool of nthread threads (started once: a pool costs
+    ~10 ms to start, a Fig. 9 rollout ~20 ms); one thread rolls out on the calling thread."""
+    if nthread not in _pools:
+        _pools[nthread] = mujoco.rollout.Rollout(nthread=0 if nthread <= 1 else nthread)
+    return _pools[nthread]
+
+
 def threads() -> int:
     """C threads for a rollout: the cores this process may use."""
     try:
@@ -86,7 +97,7 @@ class Rollout:
     def _roll(self, states: np.ndarray, controls: np.ndarray) -> np.ndarray:
         """(B, nstate) the states after rolling out (B, nstep, ninput) inputs from states."""
         m = self.plant.model
-        state, _ = mujoco.rollout.rollout(
+        state, _ = _pool(self.nthread).rollout(
             m,
             self._datas,
             states,
@@ -137,21 +148,23 @@ class Rollout:
         end = self._roll(starts, np.array(inputs))
         return end[:, self._qpos], end[:, self._qvel]
 
-    def check(self) -> None:
-        """Refuse (``Refused``) where the rollout would not be the Python path: the model
-        has constraint rows at the equilibrium, or the nominal period differs bitwise."""
+    def checked(self, xs: np.ndarray, us: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``periods(xs, us)``, refused (``Refused``) where the rollout would not be the
+        Python path: the model has constraint rows at the equilibrium, or one of two check
+        periods rolled out with them (the nominal one, and one with every coordinate and
+        command moved: at rest nothing moves within the period, which would hide inputs
+        that depend on the motion) differs bitwise from ``LinearisedPlant._step``'s."""
         p = self.plant
         p._load(p.x0)
         mujoco.mj_forward(p.model, p.data)
         if p.data.nefc:
             raise Refused(f"the model has {p.data.nefc} constraint rows at the equilibrium (warmstart not carried)")
-        # the nominal period and one with every coordinate moved (at rest nothing may move
-        # within the period, which would hide inputs that depend on the motion)
-        xs = np.array([p.x0, p.x0 + CHECK_STEP * p.fd_step])
-        us = np.array([p.u0, p.u0 + CHECK_STEP * p.fd_step])
-        qpos, qvel = self.periods(xs, us)
-        for b, (x, u) in enumerate(zip(xs, us, strict=True)):
+        check_x = np.array([p.x0, p.x0 + CHECK_STEP * p.fd_step])
+        check_u = np.array([p.u0, p.u0 + CHECK_STEP * p.fd_step])
+        qpos, qvel = self.periods(np.concatenate([xs, check_x]), np.concatenate([us, check_u]))
+        for b, (x, u) in enumerate(zip(check_x, check_u, strict=True), start=len(xs)):
             ref_qpos, ref_qvel = p._step(x, u)
             if not (np.array_equal(qpos[b], ref_qpos) and np.array_equal(qvel[b], ref_qvel)):
                 name = type(p.actuator).__name__
                 raise Refused(f"a rolled-out period differs from mj_step's (actuator model {name})")
+        return qpos[: len(xs)], qvel[: len(xs)]

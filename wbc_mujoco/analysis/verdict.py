@@ -44,7 +44,7 @@ import dataclasses
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Final
+from typing import Any, Final
 
 import numpy as np
 
@@ -98,27 +98,35 @@ def match_errors(nominal: Sequence[Mode], variants: Sequence[Sequence[Mode]]) ->
     nearest variant mode in s (each variant mode matched at most once, nearest pairs first;
     a mode a variant has no partner for gets nothing from that variant)."""
     spread = [0.0] * len(nominal)
+    s_nominal = np.array([_s(m) for m in nominal], dtype=complex)
     for variant in variants:
-        pairs = sorted(
-            ((abs(_s(a) - _s(b)), i, j) for i, a in enumerate(nominal) for j, b in enumerate(variant)),
-            key=lambda p: p[0],
-        )
-        used_i: set[int] = set()
-        used_j: set[int] = set()
-        for _, i, j in pairs:
-            if i in used_i or j in used_j:
+        if not nominal or not variant:
+            continue
+        s_variant = np.array([_s(m) for m in variant], dtype=complex)
+        distance = np.abs(s_nominal[:, None] - s_variant[None, :])
+        order = np.argsort(distance, axis=None, kind="stable")  # nearest first, ties in (i, j) order
+        used_i = np.zeros(len(nominal), dtype=bool)
+        used_j = np.zeros(len(variant), dtype=bool)
+        left = min(len(nominal), len(variant))
+        for flat in order:
+            i, j = divmod(int(flat), len(variant))
+            if used_i[i] or used_j[j]:
                 continue
-            used_i.add(i)
-            used_j.add(j)
+            used_i[i] = used_j[j] = True
             spread[i] = max(spread[i], abs(nominal[i].growth_rate_per_s - variant[j].growth_rate_per_s))
+            left -= 1
+            if not left:
+                break
     return spread
 
 
-def visibility(loop: LoopMatrix, modes: Sequence[Mode]) -> list[float]:
+def visibility(
+    loop: LoopMatrix, modes: Sequence[Mode], eig: tuple[np.ndarray, np.ndarray] | None = None
+) -> list[float]:
     """Per mode, max_j |H_j v| / (|H_j| |v|) for the plant part v of the loop's eigenvector
     nearest the mode's eigenvalue (1 for a mode of the controller's own states, which the
-    controller holds itself)."""
-    z, vectors = np.linalg.eig(loop.matrix)
+    controller holds itself). ``eig``: the loop matrix's ``np.linalg.eig``, if already made."""
+    z, vectors = np.linalg.eig(loop.matrix) if eig is None else eig
     h = loop.measurement
     nx = h.shape[1]
     rows = np.linalg.norm(h, axis=1)
@@ -160,8 +168,10 @@ def stability_word(verdict: str | None, max_growth_rate_per_s: float | None) -> 
     return MARGINAL if max_growth_rate_per_s >= -STABLE_TOL_PER_S else STABLE
 
 
-def _with_visibility(modes: Sequence[Mode], nominal: LoopMatrix, coarse_fd: LoopMatrix) -> list[Mode]:
-    fine, coarse = visibility(nominal, modes), visibility(coarse_fd, modes)
+def _with_visibility(
+    modes: Sequence[Mode], nominal: LoopMatrix, coarse_fd: LoopMatrix, eigs: tuple[Any, Any]
+) -> list[Mode]:
+    fine, coarse = visibility(nominal, modes, eigs[0]), visibility(coarse_fd, modes, eigs[1])
     return [
         dataclasses.replace(m, bus_visibility=c, bus_sees=c > VISIBILITY_TOL and c >= VISIBILITY_KEPT * f)
         for m, f, c in zip(modes, fine, coarse, strict=True)
@@ -191,11 +201,12 @@ def judge(loop: LoopMatrix, moved: LoopMatrix, coarse_fd: LoopMatrix, half_step:
     judged = [dataclasses.replace(m, growth_rate_error_per_s=e) for m, e in zip(modes, spread, strict=True)]
     marginal = [m for m in judged if abs(m.growth_rate_per_s) <= m.growth_rate_error_per_s]  # type: ignore[operator]
     least = judged[: len(result.least_damped)]
+    eigs = (np.linalg.eig(loop.matrix), np.linalg.eig(coarse_fd.matrix))  # once for both lists
     return dataclasses.replace(
         result,
         verdict=classify(judged),
         growth_rate_error_per_s=judged[0].growth_rate_error_per_s if judged else None,
-        least_damped=tuple(_with_visibility(least, loop, coarse_fd)),
-        marginal=tuple(_with_visibility(marginal, loop, coarse_fd)),
+        least_damped=tuple(_with_visibility(least, loop, coarse_fd, eigs)),
+        marginal=tuple(_with_visibility(marginal, loop, coarse_fd, eigs)),
         judged=tuple(judged),
     )

@@ -33,8 +33,9 @@ __all__ = ["tune"]
 
 
 def _settling(scenario: Scenario) -> tuple[float | None, bool]:
-    """(the run's 2 % settling time, whether it diverged)."""
-    traj = run_scenario(scenario, allow_divergence=True)
+    """(the run's 2 % settling time, whether it diverged), flown by the compiled loop where
+    it can run the scenario (bitwise the Python loop's run) and by the Python loop elsewhere."""
+    traj = run_scenario(scenario, allow_divergence=True, engine="compiled")
     if traj.diverged:
         return None, True
     return scenario.plant_kind.metrics(traj).settling_time_s, False
