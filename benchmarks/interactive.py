@@ -128,9 +128,7 @@ def compare_figures(bare_us: float, cores: int) -> dict[str, Any]:
     spec = load_compare(COMPARE)
     assert spec.robustness is not None
     base = dataclasses.replace(spec.base, horizon_s=COMPARE_HORIZON_S)
-    robustness = dataclasses.replace(
-        spec.robustness, runs=COMPARE_RUNS, values=spec.robustness.values[:COMPARE_RUNS]
-    )
+    robustness = dataclasses.replace(spec.robustness, runs=COMPARE_RUNS, values=spec.robustness.values[:COMPARE_RUNS])
     spec = dataclasses.replace(
         spec, base=base, controllers=spec.controllers[:COMPARE_CONTROLLERS], robustness=robustness
     )
@@ -159,7 +157,9 @@ def logging_ratio(repeats: int) -> float:
             start = time.perf_counter()
             traj = run_scenario(fig09, engine="compiled")
             run_s.append(time.perf_counter() - start)
-            log_s.append(_timed(lambda: write_recording(traj, fig09.plant, Path(tmp) / "r.rrd", every=DEFAULT_EVERY)))
+            start = time.perf_counter()
+            write_recording(traj, fig09.plant, Path(tmp) / "r.rrd", every=DEFAULT_EVERY)
+            log_s.append(time.perf_counter() - start)
     run, log = statistics.median(run_s), statistics.median(log_s)
     return (run + log) / run
 
@@ -177,7 +177,9 @@ def bare_step_us(repeats: int) -> float:
     return _median(case, repeats)
 
 
-def measure(repeats: int = 3, *, tune: bool = True, compare: bool = True, bare_us: float | None = None) -> dict[str, Any]:
+def measure(
+    repeats: int = 3, *, tune: bool = True, compare: bool = True, bare_us: float | None = None
+) -> dict[str, Any]:
     """Every figure of the module docstring (``bare_us``: the floor, if already measured)."""
     cores = os.cpu_count() or 1
     out: dict[str, Any] = {"interactive_load_average_before": os.getloadavg()}
