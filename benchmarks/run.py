@@ -23,6 +23,9 @@ Keys (the issue's, all ratios from this one run):
   eigen-analysis' share of the chunks' time (``montecarlo_timings_s`` has them all);
 * ``dask_scaling``: the throughput of ``--dask-runs`` Monte Carlo runs on a Dask
   ``LocalCluster`` of N = cores single-threaded workers over N x that of one worker;
+* ``analysis_s``, ``tune_s``, ``compare_floor_ratio``, ``fig01_run_s``, ``logging_ratio``
+  and their companions: the interactive figures (``benchmarks/interactive.py``, its
+  docstring), measured after the above with the same floor (``--no-interactive`` skips them);
 * ``cores``, and the machine's load average before and after.
 
 Timings interleave their cases and take medians over repeats: a shared machine moves
@@ -114,6 +117,9 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=5000, help="steps per timing of the single-run cases")
     parser.add_argument("--batch-horizon", type=float, default=1.0, help="simulated s per batch timing")
     parser.add_argument("--dask-runs", type=int, default=64, metavar="N", help="0 skips the Dask scaling")
+    parser.add_argument(
+        "--interactive", action=argparse.BooleanOptionalAction, default=True, help="analysis, tune, ..."
+    )
     args = parser.parse_args()
     sys.stdout.reconfigure(line_buffering=True)  # type: ignore[attr-defined]  # progress as it goes, into a log too
     missing = unavailable()
@@ -262,6 +268,15 @@ def main() -> None:
             f"  Dask LocalCluster, {subset.n_runs} runs: {per_s[1]:.2f} runs/s on 1 worker, {per_s[cores]:.2f} on "
             f"{cores}: {results['dask_scaling']:.2f} of {cores} x one worker"
         )
+    if args.interactive:
+        sys.path.insert(0, str(Path(__file__).resolve().parent))
+        from interactive import measure
+
+        figures = measure(args.repeats, bare_us=m["bare"])
+        results.update(figures)
+        for key in ("analysis_s", "analysis_reference_s", "tune_s", "compare_floor_ratio", "fig01_run_s"):
+            print(f"  {key:<46} {figures[key]:8.3f}")
+        print(f"  {'logging_ratio ((run + recording) / run)':<46} {figures['logging_ratio']:8.3f}")
     results["load_average"] = {"before": load_before, "after": os.getloadavg()}
     results["machine"] = {"cpu": cpu_name(), "python": platform.python_version(), "mujoco": mujoco.__version__}
     results["conditions"] = {

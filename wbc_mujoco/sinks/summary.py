@@ -46,6 +46,7 @@ def run_record(scenario: Scenario, traj: Trajectory, wall_time_s: float) -> dict
         "wall_time_s": wall_time_s,
         "mujoco_version": mujoco.__version__,
         "engine": traj.meta.get("engine", "python"),  # the loop that ran it (python, compiled)
+        "engine_note": traj.meta.get("engine_note") or None,  # why the Python loop ran where compiled was asked
     }
 
 
