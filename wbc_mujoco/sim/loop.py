@@ -5,11 +5,12 @@ and its command goes back into the session, which applies it through the actuato
 advances the physics, senses and checks (``session.py``). The loop records every sample
 with the ground-truth channels; ground truth goes to the record, never back into the loop.
 
-Two engines run it. ``python`` (the default, and the reference) is the loop below.
+Two engines run it. ``python`` (this API's default, and the reference) is the loop below.
 ``compiled`` runs the same session and controller in numba-compiled code that calls
 MuJoCo's C API directly (``sim/compiled``), where every piece has a compiled form; where
 one has none (or numba is not installed) it runs the Python loop and the record says why
-(``LoopRecord.engine_note``, and ``engine_note`` in the trajectory's meta).
+(``LoopRecord.engine_note``, and ``engine_note`` in the trajectory's meta). The command
+line's ``run``, ``sweep`` and ``compare`` ask for ``compiled`` unless told ``--engine python``.
 """
 
 from __future__ import annotations
