@@ -30,11 +30,11 @@ def test_a_kept_model_configured_anew_is_the_freshly_compiled_model(name: str) -
     scenario = load_scenario(SCENARIOS / f"{name}.toml")
     half = dataclasses.replace(scenario.simulation, timestep_s=0.5 * scenario.simulation.timestep_s)
     cache.clear()
-    first = cache.compiled(scenario.kind, scenario.plant_kind, scenario.plant, scenario.simulation)
+    first = cache.compiled(scenario.plant_kind, scenario.plant, scenario.simulation)
     first.opt.timestep = 1.0  # the caller's copy is its own
-    kept = cache.compiled(scenario.kind, scenario.plant_kind, scenario.plant, half)
+    kept = cache.compiled(scenario.plant_kind, scenario.plant, half)
     assert _mjb(kept) == _mjb(scenario.plant_kind.compile(scenario.plant, half))
-    again = cache.compiled(scenario.kind, scenario.plant_kind, scenario.plant, scenario.simulation)
+    again = cache.compiled(scenario.plant_kind, scenario.plant, scenario.simulation)
     assert _mjb(again) == _mjb(scenario.plant_kind.compile(scenario.plant, scenario.simulation))
 
 

@@ -71,9 +71,10 @@ def _hashable(key: Hashable) -> bool:
     return True
 
 
-def compiled(kind_name: str, kind: Any, params: Any, sim: SimulationParams) -> mujoco.MjModel:
-    """A model of this plant configured with sim (a copy of the one kept: the caller may change it)."""
-    key = (kind_name, params)
+def compiled(kind: Any, params: Any, sim: SimulationParams) -> mujoco.MjModel:
+    """A model of this plant (``kind.compile(params, sim)``) configured with sim: a copy of
+    the one kept, which the caller may change."""
+    key = (type(kind).__qualname__, params)
     if not _hashable(key):
         return kind.compile(params, sim)
     master = _models.get(key, lambda: kind.compile(params, sim))

@@ -31,6 +31,7 @@ from typing import Any, Final
 
 import numpy as np
 
+from wbc_mujoco.analysis import cache
 from wbc_mujoco.analysis.linearise import LinearisedPlant
 from wbc_mujoco.config.simulation import SimulationParams
 from wbc_mujoco.controllers.linear import Layout
@@ -152,7 +153,7 @@ def open_loop(kind: Any, params: Any, sim: SimulationParams, final: np.ndarray |
     """The modes of a plant kind's plant, linearised at rest (``final`` None) or at the
     equilibrium a final reference asks for, its actuators holding their rest command."""
     final = np.zeros(len(kind.axes)) if final is None else np.asarray(final, dtype=float)
-    model = kind.compile(params, sim)
+    model = cache.compiled(kind, params, sim)
     plant = LinearisedPlant(
         model,
         kind.reader(model).read,

@@ -37,6 +37,7 @@ from typing import Any, Final
 import mujoco
 import numpy as np
 
+from wbc_mujoco.analysis import cache
 from wbc_mujoco.analysis.flexible_modes import reduced
 from wbc_mujoco.analysis.linearise import LinearisedPlant
 from wbc_mujoco.config.simulation import SimulationParams
@@ -100,7 +101,7 @@ def design_lqr(
     follows the reference as a rigid motion (``kind.rigid_motion``; with its rate unless
     ``track_rate`` is false)."""
     final = reference.final
-    model = kind.compile(params, sim)
+    model = cache.compiled(kind, params, sim)
     at = final.copy()
     at[: min(2, at.size)] = 0.0  # the target's attitude, at the origin (module docstring)
     plant = LinearisedPlant(

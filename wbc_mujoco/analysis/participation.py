@@ -36,6 +36,7 @@ from typing import Any, Final
 import mujoco
 import numpy as np
 
+from wbc_mujoco.analysis import cache
 from wbc_mujoco.analysis.modes import Mode, StabilityResult
 from wbc_mujoco.analysis.stability import closed_loop
 
@@ -190,7 +191,7 @@ def participation(
 def mass_at_target(scenario: Any) -> tuple[np.ndarray, list[str]]:
     """(nv, nv) M at the scenario's target and the nv coordinate names of its plant."""
     kind = scenario.plant_kind
-    model = kind.compile(scenario.plant, scenario.simulation)
+    model = cache.compiled(kind, scenario.plant, scenario.simulation)
     data = mujoco.MjData(model)
     data.qpos[:] = kind.target_qpos(model, scenario.plant, scenario.reference.final)
     mujoco.mj_forward(model, data)

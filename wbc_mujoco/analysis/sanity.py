@@ -20,6 +20,7 @@ from typing import Any, Final
 import mujoco
 import numpy as np
 
+from wbc_mujoco.analysis import cache
 from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.references import Constant
 
@@ -99,7 +100,7 @@ def _reference_warnings(scenario: Scenario) -> list[SanityWarning]:
 
 def _mode_warnings(scenario: Scenario) -> list[SanityWarning]:
     sim = scenario.simulation
-    omega = natural_frequencies(scenario.plant_kind.compile(scenario.plant, sim))
+    omega = natural_frequencies(cache.compiled(scenario.plant_kind, scenario.plant, sim))
     flexible = omega[omega > RIGID_RAD_S]
     out = []
     if flexible.size == 0:

@@ -108,7 +108,7 @@ def scenario_plant(
     gives each run's from its batch's shared model, ``sim.batch.variant_model``).
     """
     kind, sim = scenario.plant_kind, scenario.simulation
-    model = cache.compiled(scenario.kind, kind, scenario.plant, sim) if model is None else model
+    model = cache.compiled(kind, scenario.plant, sim) if model is None else model
     final = scenario.reference.final if move is None else scenario.reference.final + move
     actuator = getattr(kind, "analysis_actuator", kind.actuator)
     return LinearisedPlant(
