@@ -84,6 +84,7 @@ nav:
   - Speed:
       - Engines and accuracy: speed.md
       - Benchmarks: benchmarks.md
+      - Interactive speed: performance.md
   - Driving from outside:
       - Environments and the socket: environments.md
       - Controller protocol: controller_protocol.md
