@@ -6,8 +6,10 @@
     |   +-- ParameterError        one or more fields are invalid (field, value, allowed)
     +-- SimulationDiverged        a run left its physical range (time, quantity)
     +-- UsageError                the library was called in a way it cannot serve (a
-                                  controller asked for waves before its first call, an
-                                  analysis of a controller that has no linear form, ...)
+    |                             controller asked for waves before its first call, an
+    |                             analysis of a controller that has no linear form, ...)
+    |   +-- NotSupported          a plant kind (or a controller spec) does not offer a hook
+    |                             (``plants/base.PlantKind``): which, and why, in one line
     +-- DependencyError           (wbc_mujoco.dependencies) an installed package is outside
                                   the supported range
 
@@ -23,6 +25,7 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 __all__ = [
+    "NotSupported",
     "ParameterError",
     "Problems",
     "ScenarioError",
@@ -179,3 +182,17 @@ class SimulationDiverged(WbcError):
 
 class UsageError(WbcError):
     """The library was called in a way it cannot serve; the message says what to do instead."""
+
+
+class NotSupported(UsageError):
+    """A plant kind or a controller spec does not offer what was asked of it.
+
+    Attributes:
+        owner: who was asked (``spacecraft6``, ``controller.type = "pid_wbc"``).
+        what: the hook, in words (``a live view``, ``a rigid-body model``).
+        reason: why not, or what to do instead.
+    """
+
+    def __init__(self, owner: str, what: str, reason: str) -> None:
+        self.owner, self.what, self.reason = owner, what, reason
+        super().__init__(f"{owner} has no {what}: {reason}")

@@ -119,7 +119,8 @@ def test_view_without_a_display_is_one_line_and_exit_5():
     live = cli("run", str(FIG09), "--live", env=env)  # spawning a native viewer needs a display too
     assert live.returncode == 2 and "--live = 'spawn': a native viewer needs a display" in live.stderr
     chain = cli("run", str(CHAIN), "--live", "rerun+http://127.0.0.1:9/proxy", env=env)
-    assert chain.returncode == 2 and "live views are made for planar spacecraft, not a chain" in chain.stderr
+    assert chain.returncode == 2
+    assert "a chain plant has no live view: live views are made for planar spacecraft" in chain.stderr
 
 
 @pytest.mark.skipif(shutil.which("xvfb-run") is None, reason="no xvfb-run (apt-get install xvfb) for a virtual display")

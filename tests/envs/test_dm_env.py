@@ -18,8 +18,8 @@ from wbc_mujoco.config.scenario import load_scenario
 from wbc_mujoco.envs import WbcEnvironment
 from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.plants.planar.lattice import spacecraft_springs
+from wbc_mujoco.plants.planar.rerun_scene import spring_tensions
 from wbc_mujoco.sim.run import run_scenario
-from wbc_mujoco.sinks.recording import spring_tensions
 
 CHAIN = SCENARIOS / "fig07_force_wbc_components.toml"
 CHAIN_HORIZON_S = 2.5  # the reference ends at 2 s; 500 periods of 5 ms

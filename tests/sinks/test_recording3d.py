@@ -13,12 +13,14 @@ from conftest import SCENARIOS, png_size
 
 from wbc_mujoco.config.scenario import Scenario, load_scenario
 from wbc_mujoco.errors import ParameterError
+from wbc_mujoco.plants import plant_kind
+from wbc_mujoco.plants.base import PlantKind
+from wbc_mujoco.plants.spacecraft6.figure import spatial_figure
 from wbc_mujoco.plants.spacecraft6.lattice import spacecraft_springs
+from wbc_mujoco.plants.spacecraft6.recording import site_paths, write_recording3d
 from wbc_mujoco.sim.run import run_scenario
 from wbc_mujoco.sim.trajectory import Trajectory
-from wbc_mujoco.sinks import RECORDED_DRAWINGS, recorder
-from wbc_mujoco.sinks.figures import FIGURES, figure_size_px, write_run_figure
-from wbc_mujoco.sinks.recording3d import site_paths, write_recording3d
+from wbc_mujoco.sinks.figures import figure_size_px, write_run_figure
 
 FLOAT32_TOL = 1e-6  # scene positions are float32 (~7 digits, |x| < 2 m)
 
@@ -66,9 +68,11 @@ def _samples(times: np.ndarray, traj: Trajectory) -> np.ndarray:
     return k
 
 
-def test_the_spatial_drawing_is_registered() -> None:
-    assert "spatial" in RECORDED_DRAWINGS and recorder("spatial") is write_recording3d
-    assert "spatial" in FIGURES
+def test_the_kind_gives_its_recording_and_figure() -> None:
+    kind = plant_kind("spacecraft6")
+    assert kind.recorder() is write_recording3d
+    assert type(kind).figure is not PlantKind.figure  # its own, not the base's refusal
+    assert spatial_figure.__module__ == "wbc_mujoco.plants.spacecraft6.figure"
 
 
 def test_recording_has_the_scene_the_plots_and_the_properties(recorded: Path, slew: Scenario) -> None:

@@ -17,13 +17,13 @@ import rerun as rr
 import rerun.chunk as rc
 
 from wbc_mujoco.config.scenario import Scenario
+from wbc_mujoco.plants.planar.rerun_scene import scene_bounds
 from wbc_mujoco.plants.planar.targets import rigid_target, tip_positions
 from wbc_mujoco.sim.trajectory import Trajectory
 from wbc_mujoco.sinks import palette
 from wbc_mujoco.sinks.figures import POINT_STYLE
 from wbc_mujoco.sinks.recording import write_recording
 from wbc_mujoco.sinks.rerun_blueprint import FOV_Y_RAD, SCENE_ASPECT
-from wbc_mujoco.sinks.rerun_scene import scene_bounds
 
 MIN_MAX = 5  # rr.components.AggregationPolicy.MinMax on the wire
 UNIT_FIRST = re.compile(r"^[^(]{1,20} \((m|mm|µm|rad|mrad|N|N m|J)\)")  # the unit within the first 24 characters

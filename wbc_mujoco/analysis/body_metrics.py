@@ -55,6 +55,10 @@ class SpacecraftRunMetrics:
     tracking: Tracking
     settling: Settling
 
+    def hardware(self) -> dict[str, dict[str, Any]]:
+        """What the run's hardware did, by group (none here; a kind's metrics add theirs)."""
+        return {}
+
     @property
     def furthest(self) -> list[str]:
         """The furthest points (the tips), whose settling the paper's claims are about."""

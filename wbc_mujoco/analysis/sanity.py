@@ -80,7 +80,7 @@ def _reference_warnings(scenario: Scenario) -> list[SanityWarning]:
         out.append(
             SanityWarning(("reference",), "commands nothing: the plant holds where it starts (a null manoeuvre)")
         )
-    angular = getattr(scenario.plant_kind, "angular_axes", ())
+    angular = scenario.plant_kind.angular_axes
     times = np.linspace(0.0, max(ref.end_s, 1e-9), 2001)
     path = ref.sample(times)
     for i, axis in enumerate(axes):
@@ -154,6 +154,5 @@ def settling_warning(scenario: Scenario, mode: Any = MISSING) -> list[SanityWarn
 
 def scenario_warnings(scenario: Scenario) -> list[SanityWarning]:
     """Every sanity warning of a scenario (empty for the paper's cases)."""
-    kind_checks = getattr(scenario.plant_kind, "sanity", None)
-    own = kind_checks(scenario.plant, scenario.controller) if kind_checks is not None else []
+    own = scenario.plant_kind.sanity(scenario.plant, scenario.controller)
     return [*_reference_warnings(scenario), *own, *_mode_warnings(scenario)]

@@ -108,7 +108,7 @@ def scenario_plant(
     kind, sim = scenario.plant_kind, scenario.simulation
     model = kind.compile(scenario.plant, sim) if model is None else model
     final = scenario.reference.final if move is None else scenario.reference.final + move
-    actuator = getattr(kind, "analysis_actuator", kind.actuator)
+    actuator = kind.analysis_actuator
     return LinearisedPlant(
         model,
         kind.reader(model).read,
@@ -208,8 +208,7 @@ def equivalent_loops(
 def analysable(scenario: Scenario, controller: Controller | None = None) -> bool:
     """The controller has a linear form and no sensor has its own sampling or delay."""
     controller = scenario.make_controller() if controller is None else controller
-    sensors = getattr(scenario.plant, "sensors", None)
-    return has_linear_form(controller) and not (sensors is not None and sensors.timed)
+    return has_linear_form(controller) and not scenario.plant_kind.sensors_timed(scenario.plant)
 
 
 def analyse(

@@ -1,9 +1,10 @@
 """Gain margins of each loop and a suggested gain set, by bisection on the eigen-analysis.
 
 The loops are the gains the controller spec offers for scaling (``spec.tunable(plant)``:
-k0x, k0y, kt of the planar force WBC; k0 of the chain's), each at the value the scenario
-gives or the design rule derives. Scaling a gain keeps the rest of the design rule: Zc
-follows k0 (Zc = 0.5 sqrt(k0 m0)) unless the file sets it.
+k0x, k0y, kt of the planar force WBC; k0 of the chain's; the six k0/kt of the six-DOF one;
+the natural frequencies of the rigid PD), each at the value the scenario gives or the
+design rule derives. Scaling a gain keeps the rest of the design rule: Zc follows k0
+(Zc = 0.5 sqrt(k0 m0)) unless the file sets it; the PD's Kp and Kd follow wn.
 
 * **Margins.** One gain is scaled by a factor f, the others fixed; the loop is unstable
   where the largest growth rate of ``analyse(..., verdict=False)`` reaches
@@ -137,8 +138,7 @@ def predicted_settling_s_of(growth: float) -> float:
 
 def loop_gains(scenario: Scenario) -> dict[str, float] | None:
     """The gains tune may scale (field -> value on this plant); None if the spec offers none."""
-    tunable = getattr(scenario.controller, "tunable", None)
-    return None if tunable is None else tunable(scenario.plant)
+    return scenario.controller.tunable(scenario.plant)
 
 
 def tunable_controllers() -> list[str]:

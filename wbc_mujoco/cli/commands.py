@@ -9,6 +9,7 @@ import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 from wbc_mujoco.analysis.damped import controlled_record, least_damped_controlled, structurally_damped
 from wbc_mujoco.analysis.gain_check import GainCheck, check_gains
@@ -22,11 +23,10 @@ from wbc_mujoco.cli.progress import progress_bar
 from wbc_mujoco.cli.status import EXIT_BAD_INPUT, EXIT_DIVERGED, EXIT_OK, EXIT_STALE, EXIT_UNSETTLED, EXIT_UNSTABLE
 from wbc_mujoco.config.scenario import Scenario, load_scenario
 from wbc_mujoco.config.simulation import check_horizon
-from wbc_mujoco.errors import ParameterError, SimulationDiverged
+from wbc_mujoco.errors import NotSupported, ParameterError, SimulationDiverged
 from wbc_mujoco.io import write_json
 from wbc_mujoco.plants.files import stale_models, write_models
 from wbc_mujoco.sim.run import run_scenario
-from wbc_mujoco.sinks import RECORDED_DRAWINGS, recorder
 from wbc_mujoco.sinks.margins_text import margin_lines
 from wbc_mujoco.sinks.resolved import format_resolved, resolved
 from wbc_mujoco.sinks.summary import format_stability, format_table, summarize
@@ -112,10 +112,12 @@ def run(args: argparse.Namespace) -> int:
             raise ParameterError("--rrd-every", args.rrd_every, "needs --rrd PATH")
         if args.rrd_every < 1:
             raise ParameterError("--rrd-every", args.rrd_every, "must be a whole number of control periods >= 1")
-    if args.rrd and scenario.plant_kind.drawing not in RECORDED_DRAWINGS:
-        raise ParameterError(
-            "--rrd", str(args.rrd), f"recordings are made for planar and six-DOF spacecraft, not a {scenario.kind}"
-        )
+    write_rrd: Any = None
+    if args.rrd:
+        try:
+            write_rrd = scenario.plant_kind.recorder()
+        except NotSupported as err:
+            raise ParameterError("--rrd", str(args.rrd), str(err)) from None
     # an external controller is not the scenario's: the eigen-analysis of the latter says nothing about it
     external = getattr(args, "controller", None)
     check: GainCheck | None = None
@@ -178,8 +180,7 @@ def run(args: argparse.Namespace) -> int:
             from wbc_mujoco.sinks.recording import DEFAULT_EVERY  # imported only when asked: rerun is heavy
 
             every = DEFAULT_EVERY if args.rrd_every is None else args.rrd_every
-            write = recorder(scenario.plant_kind.drawing)
-            write(traj, scenario.plant, args.rrd, every=every, scenario=scenario)
+            write_rrd(traj, scenario.plant, args.rrd, every=every, scenario=scenario)
 
         sinks.append(("--rrd", args.rrd, record))
     if not traj.time_s.size:  # diverged at its first sample: no figure or recording to draw

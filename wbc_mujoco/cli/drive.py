@@ -15,7 +15,7 @@ import numpy as np
 from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.config.simulation import n_periods
 from wbc_mujoco.controllers.base import Controller
-from wbc_mujoco.errors import ParameterError
+from wbc_mujoco.errors import NotSupported, ParameterError
 from wbc_mujoco.sensing.observation import Observation
 from wbc_mujoco.sim.loop import Progress
 from wbc_mujoco.sim.plant import SinglePlant
@@ -82,8 +82,12 @@ def run_driven(
     from wbc_mujoco.cli.viewer import display_missing
     from wbc_mujoco.sim.realtime import Pacer
 
-    if args.live and scenario.plant_kind.drawing != "planar":
-        raise ParameterError("--live", args.live, f"live views are made for planar spacecraft, not a {scenario.kind}")
+    open_live: Any = None
+    if args.live:
+        try:
+            open_live = scenario.plant_kind.live_view()
+        except NotSupported as err:
+            raise ParameterError("--live", args.live, str(err)) from None
     if args.live == "spawn" and (missing := display_missing()):
         raise ParameterError(
             "--live", "spawn", f"a native viewer needs a display ({missing}); give a viewer's "
@@ -94,9 +98,7 @@ def run_driven(
     server, live, controller, pacer = None, None, None, None
     try:
         if args.live:
-            from wbc_mujoco.sinks.live import LiveStream  # imported only when asked: rerun is heavy
-
-            live = LiveStream(args.live, scenario)
+            live = open_live(args.live, scenario)
         if args.controller:
             from wbc_mujoco.remote.server import ControllerServer, parse_endpoint
 

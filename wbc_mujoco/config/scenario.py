@@ -87,7 +87,7 @@ def _tables() -> list[str]:
 
 def _extra_tables(kind: str) -> tuple[str, ...]:
     """Top-level tables a kind reads besides its own (the planar spacecraft's [actuators], [sensors])."""
-    return tuple(getattr(plant_kind(kind), "extra_tables", ()))
+    return tuple(plant_kind(kind).extra_tables)
 
 
 def top_level() -> list[str]:
@@ -161,7 +161,7 @@ def parse_scenario(doc: dict[str, Any], scenario_id: str, source: Path | None = 
         if plant is not None and controller is not None:
             for err in kind.check(plant, controller):
                 problems.add(err)
-        if plant is not None and sim is not None and hasattr(kind, "check_simulation"):
+        if plant is not None and sim is not None:
             for err in kind.check_simulation(plant, sim):
                 problems.add(err)
     if sim is not None and horizon is not None:

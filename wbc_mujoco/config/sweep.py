@@ -215,7 +215,7 @@ def parse_sweep(doc: dict[str, Any], sweep_id: str, source: Path) -> Sweep:
     if not base_path.is_file():
         raise ParameterError("base", base_name, f"no such scenario file ({base_path})")
     base = load_scenario(base_path)
-    if not hasattr(base.plant_kind, "batch_structure"):
+    if not base.plant_kind.batches:
         raise ParameterError("base", base_name, f"sweeps are made of plants with batchable models, not {base.kind}")
     if "horizon_s" in doc:
         check_positive("horizon_s", doc["horizon_s"])
@@ -240,8 +240,7 @@ def parse_sweep(doc: dict[str, Any], sweep_id: str, source: Path) -> Sweep:
         try:
             variant = apply_parameters(base, run_values)
             check_horizon(variant.horizon_s, variant.simulation, variant.reference)
-            joint = getattr(variant.plant_kind, "check_simulation", None)
-            found = [] if joint is None else joint(variant.plant, variant.simulation)
+            found = variant.plant_kind.check_simulation(variant.plant, variant.simulation)
             if found:
                 raise ParameterError.several(found)
         except ParameterError as err:

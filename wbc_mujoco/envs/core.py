@@ -32,7 +32,6 @@ from typing import Any, Final
 
 import numpy as np
 
-from wbc_mujoco.actuators.kinematic import KinematicActuator
 from wbc_mujoco.config.checks import check_choice, check_non_negative, check_positive
 from wbc_mujoco.config.scenario import Scenario, load_scenario
 from wbc_mujoco.config.simulation import check_horizon
@@ -141,10 +140,10 @@ class Stepper:
         self.axes = kind.axes
         self.period_s = self.session.period_s
         self.n_periods = self.session.n_periods
-        self.command = command_channel(self.axes, isinstance(self.session.actuator, KinematicActuator))
+        self.command = kind.command_channel(base.plant)
         self.high = _limits(self.command, command_limit)
         self.low = -self.high
-        if model.nu == self.command.size and not isinstance(self.session.actuator, KinematicActuator):
+        if model.nu == self.command.size and self.command == command_channel(self.axes):  # forces: the motors' range
             limited = model.actuator_ctrllimited.astype(bool)
             self.low = np.where(limited, model.actuator_ctrlrange[:, 0], self.low)
             self.high = np.where(limited, model.actuator_ctrlrange[:, 1], self.high)

@@ -26,6 +26,7 @@ from wbc_mujoco.controllers.lqr import LqrWeights
 from wbc_mujoco.controllers.rigid_pd import RigidPd, RigidPdGains
 from wbc_mujoco.controllers.shaping import Shaper, cascade, ei, shape_reference, zv, zvd
 from wbc_mujoco.errors import ParameterError, Problems
+from wbc_mujoco.plants.specs import ControllerSpec
 from wbc_mujoco.references import Reference
 
 if TYPE_CHECKING:
@@ -41,7 +42,7 @@ MAX_DAMPING: Final = 0.99  # a shaper is designed for an underdamped mode
 
 
 @dataclass(frozen=True)
-class RigidPdSpec:
+class RigidPdSpec(ControllerSpec):
     """The rigid PD baseline (defaults: no filter, no shaper).
 
     Attributes:
@@ -80,6 +81,10 @@ class RigidPdSpec:
         if p.check(check_non_negative, "ei_vibration", self.ei_vibration) and self.ei_vibration >= 1:
             p.add(ParameterError("ei_vibration", self.ei_vibration, "must be below 1 (a fraction of the vibration)"))
         p.raise_if_any()
+
+    def tunable(self, plant: Any) -> dict[str, float]:
+        """The gain ``wbc-mujoco tune`` scales: wn (Kp = M wn^2 and Kd = 2 zeta wn M follow)."""
+        return {"natural_frequency_rad_s": float(self.natural_frequency_rad_s)}
 
     # --- what a kind's subclass provides ------------------------------------------------
     def kind(self) -> Any:
@@ -149,7 +154,7 @@ class RigidPdSpec:
 
 
 @dataclass(frozen=True)
-class LqrOracleSpec:
+class LqrOracleSpec(ControllerSpec):
     """The ORACLE full-state LQR, Bryson's scales as fields (``controllers/lqr.LqrWeights``);
     ``track_rate``: follow the reference's rigid motion in velocity too (false: in position only)."""
 

@@ -8,32 +8,53 @@ to the plant's parameters when it makes the controller.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Any, Protocol
+from typing import Any
 
 from wbc_mujoco.config.checks import check_positive
 from wbc_mujoco.config.simulation import SimulationParams
 from wbc_mujoco.controllers.base import Controller
+from wbc_mujoco.errors import NotSupported
 from wbc_mujoco.references import Reference
 
 __all__ = ["BatchableSpec", "ControllerSpec", "optional_positive"]
 
 
-class ControllerSpec(Protocol):
+class ControllerSpec:
+    """The base of every ``[controller]`` spec (a frozen dataclass of the file's keys).
+
+    A spec must give ``make``; the rest has a default: ``batched`` (one batch-first
+    controller for the variants of a batch) refuses, ``gain_fields`` is empty, and
+    ``tunable`` (the loop gains ``wbc-mujoco tune`` scales) is None: no gains to scale.
+    """
+
     def make(self, plant: Any, reference: Reference, simulation: SimulationParams | None = None) -> Controller:
         """The controller for one plant (the kind's parameter dataclass).
 
         ``simulation`` gives the control period and integrator to a design that needs them
         (a discrete filter, a gain from the linearised plant); None means the defaults.
         """
-        ...
+        raise NotImplementedError
 
-
-class BatchableSpec(ControllerSpec, Protocol):
-    """A spec whose gains may differ per simulation of a batch."""
+    @property
+    def batchable(self) -> bool:
+        """Whether the spec makes one controller of per-variant gains (``batched``)."""
+        return type(self).batched is not ControllerSpec.batched
 
     def batched(self, specs: Sequence[Any], plants: Sequence[Any], reference: Reference) -> Controller:
         """One batch-first controller whose row i is what specs[i].make(plants[i]) gives."""
-        ...
+        raise NotSupported(type(self).__name__, "batched form", "each variant gets its own controller")
+
+    @classmethod
+    def gain_fields(cls) -> tuple[str, ...]:
+        """The fields that may differ between the variants of one batch (the numbers)."""
+        return ()
+
+    def tunable(self, plant: Any) -> dict[str, float] | None:
+        """The loop gains ``wbc-mujoco tune`` scales (field -> value on this plant), or None."""
+        return None
+
+
+BatchableSpec = ControllerSpec  # a spec whose gains may differ per simulation of a batch (it gives ``batched``)
 
 
 def optional_positive(name: str, value: float | None) -> None:

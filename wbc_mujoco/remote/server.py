@@ -26,12 +26,11 @@ from typing import Any, Final
 
 import numpy as np
 
-from wbc_mujoco.actuators.kinematic import KinematicActuator
 from wbc_mujoco.config.checks import MAX_WAIT_S, check_number
 from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.errors import ParameterError, WbcError
 from wbc_mujoco.remote import protocol as p
-from wbc_mujoco.sensing.channels import ChannelLayout, command_channel, observation_layout, reference_channel
+from wbc_mujoco.sensing.channels import ChannelLayout, observation_layout, reference_channel
 from wbc_mujoco.sensing.observation import Observation
 
 __all__ = ["DEFAULT_TIMEOUT_S", "ControllerError", "ControllerServer", "Endpoint", "RemoteController", "parse_endpoint"]
@@ -89,7 +88,7 @@ def describe(scenario: Scenario, layout: ChannelLayout, timeout_s: float) -> dic
     for c in channels:
         offsets.append({**c.as_dict(), "offset": start})
         start += c.size
-    command = command_channel(kind.axes, kinematic=isinstance(kind.actuator(scenario.plant), KinematicActuator))
+    command = kind.command_channel(scenario.plant)
     spec_type = next((name for name, cls in kind.controllers.items() if isinstance(scenario.controller, cls)), "")
     made = scenario.make_controller()
     gains = getattr(made, "gains", None)

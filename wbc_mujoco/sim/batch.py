@@ -42,19 +42,17 @@ from wbc_mujoco.sim.trajectory import Trajectory
 
 __all__ = ["batch_key", "batch_session", "run_batch", "set_variant_models", "variant_model"]
 
-_BATCH_HOOKS = ("batch_structure", "batch_model_fields", "batch_reader", "recorded_masses")
-
 
 def _batchable(scenario: Scenario) -> Any:
     kind = scenario.plant_kind
-    if not all(hasattr(kind, hook) for hook in _BATCH_HOOKS):
+    if not kind.batches:
         raise ParameterError("kind", scenario.kind, "this plant kind has no per-simulation model fields to batch")
     return kind
 
 
 def _switches(spec: Any) -> dict[str, Any]:
     """The controller fields that must be common to a batch (all but its per-variant gains)."""
-    gains = spec.gain_fields() if hasattr(spec, "batched") and hasattr(spec, "gain_fields") else ()
+    gains = spec.gain_fields() if spec.batchable else ()
     return {k: v for k, v in dataclasses.asdict(spec).items() if k not in gains}
 
 
@@ -188,7 +186,7 @@ def run_batch(
         if not isinstance(outcome, str):
             return [_trajectory(record, tap, 0, s, meta) for s, (record, tap) in zip(scenarios, outcome, strict=True)]
         note = outcome
-    if controller is None and hasattr(spec, "batched"):
+    if controller is None and spec.batchable:
         controller = spec.batched([s.controller for s in scenarios], [s.plant for s in scenarios], base.reference)
     elif controller is None:  # no per-variant gains: batch_key keeps the specs identical
         controller = base.make_controller()

@@ -61,7 +61,6 @@ def make_session(
     a controller that declares ``oracle = True``; off for every other controller.
     """
     reader = reader if reader is not None else kind.reader(model)
-    sensor_model = getattr(kind, "sensor_model", None)
     return Session(
         plant,
         oracle_reader(reader.read, plant) if oracle else reader.read,
@@ -71,7 +70,7 @@ def make_session(
         period_s=sim.control_period_s,
         divergence_limit=sim.divergence_limit,
         coordinate_names=kind.axes,
-        sensors=None if sensor_model is None else sensor_model(model, params, sim.control_period_s),
+        sensors=kind.sensor_model(model, params, sim.control_period_s),
         truth=truth if truth is not None else kind.truth(model, plant, params),
         delay_steps=sim.computation_delay_steps,
         seeds=[sim.seed] * plant.nsim if seeds is None else seeds,

@@ -1,8 +1,11 @@
 """The overlay figure of a comparison: the furthest point's displacement and the commanded
 force of every controller on one manoeuvre, drawn over each other (PNG, atomically).
 
+the traces and panels are the kind's (``PlantKind.compare_trace``, ``compare_panels``):
+
 * a planar spacecraft: x and y displacement of its furthest tip (the one whose rest
   position is farthest from the bus), the attitude, f_cx, f_cy and the torque M_c;
+* a six-DOF spacecraft: x, y, z of its furthest tip, the attitude angle, the six commands;
 * a chain: the last mass's displacement and the actuator force.
 
 ``figure_data`` (numpy only) keeps what the figure needs of a run, decimated, so that a
@@ -18,7 +21,7 @@ from typing import Any, Final
 import numpy as np
 
 from wbc_mujoco.io import atomic_write
-from wbc_mujoco.plants.planar.targets import tip_positions
+from wbc_mujoco.plants import plant_kind
 from wbc_mujoco.sim.trajectory import Trajectory
 
 __all__ = ["figure_data", "overlay_figure", "write_overlay"]
@@ -38,23 +41,7 @@ def figure_data(traj: Trajectory, points: int) -> dict[str, Any]:
     out: dict[str, Any] = {"kind": traj.meta["kind"], "time_s": t, "diverged_at_s": traj.diverged_at_s}
     out["command_time_s"] = traj.time_s[: len(traj.command)][::s]
     out["command"] = traj.command[::s]
-    if traj.meta["kind"] == "chain":
-        x = traj.truth["mass_x"][:, -1]
-        out["point"], out["label"] = (x - x[0])[::s, None], "last mass"
-        out["reference"] = traj.reference[::s, :1]
-        return out
-    bus0 = traj.truth["bus_qpos"][0, :2]
-    tips = tip_positions(traj)
-    name = max(tips, key=lambda n: float(np.linalg.norm(tips[n][0] - bus0)))
-    p = tips[name]
-    out["point"], out["label"] = (p - p[0])[::s], name.replace("_", " ")
-    ref = traj.reference[::s]  # the point's own rigid target along the reference
-    c, sn = np.cos(ref[:, 2]), np.sin(ref[:, 2])
-    rel = p[0] - bus0
-    target = np.stack([c * rel[0] - sn * rel[1], sn * rel[0] + c * rel[1]], axis=1) + bus0 + ref[:, :2]
-    out["reference"] = target - p[0]
-    out["theta"], out["theta_reference"] = traj.truth["bus_qpos"][::s, 2], traj.reference[::s, 2]
-    return out
+    return out | plant_kind(traj.meta["kind"]).compare_trace(traj, s)
 
 
 def _window_s(results: dict[str, dict[str, Any]], end_s: float) -> float:
@@ -106,23 +93,14 @@ def overlay_figure(results: dict[str, dict[str, Any]], title: str) -> Any:
     from matplotlib.figure import Figure
 
     first = next(iter(results.values()))["figure"]
-    chain = first["kind"] == "chain"
-    rows = 2 if chain else 3
+    (rows, cols), layout = plant_kind(first["kind"]).compare_panels()
     fig = Figure(figsize=(WIDTH_IN, rows * PANEL_HEIGHT_IN), dpi=DPI, layout="constrained")
     FigureCanvasAgg(fig)
-    axes = np.array(fig.subplots(rows, 1 if chain else 2, squeeze=False))
-    panels: list[tuple[Any, str, str]] = []  # (axes, what, label)
-    if chain:
-        panels = [(axes[0, 0], "point0", "displacement (m)"), (axes[1, 0], "command0", "actuator force (N)")]
-    else:
-        panels = [
-            (axes[0, 0], "point0", "x displacement (m)"),
-            (axes[0, 1], "point1", "y displacement (m)"),
-            (axes[1, 0], "command0", "f_cx (N)"),
-            (axes[1, 1], "command1", "f_cy (N)"),
-            (axes[2, 0], "theta", "attitude (mrad)"),
-            (axes[2, 1], "command2", "M_c (N m)"),
-        ]
+    axes = np.array(fig.subplots(rows, cols, squeeze=False))
+    cells = zip(axes.flat, layout, strict=False)
+    panels: list[tuple[Any, str, str]] = [(ax, what, label) for ax, (what, label) in cells]
+    for ax in axes.flat[len(layout) :]:
+        ax.set_visible(False)
     end = _window_s(results, float(first["time_s"][-1]))
     for ax, what, label in panels:
         limits = _limits(what, results, end)

@@ -20,7 +20,7 @@ import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Final
+from typing import TYPE_CHECKING, Final
 
 import numpy as np
 from matplotlib.axes import Axes
@@ -30,14 +30,16 @@ from matplotlib.figure import Figure
 from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.io import atomic_write
-from wbc_mujoco.plants.planar.targets import tip_positions
+from wbc_mujoco.plants import plant_kind
 from wbc_mujoco.sim.trajectory import Trajectory
 from wbc_mujoco.sinks.hardware_drawing import has_hardware, thrust_panel, wheel_panel
 from wbc_mujoco.sinks.palette import LABELS, hex_colour
 from wbc_mujoco.sinks.window import manoeuvre_window, unit_for
 
+if TYPE_CHECKING:
+    from wbc_mujoco.plants.base import PlantKind
+
 __all__ = [
-    "FIGURES",
     "Member",
     "ReportFigures",
     "chain_figure",
@@ -144,6 +146,11 @@ def _mark_divergence(ax: Axes, traj: Trajectory) -> None:
         ax.axvline(traj.diverged_at_s, color="red", linewidth=0.8, linestyle=":", label="diverged")
 
 
+def scenario_kind(traj: Trajectory) -> PlantKind:
+    """The kind a trajectory was flown on (its ``meta["kind"]``)."""
+    return plant_kind(traj.meta["kind"])
+
+
 def spacecraft_figure(traj: Trajectory, title: str = "") -> Figure:
     """Six panels: x, y, theta, the planar path, the forces and the torque (and the thrust
     and wheel panels when the run has them)."""
@@ -153,7 +160,7 @@ def spacecraft_figure(traj: Trajectory, title: str = "") -> Figure:
     t = traj.time_s[::s]
     tc = traj.time_s[: len(traj.command)][::s]
     bus = traj.truth["bus_qpos"]
-    points = {"bus": bus[:, :2], **tip_positions(traj)}
+    points = {"bus": bus[:, :2], **scenario_kind(traj).tip_positions(traj)}
     for i, axis in enumerate(("x", "y")):
         ax = axes[0, i]
         for name, p in points.items():
@@ -237,10 +244,7 @@ def chain_figure(traj: Trajectory, title: str = "") -> Figure:
 def write_run_figure(scenario: Scenario, traj: Trajectory, path: str | Path) -> Path:
     """The figure of one run (spacecraft or chain), written atomically as a PNG."""
     title = f"{scenario.id}: {scenario.title}"
-    draw = FIGURES.get(scenario.plant_kind.drawing)
-    if draw is None:
-        raise ParameterError("--plot", str(path), f"no figure is drawn for a {scenario.kind} plant")
-    return _save(draw(traj, title), path)
+    return _save(scenario.plant_kind.figure(traj, title), path)
 
 
 @dataclass
@@ -268,16 +272,10 @@ def family_of(scenario: Scenario) -> tuple[str, str, float] | None:
     The value is read from the scenario's own parameters, not from its name.
     """
     match = _FAMILY.match(scenario.id)
-    if scenario.plant_kind.drawing != "line" or match is None:
+    if match is None:
         return None
-    param = match["param"]
-    if param == "m0":
-        value = scenario.plant.actuator_mass_kg
-    else:
-        value = getattr(scenario.controller, "k0_n_per_m", None)
-        if value is None:
-            return None
-    return match["family"], param, float(value)
+    value = scenario.plant_kind.family_value(scenario.plant, scenario.controller, match["param"])
+    return None if value is None else (match["family"], match["param"], float(value))
 
 
 def family_figure(members: list[Member], param: str, title: str, ideal: Member | None = None) -> Figure:
@@ -329,7 +327,7 @@ class ReportFigures:
     _ideal: Member | None = None
 
     def add(self, scenario: Scenario, traj: Trajectory) -> None:
-        if getattr(scenario.plant, "ideal_actuator", False):
+        if scenario.plant_kind.is_ideal_reference(scenario.plant):
             self._ideal = member(scenario, traj, "ideal actuator")
         family = family_of(scenario)
         if family is not None:
@@ -352,14 +350,3 @@ class ReportFigures:
             self.written.append((caption, _save(fig, self.directory / f"{fam_id}.png")))
         self._families.clear()
         return self.written
-
-
-def _spatial_figure(traj: Trajectory, title: str = "") -> Figure:
-    """A six-DOF spacecraft run (``figures3d.py``, which uses this module's helpers)."""
-    from wbc_mujoco.sinks.figures3d import spatial_figure
-
-    return spatial_figure(traj, title)
-
-
-# the figure of each drawing layout a plant kind may declare (plants/base.PlantKind.drawing)
-FIGURES: Final = {"planar": spacecraft_figure, "line": chain_figure, "spatial": _spatial_figure}

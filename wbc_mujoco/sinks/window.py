@@ -19,7 +19,7 @@ from typing import Final
 
 import numpy as np
 
-from wbc_mujoco.plants.planar.metrics import spacecraft_metrics
+from wbc_mujoco.plants import plant_kind
 from wbc_mujoco.sim.trajectory import Trajectory
 
 __all__ = ["WINDOW_MARGIN", "Window", "envelope_rows", "manoeuvre_window", "reference_end_s", "unit_for"]
@@ -64,7 +64,7 @@ def reference_end_s(time_s: np.ndarray, reference: np.ndarray) -> float:
 
 def _settled_s(traj: Trajectory) -> float | None:
     """The run's settling time (``analysis/settling.py``: the bus, the tips and, in a slew, the attitude)."""
-    return spacecraft_metrics(traj).settling_time_s
+    return plant_kind(traj.meta["kind"]).metrics(traj).settling_time_s
 
 
 def manoeuvre_window(traj: Trajectory, margin: float = WINDOW_MARGIN) -> Window:

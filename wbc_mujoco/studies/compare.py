@@ -30,6 +30,11 @@ not at rest at the target before the reference is (a 20 s ramp cannot be finishe
 
 Quantiles: ``runs`` and ``p95_is_max``: with fewer than ``P95_MIN_RUNS`` (20) runs the
 inverted-CDF p95, the ceil(0.95 n)-th smallest, is the largest, and is marked so.
+* and what the run's hardware did, from its metrics whatever the kind
+  (``Metrics.hardware()``, each group's fields prefixed by its name): ``thrusters_propellant_kg``,
+  ``thrusters_firings``, ``wheel_momentum_final_nms``, ``wheel_saturated_s``, ...
+  (d, the distance of the bound, is along the kind's linear axes; a six-DOF kind gives no
+  scalar J: its bound is the translation's).
 
 Robustness: each controller is designed once, on the nominal plant, and flown on every
 dispersed plant of the Monte Carlo (planar spacecraft: in one ``mujoco.batch.Batch`` per
@@ -106,6 +111,7 @@ def compare_metrics(
     d = metrics.as_dict()
     settling = metrics.settling_time_s
     attitude = d.get("attitude")
+    hardware = {f"{group}_{name}": v for group, m in metrics.hardware().items() for name, v in m.items()}
     return {
         "settling_time_s": settling,
         "settling_after_reference_s": None if settling is None else max(0.0, settling - reference_end_s),
@@ -116,6 +122,7 @@ def compare_metrics(
         "attitude_error_rad": None if attitude is None else attitude["final_error_rad"],
         "stable": bool(stable),
         "stability": word,
+        **hardware,
     }
 
 
@@ -125,7 +132,8 @@ def time_optimal_s(compare: Compare, row: dict[str, Any], torque: bool = True) -
     kind, plant, final = compare.base.plant_kind, compare.base.plant, compare.base.reference.final
     body = kind.rigid_body(plant)
     bounds = []
-    line = final[: min(2, final.size)]
+    linear = [i for i, axis in enumerate(kind.axes) if axis not in kind.angular_axes]
+    line = final[linear]
     distance = float(np.linalg.norm(line))
     actuators, n_command = kind.actuator(plant), len(kind.axes)
 
@@ -137,9 +145,11 @@ def time_optimal_s(compare: Compare, row: dict[str, Any], torque: bool = True) -
     if distance > 0 and force:
         bounds.append(rest_to_rest_time_s(distance, body.mass_kg, delivered(force, line / distance)))
     peak_torque = row.get("torque_peak_nm")
-    if torque and final.size == 3 and final[2] != 0 and peak_torque and body.inertia_kgm2 is not None:
-        spin = np.array([0.0, 0.0, float(np.sign(final[2]))])
-        bounds.append(rest_to_rest_time_s(float(final[2]), body.inertia_kgm2, delivered(peak_torque, spin)))
+    angular = [i for i, axis in enumerate(kind.axes) if axis in kind.angular_axes]
+    if torque and len(angular) == 1 and final[angular[0]] != 0 and peak_torque and body.inertia_kgm2 is not None:
+        spin = np.zeros(n_command)
+        spin[angular[0]] = float(np.sign(final[angular[0]]))
+        bounds.append(rest_to_rest_time_s(float(final[angular[0]]), body.inertia_kgm2, delivered(peak_torque, spin)))
     return max(bounds) if bounds else None
 
 
@@ -175,7 +185,7 @@ def run_robustness(compare: Compare, name: str, runs: Sequence[int]) -> list[dic
     controller = compare.scenario(name).make_controller()  # designed once, on the nominal plant
     variants = [compare.variant(name, run) for run in runs]
     kind = compare.base.plant_kind
-    if hasattr(kind, "batch_structure"):
+    if kind.batches:
         trajectories = run_batch(variants, controller=controller)
     else:
         trajectories = [simulate(kind, v.plant, controller, v.reference, v.horizon_s, v.simulation) for v in variants]

@@ -16,7 +16,7 @@ from wbc_mujoco.controllers.force_wbc import ZC_FACTOR, ForceWbc, ForceWbcGains
 from wbc_mujoco.errors import Problems
 from wbc_mujoco.plants.baselines import LqrOracleSpec, RigidPdSpec
 from wbc_mujoco.plants.chain.params import ChainParams
-from wbc_mujoco.plants.specs import optional_positive
+from wbc_mujoco.plants.specs import ControllerSpec, optional_positive
 from wbc_mujoco.references import Reference
 
 __all__ = ["CONTROLLERS", "ChainForceWbcSpec", "ChainLqrOracleSpec", "ChainRigidPdSpec", "IdealWbcSpec", "PidWbcSpec"]
@@ -28,7 +28,7 @@ def _chain_z0(chain: ChainParams) -> float:
 
 
 @dataclass(frozen=True)
-class ChainForceWbcSpec:
+class ChainForceWbcSpec(ControllerSpec):
     """Force WBC of a 1-D chain (Eqs. 9-11): Zc = 0.5 sqrt(k0 m0), Z0 = sqrt(k1 m1) by default."""
 
     k0_n_per_m: float = 50.0
@@ -62,7 +62,7 @@ class ChainForceWbcSpec:
 
 
 @dataclass(frozen=True)
-class IdealWbcSpec:
+class IdealWbcSpec(ControllerSpec):
     """Classic WBC with an ideal actuator (Fig. 1, Eqs. 2-3, 7-8); Z = sqrt(k1 m1) by default."""
 
     z_ns_per_m: float | None = None
@@ -78,7 +78,7 @@ class IdealWbcSpec:
 
 
 @dataclass(frozen=True)
-class PidWbcSpec:
+class PidWbcSpec(ControllerSpec):
     """Classic WBC with a PID sub-controller on an actuator of mass m0 (Sec. 2.1, Fig. 3).
 
     The PID is tuned "for the actuator on its own": a closed-loop triple pole at

@@ -23,14 +23,17 @@ from wbc_mujoco.controllers.linear import Layout
 from wbc_mujoco.controllers.rigid_motion import RigidMotion
 from wbc_mujoco.controllers.rigid_pd import RigidBody
 from wbc_mujoco.errors import ParameterError
-from wbc_mujoco.plants.base import Channel
+from wbc_mujoco.plants.base import Channel, PlantKind
+from wbc_mujoco.plants.chain import drawing
 from wbc_mujoco.plants.chain import naming as nm
 from wbc_mujoco.plants.chain.build import build_chain
-from wbc_mujoco.plants.chain.controllers import CONTROLLERS, IdealWbcSpec
+from wbc_mujoco.plants.chain.controllers import CONTROLLERS, ChainForceWbcSpec, IdealWbcSpec
 from wbc_mujoco.plants.chain.metrics import ChainMetrics, chain_metrics
 from wbc_mujoco.plants.chain.params import ChainParams
 from wbc_mujoco.plants.chain.sensors import ChainSensors
 from wbc_mujoco.plants.mjcf import compile_model, configure
+from wbc_mujoco.sensing.channels import Channel as CommandChannel
+from wbc_mujoco.sensing.channels import command_channel
 from wbc_mujoco.sim.trajectory import Trajectory
 
 __all__ = ["KIND", "Chain"]
@@ -49,7 +52,7 @@ def _split(name: str) -> tuple[str, int | None]:
     return field, None
 
 
-class Chain:
+class Chain(PlantKind):
     """The 1-D chain kind (see ``plants/base.PlantKind`` for the protocol)."""
 
     name: Final = "chain"
@@ -157,6 +160,32 @@ class Chain:
             points=np.array(points, dtype=int),
             rest_xy=np.zeros((params.n_masses, 2)),
         )
+
+    # --- what the sinks draw (drawing.py) ------------------------------------------------
+    def tip_positions(self, traj: Trajectory) -> dict[str, np.ndarray]:
+        return drawing.tip_positions(traj)
+
+    def compare_trace(self, traj: Trajectory, stride: int) -> dict[str, Any]:
+        return drawing.compare_trace(traj, stride)
+
+    def compare_panels(self) -> tuple[tuple[int, int], list[tuple[str, str]]]:
+        return drawing.COMPARE_PANELS
+
+    def figure(self, traj: Trajectory, title: str = "") -> Any:
+        return drawing.figure(traj, title)
+
+    def family_value(self, params: ChainParams, controller: Any, param: str) -> float | None:
+        """m0 of the chain, or k0 of a force-WBC controller (Figs. 3, 5, 6)."""
+        if param == "m0":
+            return float(params.actuator_mass_kg)
+        return float(controller.k0_n_per_m) if isinstance(controller, ChainForceWbcSpec) else None
+
+    def is_ideal_reference(self, params: ChainParams) -> bool:
+        return bool(params.ideal_actuator)
+
+    def command_channel(self, params: ChainParams) -> CommandChannel:
+        """The actuator's position (m) when it is kinematic, else its force (N)."""
+        return command_channel(self.axes, kinematic=params.ideal_actuator)
 
     def metrics(self, traj: Trajectory) -> ChainMetrics:
         return chain_metrics(traj)

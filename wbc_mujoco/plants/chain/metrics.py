@@ -50,6 +50,10 @@ class ChainMetrics:
     energy_peak_j: float
     settling: Settling
 
+    def hardware(self) -> dict[str, dict[str, Any]]:
+        """A chain has no hardware models: nothing."""
+        return {}
+
     @property
     def furthest(self) -> list[str]:
         """The last mass of the chain."""

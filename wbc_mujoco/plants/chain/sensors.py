@@ -5,9 +5,12 @@ f0 comes from a load cell on the first spring: T = k (L - L0) + b dL/dt.
 
 from __future__ import annotations
 
+from typing import Any
+
 import mujoco
 import numpy as np
 
+from wbc_mujoco.plants.base import Reader
 from wbc_mujoco.plants.chain import naming as nm
 from wbc_mujoco.plants.mjcf import sensor_slice
 from wbc_mujoco.sensing.observation import Observation
@@ -15,7 +18,7 @@ from wbc_mujoco.sensing.observation import Observation
 __all__ = ["ChainSensors"]
 
 
-class ChainSensors:
+class ChainSensors(Reader):
     """Reads a 1-D chain's sensors (see ``plants/chain/build.py``)."""
 
     def __init__(self, model: mujoco.MjModel) -> None:
@@ -43,3 +46,14 @@ class ChainSensors:
             interface_moment_bus=None,
             system_com=sensordata[:, self._com, None],
         )
+
+    def compiled(self) -> tuple[Any, Any]:
+        """The compiled form (``sim/compiled/readers._read_chain``)."""
+        from wbc_mujoco.sim.compiled.parts import CHAIN_READER, ObsLayout, Part, Refusal
+
+        if type(self) is not ChainSensors:
+            raise Refusal(f"the reader {type(self).__name__} has no compiled form")
+        applied = -1 if self._applied is None else self._applied
+        i = [self._pos, applied, self._com, self._length, self._rate]
+        f = [self.stiffness, self.damping, self.rest_length]
+        return Part.of(CHAIN_READER, f, i), ObsLayout(1, 1, False)

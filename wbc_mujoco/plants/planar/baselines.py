@@ -23,7 +23,7 @@ from wbc_mujoco.plants.planar.params import (
     TABLE1_MASS_KG,
     SpacecraftParams,
 )
-from wbc_mujoco.plants.specs import optional_positive
+from wbc_mujoco.plants.specs import ControllerSpec, optional_positive
 from wbc_mujoco.references import Reference
 
 __all__ = ["PlanarLqrOracleSpec", "PlanarPidWbcSpec", "PlanarRigidPdSpec"]
@@ -62,6 +62,12 @@ class PlanarRigidPdSpec(RigidPdSpec):
         wn = self.natural_frequency_rad_s
         return (wn, wn, wn if self.attitude_frequency_rad_s is None else self.attitude_frequency_rad_s)
 
+    def tunable(self, plant: Any) -> dict[str, float]:
+        """wn of the translation axes and of the attitude, scaled apart."""
+        wn = float(self.natural_frequency_rad_s)
+        theta = wn if self.attitude_frequency_rad_s is None else float(self.attitude_frequency_rad_s)
+        return {"natural_frequency_rad_s": wn, "attitude_frequency_rad_s": theta}
+
     def com_offset(self, body: RigidBody) -> tuple[float, float] | None:
         return body.com_offset_m if self.mass_centre else None
 
@@ -75,7 +81,7 @@ class PlanarLqrOracleSpec(LqrOracleSpec):
 
 
 @dataclass(frozen=True)
-class PlanarPidWbcSpec:
+class PlanarPidWbcSpec(ControllerSpec):
     """Classic WBC on each bus axis (Eqs. 3 and 8 per axis, the Sec. 2.2 idea in 2-D): the
     bus follows c = r/2 + b through a PID per axis, tuned for the bus on its own (a
     closed-loop triple pole at omega for a free m0, m0, I0; Kp = 3 m w^2, Ki = m w^3,

@@ -24,7 +24,7 @@ from wbc_mujoco.plants.appendages.structures import first_mode_rad_s
 from wbc_mujoco.plants.planar.baselines import PlanarLqrOracleSpec, PlanarPidWbcSpec, PlanarRigidPdSpec
 from wbc_mujoco.plants.planar.lattice import design_mass_centre, mass_properties
 from wbc_mujoco.plants.planar.params import SpacecraftParams
-from wbc_mujoco.plants.specs import optional_positive
+from wbc_mujoco.plants.specs import ControllerSpec, optional_positive
 from wbc_mujoco.references import Reference
 
 __all__ = ["CONTROLLERS", "DerivedGains", "PlanarForceWbcSpec", "bandwidth_cap", "first_panel_mode_rad_s"]
@@ -80,7 +80,7 @@ class DerivedGains:
 
 
 @dataclass(frozen=True)
-class PlanarForceWbcSpec:
+class PlanarForceWbcSpec(ControllerSpec):
     """Force WBC of a planar spacecraft (Eqs. 12-15).
 
     Every number may be left out; it is then derived from the spacecraft itself (the rule

@@ -8,6 +8,7 @@ springs); ideal force/torque motors on the bus joints by default.
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 from typing import Any, Final
 
 import mujoco
@@ -26,9 +27,9 @@ from wbc_mujoco.controllers.rigid_motion import RigidMotion
 from wbc_mujoco.controllers.rigid_pd import RigidBody
 from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.plants.appendages.planar_sensors import MountedSensors, has_mounts
-from wbc_mujoco.plants.base import Channel
+from wbc_mujoco.plants.base import Channel, PlantKind
 from wbc_mujoco.plants.mjcf import compile_model, configure, sensor_slice
-from wbc_mujoco.plants.planar import batch, table
+from wbc_mujoco.plants.planar import batch, drawing, table
 from wbc_mujoco.plants.planar import naming as nm
 from wbc_mujoco.plants.planar.build import build_spacecraft, thruster_set
 from wbc_mujoco.plants.planar.controllers import CONTROLLERS
@@ -40,14 +41,14 @@ from wbc_mujoco.plants.planar.resolved import resolved_spacecraft
 from wbc_mujoco.plants.planar.rigid import rigid_body, rigid_motion
 from wbc_mujoco.plants.planar.sanity import planar_sanity
 from wbc_mujoco.plants.planar.sensors import SpacecraftSensors
-from wbc_mujoco.plants.planar.targets import rigid_target
+from wbc_mujoco.plants.planar.targets import rigid_target, tip_positions
 from wbc_mujoco.sensing.noise import SensorNoiseModel, SensorNoiseParams
 from wbc_mujoco.sim.trajectory import Trajectory
 
 __all__ = ["KIND", "PlanarSpacecraft"]
 
 
-class PlanarSpacecraft:
+class PlanarSpacecraft(PlantKind):
     """The planar spacecraft kind (see ``plants/base.PlantKind`` for the protocol)."""
 
     name: Final = "spacecraft"
@@ -132,6 +133,9 @@ class PlanarSpacecraft:
     def _wheel(wheel: WheelParams | None) -> WheelActuator:
         assert wheel is not None
         return WheelActuator(wheel, nm.WHEEL_MOTOR, nm.WHEEL_JOINT, nm.BUS_JOINT_THETA)
+
+    def sensors_timed(self, params: SpacecraftParams) -> bool:
+        return bool(params.sensors.timed)
 
     def sensor_model(self, model: mujoco.MjModel, params: SpacecraftParams, period_s: float) -> SensorNoiseModel | None:
         """The ``[sensors]`` imperfections on the named sensors, or None (perfect sensors).
@@ -233,6 +237,27 @@ class PlanarSpacecraft:
 
     def rigid_motion(self, model: mujoco.MjModel, params: SpacecraftParams) -> RigidMotion:
         return rigid_motion(model, params)
+
+    # --- what the sinks draw (drawing.py) ------------------------------------------------
+    def tip_positions(self, traj: Trajectory) -> dict[str, np.ndarray]:
+        return tip_positions(traj)
+
+    def compare_trace(self, traj: Trajectory, stride: int) -> dict[str, Any]:
+        return drawing.compare_trace(traj, stride)
+
+    def compare_panels(self) -> tuple[tuple[int, int], list[tuple[str, str]]]:
+        return drawing.COMPARE_PANELS
+
+    def figure(self, traj: Trajectory, title: str = "") -> Any:
+        return drawing.figure(traj, title)
+
+    def recorder(self) -> Callable[..., Any]:
+        return drawing.recorder()
+
+    def live_view(self) -> Callable[..., Any]:
+        from wbc_mujoco.plants.planar.live import LiveStream  # rerun only when asked
+
+        return LiveStream
 
     def metrics(self, traj: Trajectory) -> SpacecraftMetrics:
         return spacecraft_metrics(traj)

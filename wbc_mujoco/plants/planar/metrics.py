@@ -57,13 +57,17 @@ class SpacecraftMetrics(SpacecraftRunMetrics):
     thrusters: ThrusterMetrics | None = None
     wheel: WheelMetrics | None = None
 
-    def as_dict(self) -> dict[str, Any]:
-        out = super().as_dict()
+    def hardware(self) -> dict[str, dict[str, Any]]:
+        """The thrusters' and the wheel's metrics, those the run has."""
+        out = {}
         if self.thrusters is not None:
             out["thrusters"] = self.thrusters.as_dict()
         if self.wheel is not None:
             out["wheel"] = self.wheel.as_dict()
         return out
+
+    def as_dict(self) -> dict[str, Any]:
+        return super().as_dict() | self.hardware()
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> SpacecraftMetrics:

@@ -14,9 +14,12 @@ the bus are model constants, read once.
 
 from __future__ import annotations
 
+from typing import Any
+
 import mujoco
 import numpy as np
 
+from wbc_mujoco.plants.base import Reader
 from wbc_mujoco.plants.mjcf import sensor_slice
 from wbc_mujoco.plants.planar import naming as nm
 from wbc_mujoco.sensing.observation import Observation
@@ -24,7 +27,7 @@ from wbc_mujoco.sensing.observation import Observation
 __all__ = ["SpacecraftSensors"]
 
 
-class SpacecraftSensors:
+class SpacecraftSensors(Reader):
     """Reads a planar spacecraft's sensors (see ``build.build_spacecraft``)."""
 
     def __init__(self, model: mujoco.MjModel) -> None:
@@ -122,3 +125,18 @@ class SpacecraftSensors:
             interface_moment_bus=local[:, 2],
             system_com=g[:, 6:8],
         )
+
+    def compiled(self) -> tuple[Any, Any]:
+        """The compiled form (``sim/compiled/readers._read_planar``): the reader's own lookups,
+        taken as they are (its gather is the one it slices with)."""
+        from wbc_mujoco.sim.compiled.parts import PLANAR_READER, ObsLayout, Part, Refusal, single_calibration
+
+        if type(self) is not SpacecraftSensors:
+            raise Refusal(f"the reader {type(self).__name__} has no compiled form")
+        gather = np.asarray(self._gather, dtype=np.int64)
+        stiffness = single_calibration(self.stiffness, "stiffness")
+        damping = single_calibration(self.damping, "damping")
+        rest = single_calibration(self.rest_length, "rest length")
+        resultant = np.asarray(self._resultant, dtype=np.float64)
+        f = np.concatenate([stiffness, damping, rest, resultant.ravel()])
+        return Part.of(PLANAR_READER, f, np.concatenate([[self._n], gather])), ObsLayout(3, 2, True)

@@ -23,7 +23,7 @@ from wbc_mujoco.controllers.force_wbc6 import ForceWbc6, ForceWbc6Gains
 from wbc_mujoco.errors import Problems
 from wbc_mujoco.plants.planar.params import TABLE1_KD_N_PER_M, TABLE1_KX_N_PER_M, TABLE1_KY_N_PER_M, TABLE1_MASS_KG
 from wbc_mujoco.plants.spacecraft6.params import Bus6Params, Spacecraft6Params
-from wbc_mujoco.plants.specs import optional_positive
+from wbc_mujoco.plants.specs import ControllerSpec, optional_positive
 from wbc_mujoco.references import Reference
 
 __all__ = ["CONTROLLERS", "LOOPS", "ForceWbc6Spec"]
@@ -32,7 +32,7 @@ LOOPS: Final = ("x", "y", "z", "rx", "ry", "rz")  # force along, then torque abo
 
 
 @dataclass(frozen=True)
-class ForceWbc6Spec:
+class ForceWbc6Spec(ControllerSpec):
     """Force WBC of a six-DOF spacecraft (Eqs. 12-15, one loop per world axis).
 
     Zc follows Sec. 3.1 from the bus (0.5 sqrt(k0 m0), 0.5 sqrt(kt I_axis) with the
@@ -110,6 +110,11 @@ class ForceWbc6Spec:
         self, plant: Spacecraft6Params, reference: Reference, simulation: SimulationParams | None = None
     ) -> Controller:
         return ForceWbc6(self.gains(plant.bus), reference)
+
+    def tunable(self, plant: Spacecraft6Params) -> dict[str, float]:
+        """The six loop gains ``wbc-mujoco tune`` scales (Zc follows each by the design rule
+        unless zc* is given)."""
+        return {name: float(getattr(self, name)) for name in self._k0_fields()}
 
     @classmethod
     def gain_fields(cls) -> tuple[str, ...]:

@@ -11,6 +11,7 @@ command's (force along, torque about, world x, y, z).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any, Final
 
 import mujoco
@@ -20,10 +21,11 @@ from dm_control import mjcf
 from wbc_mujoco.actuators.motors import IdealMotors
 from wbc_mujoco.config.simulation import SimulationParams
 from wbc_mujoco.controllers.linear import PoseLayout
+from wbc_mujoco.controllers.rigid_pd import RigidBody
 from wbc_mujoco.errors import ParameterError
-from wbc_mujoco.plants.base import Channel
+from wbc_mujoco.plants.base import Channel, PlantKind
 from wbc_mujoco.plants.mjcf import compile_model, configure
-from wbc_mujoco.plants.spacecraft6 import batch, table
+from wbc_mujoco.plants.spacecraft6 import batch, drawing, table
 from wbc_mujoco.plants.spacecraft6.build import build_spacecraft6
 from wbc_mujoco.plants.spacecraft6.controllers import CONTROLLERS
 from wbc_mujoco.plants.spacecraft6.metrics import Spacecraft6Metrics, spacecraft6_metrics
@@ -36,12 +38,13 @@ from wbc_mujoco.sim.trajectory import Trajectory
 __all__ = ["KIND", "Spacecraft6"]
 
 
-class Spacecraft6:
+class Spacecraft6(PlantKind):
     """The six-DOF spacecraft kind (see ``plants/base.PlantKind`` for the protocol)."""
 
     name: Final = "spacecraft6"
     table: Final = table.TABLE
     axes: Final = ("x", "y", "z", "rx", "ry", "rz")
+    angular_axes: Final = ("rx", "ry", "rz")
     controllers: Final = CONTROLLERS
     layout: Final = PoseLayout()
     drawing: Final = "spatial"
@@ -96,6 +99,27 @@ class Spacecraft6:
 
     def command_at_rest(self, params: Spacecraft6Params, final: np.ndarray) -> np.ndarray:
         return np.zeros(len(self.axes))  # no force is needed to hold a free body at rest
+
+    def rigid_body(self, params: Spacecraft6Params) -> RigidBody:
+        """M of the spacecraft frozen rigid (the bus and every dumbbell); no scalar inertia
+        (a slew is about a general axis of a full tensor): compare's bound is translational."""
+        return RigidBody(float(compile_model(build_spacecraft6(params)).body_mass.sum()))
+
+    # --- what the sinks draw (drawing.py) ------------------------------------------------
+    def tip_positions(self, traj: Trajectory) -> dict[str, np.ndarray]:
+        return drawing.tip_positions(traj)
+
+    def compare_trace(self, traj: Trajectory, stride: int) -> dict[str, Any]:
+        return drawing.compare_trace(traj, stride)
+
+    def compare_panels(self) -> tuple[tuple[int, int], list[tuple[str, str]]]:
+        return drawing.COMPARE_PANELS
+
+    def figure(self, traj: Trajectory, title: str = "") -> Any:
+        return drawing.figure(traj, title)
+
+    def recorder(self) -> Callable[..., Any]:
+        return drawing.recorder()
 
     def metrics(self, traj: Trajectory) -> Spacecraft6Metrics:
         return spacecraft6_metrics(traj)

@@ -26,6 +26,7 @@ import mujoco
 import numpy as np
 
 from wbc_mujoco.controllers.so3 import cross, quat_log, quat_rotate
+from wbc_mujoco.plants.base import Reader
 from wbc_mujoco.plants.mjcf import sensor_slice
 from wbc_mujoco.plants.spacecraft6 import naming as nm
 from wbc_mujoco.sensing.observation import Observation
@@ -47,7 +48,7 @@ def _root_springs(model: mujoco.MjModel) -> list[tuple[str, str]]:
     return out
 
 
-class Spacecraft6Sensors:
+class Spacecraft6Sensors(Reader):
     """Reads a 6-DOF spacecraft's sensors (see ``build.build_spacecraft6``).
 
     Attributes:

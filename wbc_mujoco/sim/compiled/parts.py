@@ -22,12 +22,24 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["COMPILED_SOURCES", "ObsLayout", "Part", "Refusal", "clear_stale_cache"]
+__all__ = [
+    "CHAIN_READER",
+    "COMPILED_SOURCES",
+    "PLANAR_READER",
+    "ObsLayout",
+    "Part",
+    "Refusal",
+    "clear_stale_cache",
+    "single_calibration",
+]
 
 _HERE = Path(__file__).resolve().parent
 _STAMP = "wbc-compiled-sources.sha256"
 # the files that hold compiled functions (the kernel inlines them all)
 COMPILED_SOURCES = ("capi.py", "controllers.py", "kernel.py", "readers.py")
+# the codes of the compiled readers (``readers.read``), given by each kind's reader (``compiled()``)
+PLANAR_READER = 0
+CHAIN_READER = 1
 
 
 def clear_stale_cache(here: Path = _HERE, sources: tuple[str, ...] = COMPILED_SOURCES) -> bool:
@@ -118,3 +130,13 @@ class ObsLayout:
     @property
     def size(self) -> int:
         return 3 * self.n + 1 + self.ncom
+
+
+def single_calibration(values: np.ndarray, what: str) -> np.ndarray:
+    """A reader's calibration of one simulation: (n,), or (1, n) from a batch of one."""
+    arr = np.asarray(values, dtype=np.float64)
+    if arr.ndim == 2 and arr.shape[0] == 1:
+        arr = arr[0]
+    if arr.ndim != 1:
+        raise Refusal(f"the reader's {what} calibration is per simulation of a batch (compiled runs are one each)")
+    return arr

@@ -10,49 +10,23 @@ test of the two loops bounds it at 1e-9 of each recorded array's range).
 
 from __future__ import annotations
 
-from typing import Final
-
 import numpy as np
 from numba import njit
 
-from wbc_mujoco.plants.chain.sensors import ChainSensors
-from wbc_mujoco.plants.planar.sensors import SpacecraftSensors
+from wbc_mujoco.plants.base import Reader
+from wbc_mujoco.sim.compiled.parts import CHAIN_READER as CHAIN
+from wbc_mujoco.sim.compiled.parts import PLANAR_READER as PLANAR
 from wbc_mujoco.sim.compiled.parts import ObsLayout, Part, Refusal
 
 __all__ = ["CHAIN", "PLANAR", "read", "reader_part"]
 
-PLANAR: Final = 0
-CHAIN: Final = 1
-
-
-def _single(values: np.ndarray, what: str) -> np.ndarray:
-    """A calibration of one simulation: (n,), or (1, n) from a batch of one."""
-    arr = np.asarray(values, dtype=np.float64)
-    if arr.ndim == 2 and arr.shape[0] == 1:
-        arr = arr[0]
-    if arr.ndim != 1:
-        raise Refusal(f"the reader's {what} calibration is per simulation of a batch (compiled runs are one each)")
-    return arr
-
 
 def reader_part(reader: object) -> tuple[Part, ObsLayout]:
-    """The compiled form of a kind's reader (exact type: a subclass may read differently)."""
-    if type(reader) is SpacecraftSensors:
-        # the reader's own lookups, taken as they are (its gather is the one it slices with)
-        n = reader._n
-        gather = np.asarray(reader._gather, dtype=np.int64)
-        stiffness = _single(reader.stiffness, "stiffness")
-        damping = _single(reader.damping, "damping")
-        rest = _single(reader.rest_length, "rest length")
-        resultant = np.asarray(reader._resultant, dtype=np.float64)
-        f = np.concatenate([stiffness, damping, rest, resultant.ravel()])
-        return Part.of(PLANAR, f, np.concatenate([[n], gather])), ObsLayout(3, 2, True)
-    if type(reader) is ChainSensors:
-        applied = -1 if reader._applied is None else reader._applied
-        i = [reader._pos, applied, reader._com, reader._length, reader._rate]
-        f = [reader.stiffness, reader.damping, reader.rest_length]
-        return Part.of(CHAIN, f, i), ObsLayout(1, 1, False)
-    raise Refusal(f"the reader {type(reader).__name__} has no compiled form")
+    """The compiled form of a kind's reader: its own ``compiled()`` (``plants/base.Reader``;
+    exact type: a subclass may read differently)."""
+    if not isinstance(reader, Reader):
+        raise Refusal(f"the reader {type(reader).__name__} is not a plant kind's reader")
+    return reader.compiled()
 
 
 @njit(nogil=True, cache=True)

@@ -14,9 +14,9 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from wbc_mujoco.controllers.so3 import attitude_error_world, quat_exp
+from wbc_mujoco.plants.spacecraft6.recording import tip_deflection
 from wbc_mujoco.sim.trajectory import Trajectory
 from wbc_mujoco.sinks.figures import REFERENCE_STYLE, _finish, _mark_divergence, _new_figure, _stride, _window_s
-from wbc_mujoco.sinks.recording3d import tip_deflection
 
 __all__ = ["spatial_figure"]
 

@@ -29,15 +29,16 @@ from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.controllers.base import Controller
 from wbc_mujoco.dependencies import check_supported
 from wbc_mujoco.errors import ParameterError
+from wbc_mujoco.plants.planar import rerun_scene as scene
 from wbc_mujoco.plants.planar.lattice import mass_names, node_position
+from wbc_mujoco.plants.planar.rerun_scene import spring_tensions, tension_colours
 from wbc_mujoco.sensing.observation import Observation
 from wbc_mujoco.sim.session import Session
 from wbc_mujoco.sim.trajectory import Trajectory
 from wbc_mujoco.sinks import recording as rec_sink
 from wbc_mujoco.sinks import rerun_blueprint as bp
-from wbc_mujoco.sinks import rerun_scene as scene
 from wbc_mujoco.sinks.palette import rgb, rgba
-from wbc_mujoco.sinks.recording import APP_ID, TIMELINE, spring_tensions, tension_colours
+from wbc_mujoco.sinks.recording import APP_ID, TIMELINE
 from wbc_mujoco.sinks.window import WINDOW_MARGIN, reference_end_s
 
 __all__ = ["LiveStream", "LiveTap"]
@@ -51,8 +52,6 @@ class LiveStream:
 
     def __init__(self, target: str, scenario: Scenario, fps: float = rec_sink.DEFAULT_FPS) -> None:
         check_supported("rerun-sdk")
-        if scenario.plant_kind.drawing != "planar":
-            raise ParameterError("--live", target, f"live views are made for planar spacecraft, not a {scenario.kind}")
         self.scenario, self.fps = scenario, fps
         self.tap: LiveTap | None = None
         self.rec = rr.RecordingStream(APP_ID)
