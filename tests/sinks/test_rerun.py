@@ -19,9 +19,9 @@ from conftest import run
 import wbc_mujoco
 from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.plants.planar import naming as nm
+from wbc_mujoco.plants.planar import recording as rerun_log
 from wbc_mujoco.plants.planar.lattice import node_position, spacecraft_springs
 from wbc_mujoco.sim.trajectory import Trajectory
-from wbc_mujoco.sinks import recording as rerun_log
 from wbc_mujoco.sinks.recording import TENSION_COMPRESSED, TENSION_NEUTRAL, TENSION_STRETCHED, write_recording
 
 HORIZON_S = 1.2

@@ -81,11 +81,17 @@ class LqrDesign:
         return dare_residual(self.p_s, self.phi_s, self.gamma_s, self.q_s, self.r)
 
 
-def weight_matrices(weights: LqrWeights, model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray]:
-    """(Q on (dq, qvel), R on the actuators) of a model of slide and hinge joints."""
+def weight_matrices(
+    weights: LqrWeights, model: mujoco.MjModel, torque_commands: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """(Q on (dq, qvel), R on the commands) of a model of slide and hinge joints.
+
+    ``torque_commands``: which command axes are torques (the kind's angular axes); default:
+    one command per model actuator, a torque where it drives a hinge."""
     hinge_dof = model.jnt_type[model.dof_jntid] == HINGE
-    hinge_actuator = model.jnt_type[model.actuator_trnid[:, 0]] == HINGE
-    return weights.matrices(hinge_dof, hinge_actuator)
+    if torque_commands is None:
+        torque_commands = model.jnt_type[model.actuator_trnid[:, 0]] == HINGE
+    return weights.matrices(hinge_dof, torque_commands)
 
 
 def design_lqr(
@@ -110,11 +116,11 @@ def design_lqr(
         kind.target_qpos(model, params, at),
         kind.command_at_rest(params, final),
         sim.control_period_steps,
-        kind.actuator(params),
+        kind.analysis_actuator(params),  # at the target nothing saturates: thrusters as their average
     )
     loop = reduced(plant, kind.layout, sim.control_period_s)
     phi_r, gamma_r = loop.phi, loop.gamma
-    q, r = weight_matrices(weights, model)
+    q, r = weight_matrices(weights, model, np.array([axis in kind.angular_axes for axis in kind.axes]))
     e_u, l_u = loop.uncontrollable()
     n = phi_r.shape[0]
     if e_u.shape[1]:

@@ -64,6 +64,17 @@ class PlanarSpacecraft(PlantKind):
         return table.parse_spacecraft(doc, extra)
 
     def check(self, params: SpacecraftParams, controller: Any) -> list[ParameterError]:
+        """The LQR oracle cannot be designed with a reaction wheel: the angular momentum the
+        wheel and the bus exchange is conserved, a mode no full-state gain can stabilise."""
+        if isinstance(controller, CONTROLLERS["lqr_oracle"]) and params.actuators.torque == "wheel":
+            return [
+                ParameterError(
+                    "controller.type",
+                    "lqr_oracle",
+                    'cannot be designed with actuators.torque = "wheel" (the momentum the wheel '
+                    "and the bus exchange is conserved: a mode no full-state gain stabilises)",
+                )
+            ]
         return []
 
     def check_simulation(self, params: SpacecraftParams, sim: SimulationParams) -> list[ParameterError]:
