@@ -1,6 +1,7 @@
 """``wbc-mujoco run`` driven from outside: ``--controller tcp://HOST:PORT`` (an external
 controller over the socket, ``remote/``), ``--realtime`` (paced to the wall clock,
-``sim/realtime.py``) and ``--live [TARGET]`` (streamed to a Rerun viewer, ``sinks/live.py``).
+``sim/realtime.py``) and ``--live [TARGET]`` (streamed to a Rerun viewer: the kind's
+``live_view``, ``plants/planar/live.py``).
 Each wraps the same ``run_scenario``; without them ``run`` is exactly as before.
 """
 
