@@ -89,6 +89,7 @@ nav:
       - Controller protocol: controller_protocol.md
   - Development:
       - Architecture: architecture.md
+      - Combinations: combinations.md
       - Layout: layout.md
       - Dependencies: dependencies.md
   - API reference:
