@@ -245,7 +245,7 @@ def test_a_failing_recording_spares_the_json_figure_and_table(
     from conftest import png_size, quick_fig09
 
     from wbc_mujoco import cli as cli_module
-    from wbc_mujoco.sinks import recording as rerun_log
+    from wbc_mujoco.plants.planar import recording as rerun_log  # the planar kind's recorder
     from wbc_mujoco.sinks.figures import figure_size_px
 
     monkeypatch.setattr(rerun_log, "write_recording", _broken_recording)

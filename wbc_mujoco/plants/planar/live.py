@@ -1,8 +1,8 @@
 """Streaming a spacecraft run to a Rerun viewer while it runs (``wbc-mujoco run --live``).
 
 The stream uses the recording's entity paths, 3-D scene, blueprint, spring colouring and
-styles (``sinks/recording.py``, ``rerun_scene.py``, ``rerun_blueprint.py``), so the viewer
-shows the same layout as for an ``.rrd``. It is
+styles (``plants/planar/recording.py``, ``rerun_scene.py``, ``sinks/rerun_blueprint.py``), so
+the viewer shows the same layout as for an ``.rrd``. It is
 fed by a wrapper around the controller (``LiveTap``): each control period it keeps the
 time, the sensed bus pose and interface load, the command, the reference, the waves (for a
 controller that exposes them) and the energy; about ``fps`` times per second of simulated
@@ -29,13 +29,13 @@ from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.controllers.base import Controller
 from wbc_mujoco.dependencies import check_supported
 from wbc_mujoco.errors import ParameterError
+from wbc_mujoco.plants.planar import recording as rec_sink
 from wbc_mujoco.plants.planar import rerun_scene as scene
 from wbc_mujoco.plants.planar.lattice import mass_names, node_position
 from wbc_mujoco.plants.planar.rerun_scene import spring_tensions, tension_colours
 from wbc_mujoco.sensing.observation import Observation
 from wbc_mujoco.sim.session import Session
 from wbc_mujoco.sim.trajectory import Trajectory
-from wbc_mujoco.sinks import recording as rec_sink
 from wbc_mujoco.sinks import rerun_blueprint as bp
 from wbc_mujoco.sinks.palette import rgb, rgba
 from wbc_mujoco.sinks.recording import APP_ID, TIMELINE
