@@ -18,7 +18,16 @@ from wbc_mujoco.sim.run import run_scenario
 from wbc_mujoco.studies.compare import compare_metrics
 
 G0 = 9.80665  # standard gravity [m/s^2]: the definition of the specific impulse
-COMMON = {"settling_time_s", "residual_m", "force_peak_n", "force_impulse_ns", "torque_peak_nm", "attitude_error_rad"}
+COMMON = {
+    "settling_time_s",
+    "settling_after_reference_s",
+    "residual_m",
+    "force_peak_n",
+    "force_impulse_ns",
+    "torque_peak_nm",
+    "attitude_error_rad",
+    "stability",
+}
 
 SIX_DOF_COMPARE = """title = "six-DOF, one segment per panel"
 base = "slew_small.toml"
@@ -62,7 +71,7 @@ def test_compare_on_a_six_dof_base(tmp_path: Path, capsys: pytest.CaptureFixture
     force = report["controllers"]["force_wbc"]["force_peak_n"]
     assert report["time_optimal_s"] == pytest.approx(2 * math.sqrt(d * mass / force), rel=1e-12)
     assert png_size(png) == (1200, 840)
-    assert "rigid time-optimal bound" in capsys.readouterr().out
+    assert "rigid time-optimal with the peak |f| of force_wbc" in capsys.readouterr().out
 
 
 def test_the_hardware_columns_come_from_the_runs_metrics() -> None:
