@@ -43,7 +43,7 @@ def gym_env():  # type: ignore[no-untyped-def]
     return env
 
 
-@pytest.mark.parametrize("action", BAD_ACTIONS, ids=repr)
+@pytest.mark.parametrize("action", BAD_ACTIONS, ids=lambda a: type(a).__name__ if type(a) is object else repr(a))
 def test_a_bad_action_is_a_parameter_error_in_both_environments(dm, gym_env, action):
     with pytest.raises(ParameterError) as caught:
         dm.step(action)
