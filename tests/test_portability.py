@@ -129,14 +129,14 @@ def test_the_guard_catches_a_change_of_one_part_in_a_million_of_any_metric() -> 
 
 
 def _mode_entry() -> tuple[str, dict]:
-    """A scenario whose least-damped mode is well resolved (growth rate >> its error)."""
+    """A stable scenario whose least-damped mode is well resolved (growth rate >> its error)."""
     for sid, entry in BASELINE.items():
         stab = entry["stability"]
-        if stab and stab["least_damped"] and stab["verdict"] == "asymptotically stable":
+        if stab and stab["least_damped"] and stab["verdict"] == "stable":
             first = stab["least_damped"][0]
             if abs(first["growth_rate_per_s"]) > 100 * first["growth_rate_error_per_s"] > 0:
                 return sid, entry
-    raise AssertionError("no asymptotically stable scenario with a resolved mode in the baseline")
+    raise AssertionError("no stable scenario with a resolved mode in the baseline")
 
 
 def test_the_guard_catches_a_growth_rate_moved_by_twice_its_stated_error() -> None:

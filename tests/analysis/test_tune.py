@@ -72,8 +72,10 @@ def test_the_suggestion_has_margin_two_on_every_loop_and_settles(tmp_path: Path)
 
 
 def test_a_controller_without_gains_to_scale_is_named() -> None:
-    scenario = load_scenario(SCENARIOS / "fig05_rigid_pd_zvd.toml")
+    """The LQR oracle's gains come from a Riccati design, not loop gains a factor can scale."""
+    scenario = load_scenario(SCENARIOS / "fig09_lqr_oracle.toml")
     assert loop_gains(scenario) is None
+    assert loop_gains(load_scenario(SCENARIOS / "fig05_rigid_pd_zvd.toml")) == {"natural_frequency_rad_s": 0.5}
 
 
 @pytest.mark.parametrize("name", ["k0_n_per_m"])

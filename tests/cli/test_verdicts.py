@@ -141,11 +141,11 @@ def test_tune_writes_margins_a_figure_and_a_confirmed_suggestion(tmp_path: Path)
 
 
 def test_tune_names_a_controller_it_cannot_tune(tmp_path: Path) -> None:
-    """A controller with no gains to scale (the rigid PD), and a loop with no linear form at
+    """A controller with no gains to scale (the LQR oracle), and a loop with no linear form at
     the control period (a delayed sensor makes it periodic): exit 2, the controller named."""
     delayed = write_sat120(tmp_path / "delayed.toml", extra="\n[sensors.bus_pos]\ndelay_s = 0.002\n")
     for case, fragment in (
-        (SCENARIOS / "fig05_rigid_pd_zvd.toml", "controller.type = 'rigid_pd': offers no gains to scale"),
+        (SCENARIOS / "fig09_lqr_oracle.toml", "controller.type = 'lqr_oracle': offers no gains to scale"),
         (delayed, "controller.type = 'force_wbc': has no linear form"),
     ):
         result = cli("tune", str(case))

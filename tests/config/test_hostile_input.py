@@ -153,10 +153,12 @@ def test_thrust_error_std_half_runs_whatever_the_seed(tmp_path, capsys):
         assert code == 0 and not errors, errors
 
 
-def test_tune_on_a_kind_without_gains_names_what_it_knows(capsys):
-    assert cli.main(["tune", str(SCENARIOS / "fig09_3d.toml")]) == 2
+def test_tune_on_a_controller_without_gains_names_what_it_knows(capsys):
+    assert cli.main(["tune", str(SCENARIOS / "fig09_lqr_oracle.toml")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert err == [
-        "error: controller.type = 'force_wbc': offers no gains to scale on kind = \"spacecraft6\"; "
-        'tune knows force_wbc (kind = "spacecraft"), force_wbc (kind = "chain")'
-    ]
+    assert len(err) == 1 and err[0].startswith(
+        "error: controller.type = 'lqr_oracle': offers no gains to scale on kind = \"spacecraft\"; tune knows "
+    )
+    known = err[0].split("tune knows ", 1)[1].split(", ")
+    assert 'force_wbc (kind = "spacecraft6")' in known and 'rigid_pd (kind = "spacecraft")' in known
+    assert not [k for k in known if k.startswith(("lqr_oracle", "pid_wbc", "ideal_wbc"))]

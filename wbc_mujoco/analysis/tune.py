@@ -144,12 +144,13 @@ def loop_gains(scenario: Scenario) -> dict[str, float] | None:
 def tunable_controllers() -> list[str]:
     """``type (kind = "...")`` of every registered controller spec that offers gains to scale."""
     from wbc_mujoco.plants import KINDS, plant_kind
+    from wbc_mujoco.plants.specs import ControllerSpec
 
     return [
         f'{name} (kind = "{kind}")'
         for kind in KINDS
         for name, spec in plant_kind(kind).controllers.items()
-        if getattr(spec, "tunable", None) is not None
+        if spec.tunable is not ControllerSpec.tunable  # the spec gives its own loop gains
     ]
 
 

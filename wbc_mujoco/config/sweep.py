@@ -87,7 +87,9 @@ class Sweep:
 
     def fingerprint(self) -> str:
         """A hash of everything that decides the results (base scenario, runs, chunking)."""
-        base = dataclasses.replace(self.base, source=None, id="", title="")
+        # which keys the file gave (a set: its repr's order changes with each process's hash
+        # seed) only says where a value came from, never what it is
+        base = dataclasses.replace(self.base, source=None, id="", title="", given=frozenset())
         payload = json.dumps(
             {
                 "base": repr(base),
