@@ -94,13 +94,15 @@ FAMILY = [
     (1000.0, 10.0, 6, 0.01),
     (10.0, 0.05, 8, 1.0),
     (100.0, 1.0, 5, 0.1),
+    (1000.0, 0.05, 20, 0.01),  # the one whose derived Z0t must be raised (test below)
 ]
 
 
 @pytest.mark.parametrize("case", FAMILY, ids=lambda c: f"{c[0]:g}kg-{c[1]:g}Hz-{c[2]}seg-{c[3]:g}")
 def test_no_derived_default_of_the_family_is_unstable_or_short_of_margin(case: tuple) -> None:  # type: ignore[type-arg]
-    """Each derived loop as flown: the closed loop stable, and stable with that gain doubled
-    (its margin 2) and at sqrt 2 (tune's grid between), each the others held."""
+    """Each derived loop as flown (with any Z0 the check raised): the closed loop stable, and
+    stable with that gain doubled (its margin 2) and at sqrt 2 (tune's grid between), each
+    the others held."""
     scenario = _scenario(family_plant(*case))
     check = check_gains(scenario)
     assert check is not None and check.stable
@@ -108,7 +110,7 @@ def test_no_derived_default_of_the_family_is_unstable_or_short_of_margin(case: t
     for c in check.loops:
         assert c.source == "derived"
         for f in (math.sqrt(2.0), 2.0):
-            assert tn.growth_rate(scenario, {**gains, c.gain: c.value * f}, check.shared) < STABLE_TOL_PER_S, (c, f)
+            assert tn.growth_rate(check.scenario, {**gains, c.gain: c.value * f}, check.shared) < STABLE_TOL_PER_S, (c, f)
 
 
 def test_a_one_panel_twenty_segment_plant_is_checked_and_one_flight_stays_bounded() -> None:
@@ -124,3 +126,28 @@ def test_a_one_panel_twenty_segment_plant_is_checked_and_one_flight_stays_bounde
     energy = traj.truth["energy_j"][:, 0] if traj.truth["energy_j"].ndim > 1 else traj.truth["energy_j"]
     half = len(energy) // 2
     assert energy[-1] < 0.2 * energy[half:].max()
+
+
+def test_a_loop_no_lower_gain_can_hold_gets_its_derived_z0_raised_and_then_holds() -> None:
+    """1000 kg bus, two 10 m panels of 5 kg at 0.05 Hz: the paper's Z0t = sqrt(kd m) is a
+    translational impedance (N s/m), some 300 times below what the attitude loop needs, and
+    leaves a real pole that no gain lowers (checked here: at every derived gain scaled by
+    1/64 .. 1, all together, the loop grows). The check raises the derived Z0t (not Z0x,
+    Z0y) and the loop then holds with a margin of 2 on every loop; given Z0s are never
+    raised."""
+    scenario = _scenario(family_plant(1000.0, 0.05, 20, 0.01))
+    gains = tn.loop_gains(scenario)
+    assert gains is not None
+    shared: dict = {}  # type: ignore[type-arg]
+    for f in (1.0, 1.0 / 8.0, 1.0 / 64.0):
+        assert tn.growth_rate(scenario, {g: v * f for g, v in gains.items()}, shared) > STABLE_TOL_PER_S, f
+    check = check_gains(scenario, shared)
+    assert check is not None and check.stable and all(c.holds for c in check.loops)
+    assert set(check.raised) == {"z0t"}
+    derived, flown = check.raised["z0t"]
+    assert math.isclose(derived, scenario.controller.resolved_fields(scenario.plant)["z0t"]) and flown > derived
+    assert check.scenario.controller.z0t == flown
+    assert any(level == "note" and "z0t" in line for level, line in check.lines())
+    given = _scenario(family_plant(1000.0, 0.05, 20, 0.01), controller=f"z0t = {derived!r}")
+    kept = check_gains(given, shared)
+    assert kept is not None and not kept.stable and kept.raised == {} and kept.scenario.controller.z0t == derived

@@ -12,6 +12,17 @@ most, one loop per round: an unstable loop first, since no other can be judged w
 grows). Gains the file gives are flown as given; if the closed loop with them grows, the
 warning carries ``tune``'s suggestion.
 
+Lowering a gain cannot help every loop: the paper's rule for the returning-wave impedance
+of the attitude loop, Z0t = sqrt(kd m) (Sec. 3.1), is a translational impedance (N s/m
+where the loop needs N m s/rad), far too small for long panels (a 1000 kg bus with two
+10 m, 5 kg panels at 0.05 Hz: a real pole at +1.8 1/s whatever the gains). Where the derived
+gains cannot be made stable and the file gives no Z0 for a loop, that loop's derived Z0 is
+raised (the paper: "their values are not crucial"): each not-given Z0 is tried alone on the
+grid ``Z0_FACTORS``; the one that lowers the growth rate most is raised to the smallest
+factor that gets within ``Z0_PLATEAU`` of what the largest factor gets, one grid step
+beyond it as a margin; then the gains are checked again at the raised Z0, which is kept
+only if the loop then holds (and said on one line).
+
 The plant is linearised once (the gains change the controller's part only); the run's own
 stability report reuses the same linearisation (``Shared``), so a run with derived gains
 costs one eigen-analysis per factor tried, not one linearisation each.
@@ -29,9 +40,11 @@ from wbc_mujoco.analysis.modes import STABLE_TOL_PER_S
 from wbc_mujoco.analysis.stability import Shared, analysable
 from wbc_mujoco.config.scenario import Scenario
 
-__all__ = ["ROUNDS", "GainCheck", "LoopCheck", "check_gains", "derived_gains"]
+__all__ = ["ROUNDS", "Z0_FACTORS", "GainCheck", "LoopCheck", "check_gains", "derived_gains"]
 
 ROUNDS: Final = 8  # loops lowered one at a time, the margins found again after each
+Z0_FACTORS: Final = tuple(10.0 ** (k / 2) for k in range(1, 7))  # sqrt 10 .. 1000: a derived Z0 raised
+Z0_PLATEAU: Final = 0.01  # raised until within this fraction of the fall the largest factor gives
 
 
 @dataclass(frozen=True)
@@ -81,6 +94,8 @@ class GainCheck:
         growth_per_s: the largest growth rate of the closed loop as flown (1/s).
         suggestion: tune's suggested gains where given gains leave the loop unstable.
         shared: the plant's linearisations (for the run's own analysis).
+        raised: impedance field -> (the design rule's value, the value flown) for each
+            derived Z0 the check raised (module docstring).
     """
 
     scenario: Scenario
@@ -88,6 +103,12 @@ class GainCheck:
     growth_per_s: float
     suggestion: dict[str, float] | None = None
     shared: Shared = field(default_factory=dict, repr=False, compare=False)
+    raised: dict[str, tuple[float, float]] = field(default_factory=dict)
+
+    @property
+    def gains(self) -> dict[str, float]:
+        """Each loop's gain as flown."""
+        return {c.gain: c.value for c in self.loops}
 
     @property
     def lowered(self) -> tuple[LoopCheck, ...]:
@@ -101,6 +122,15 @@ class GainCheck:
         """(``note`` or ``warning``, the line) to say before the run: one line where derived
         gains were lowered, one where the loop as flown grows; none where all is well."""
         out = []
+        if self.raised:
+            moves = "; ".join(f"{k} {a:.4g} -> {b:.4g} (x{b / a:.3g})" for k, (a, b) in self.raised.items())
+            out.append(
+                (
+                    "note",
+                    "derived returning-wave impedance raised: lowering the gains could not make the loop "
+                    f"stable with the design rule's sqrt(k m): {moves}",
+                )
+            )
         if self.lowered:
             moves = "; ".join(
                 f"{c.gain} {c.derived_value:.4g} -> {c.value:.4g} (x{c.value / c.derived_value:.3g})"  # type: ignore[operator]
@@ -138,13 +168,13 @@ class GainCheck:
             "loops": [c.as_dict() for c in self.loops],
             "lowered": [c.gain for c in self.lowered],
             "suggestion": self.suggestion,
+            "raised": {k: {"derived": a, "flown": b} for k, (a, b) in self.raised.items()},
         }
 
 
 def derived_gains(scenario: Scenario) -> tuple[str, ...]:
     """The loop gains the spec derives from the plant (none where it offers no such rule)."""
-    rule = getattr(scenario.controller, "derived_gains", None)
-    return () if rule is None else tuple(rule(scenario.plant))
+    return tuple(scenario.controller.derived_gains(scenario.plant))
 
 
 def _stable_up_to_margin(scenario: Scenario, gains: dict[str, float], name: str, at_one: bool, shared: Shared) -> bool:
@@ -194,13 +224,52 @@ def check_gains(scenario: Scenario, shared: Shared | None = None) -> GainCheck |
     """The gains the run flies, checked (module docstring); None for a controller the
     analysis cannot judge (no linear form, timed sensors) or that offers no gains.
 
+    Where derived gains cannot be made stable by lowering them, a derived Z0 is raised
+    (module docstring) and the gains are checked again there."""
+    shared = {} if shared is None else shared
+    check = _check(scenario, shared)
+    if check is None or check.stable:
+        return check
+    if derived_gains(scenario):
+        raised = _raised_impedance(scenario, tn.loop_gains(scenario) or {}, shared)
+        if raised is not None:
+            name, (derived, flown) = raised
+            again = _check(tn.with_gains(scenario, {name: flown}), shared)
+            if again is not None and again.stable:
+                return dataclasses.replace(again, raised={name: (derived, flown)})
+    # no better: flown as it is (the design rule's Z0 kept), with tune's suggestion in the warning
+    full = [tn.margin(check.scenario, dict(check.gains), g, full=False, shared=shared) for g in check.gains]
+    return dataclasses.replace(check, suggestion=tn.suggest(check.scenario, full, shared=shared).gains)
+
+
+def _raised_impedance(
+    scenario: Scenario, gains: dict[str, float], shared: Shared
+) -> tuple[str, tuple[float, float]] | None:
+    """The derived Z0 to raise and (its value, the raised value), or None where raising none
+    of them lowers the growth rate (module docstring)."""
+    base = tn.growth_rate(scenario, gains, shared)
+    best: tuple[float, str, list[float]] | None = None
+    for name, value in scenario.controller.derived_impedances(scenario.plant).items():
+        rates = [tn.growth_rate(scenario, {**gains, name: value * f}, shared) for f in Z0_FACTORS]
+        if rates[-1] < base and (best is None or rates[-1] < best[0]):
+            best = (rates[-1], name, rates)
+    if best is None:
+        return None
+    end, name, rates = best
+    k = next(i for i, r in enumerate(rates) if r - end <= Z0_PLATEAU * (base - end))
+    value = scenario.controller.derived_impedances(scenario.plant)[name]
+    return name, (value, value * Z0_FACTORS[min(k + 1, len(Z0_FACTORS) - 1)])
+
+
+def _check(scenario: Scenario, shared: Shared) -> GainCheck | None:
+    """``check_gains`` without raising an impedance or suggesting gains.
+
     Each derived loop is first checked at f = sqrt 2 and 2 only; one that fails there has
     its margin bisected (``tune.margin``) and is lowered. Given loops are not searched: the
     closed loop as given is analysed once (the run's own analysis reuses its linearisation)."""
     gains = tn.loop_gains(scenario)
     if not gains or not analysable(scenario):
         return None
-    shared = {} if shared is None else shared
     derived = derived_gains(scenario)
     first = dict(gains)
     searched: dict[str, tn.LoopMargin] = {}
@@ -228,10 +297,6 @@ def check_gains(scenario: Scenario, shared: Shared | None = None) -> GainCheck |
     flown = tn.with_gains(scenario, lowered) if lowered else scenario
     if math.isnan(growth):  # the rounds ran out just after a change
         growth = tn.growth_rate(scenario, gains, shared)
-    suggestion = None
-    if growth >= STABLE_TOL_PER_S:
-        full = [tn.margin(flown, gains, g, full=False, shared=shared) for g in gains]
-        suggestion = tn.suggest(flown, full, shared=shared).gains
     loops = tuple(
         LoopCheck(
             gain=g,
@@ -244,4 +309,4 @@ def check_gains(scenario: Scenario, shared: Shared | None = None) -> GainCheck |
         )
         for g in gains
     )
-    return GainCheck(flown, loops, growth, suggestion, shared)
+    return GainCheck(flown, loops, growth, None, shared)

@@ -61,6 +61,13 @@ def _checked(scenario: Scenario) -> tuple[Scenario, GainCheck | None, Shared]:
     return check.scenario, check, check.shared
 
 
+def _changed(check: GainCheck | None) -> dict[str, float] | None:
+    """Controller field -> the design rule's value, for each one the gain check changed."""
+    if check is None:
+        return None
+    return {c.gain: c.derived_value for c in check.lowered} | {k: a for k, (a, _) in check.raised.items()}  # type: ignore[misc]
+
+
 def _overridden(args: argparse.Namespace) -> frozenset[str]:
     """The dotted names the command line set (``--timestep``, ``--integrator``, ``--horizon``)."""
     flags = (("timestep", "simulation.timestep_s"), ("integrator", "simulation.integrator"), ("horizon", "horizon_s"))
@@ -126,7 +133,7 @@ def run(args: argparse.Namespace) -> int:
         scenario, check, shared = _checked(scenario)
     flown = resolved(
         scenario,
-        lowered={c.gain: c.derived_value for c in check.lowered} if check is not None else None,  # type: ignore[misc]
+        lowered=_changed(check),
         overrides=_overridden(args),
     )
     if getattr(args, "show_config", False):

@@ -53,6 +53,16 @@ class ControllerSpec:
         """The loop gains ``wbc-mujoco tune`` scales (field -> value on this plant), or None."""
         return None
 
+    def derived_gains(self, plant: Any) -> tuple[str, ...]:
+        """The loop gains (``tunable``'s fields) the spec derives from the plant: none here."""
+        return ()
+
+    def derived_impedances(self, plant: Any) -> dict[str, float]:
+        """The wave impedances the spec takes from the plant by its design rule (field ->
+        value on this plant), which the gain check may raise where lowering the gains cannot
+        make the loop stable (``analysis/gain_check.py``): none here."""
+        return {}
+
 
 BatchableSpec = ControllerSpec  # a spec whose gains may differ per simulation of a batch (it gives ``batched``)
 

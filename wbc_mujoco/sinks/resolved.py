@@ -50,7 +50,7 @@ def resolved(
     Args:
         scenario: the scenario as flown (after the gain check).
         lowered: controller field -> the value the design rule gave, for each derived gain
-            the gain check lowered.
+            the gain check lowered (or impedance it raised).
         overrides: the dotted names the command line set.
     """
     given, lowered = scenario.given, lowered or {}
@@ -79,7 +79,11 @@ def resolved(
     for f in dataclasses.fields(spec):
         name, value = f"controller.{f.name}", getattr(spec, f.name)
         if f.name in lowered:
-            note = f"lowered by the gain check from {lowered[f.name]:.6g} (a gain margin of 2)"
+            note = (
+                f"lowered by the gain check from {lowered[f.name]:.6g} (a gain margin of 2)"
+                if value < lowered[f.name]
+                else f"raised by the gain check from {lowered[f.name]:.6g} (the loop could not be made stable)"
+            )
             out[name] = _entry(value, "derived", note)
         elif name in given:
             out[name] = _entry(value, "file")

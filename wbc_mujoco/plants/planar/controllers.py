@@ -206,6 +206,14 @@ class PlanarForceWbcSpec(ControllerSpec):
         """The loop gains (``tunable``) this spec derives from the plant: those not given."""
         return tuple(g for g in _GAINS if getattr(self, g) is None)
 
+    def derived_impedances(self, plant: SpacecraftParams) -> dict[str, float]:
+        """The returning-wave impedances Z0 (x, y, theta) not given, from the design lattice
+        by Sec. 3.1's rule (sqrt(k m); the paper: "their values are not crucial")."""
+        if not self.use_interface:  # no interface term: Z0 is not used
+            return {}
+        values = self.resolved_fields(plant)
+        return {f: values[f] for f in ("z0x", "z0y", "z0t") if getattr(self, f) is None}
+
     def mismatches(self, plant: SpacecraftParams) -> list[tuple[str, float, float]]:
         """(field, given, the plant's) for every design_* given that differs from the panels'
         common value. Panels that differ among themselves have no one value to compare with
