@@ -110,7 +110,8 @@ def test_no_derived_default_of_the_family_is_unstable_or_short_of_margin(case: t
     for c in check.loops:
         assert c.source == "derived"
         for f in (math.sqrt(2.0), 2.0):
-            assert tn.growth_rate(check.scenario, {**gains, c.gain: c.value * f}, check.shared) < STABLE_TOL_PER_S, (c, f)
+            grown = tn.growth_rate(check.scenario, {**gains, c.gain: c.value * f}, check.shared)
+            assert grown < STABLE_TOL_PER_S, (c, f)
 
 
 def test_a_one_panel_twenty_segment_plant_is_checked_and_one_flight_stays_bounded() -> None:
@@ -151,3 +152,51 @@ def test_a_loop_no_lower_gain_can_hold_gets_its_derived_z0_raised_and_then_holds
     given = _scenario(family_plant(1000.0, 0.05, 20, 0.01), controller=f"z0t = {derived!r}")
     kept = check_gains(given, shared)
     assert kept is not None and not kept.stable and kept.raised == {} and kept.scenario.controller.z0t == derived
+
+
+def test_a_sweep_flies_each_variants_derived_gains_checked_as_run_does(tmp_path: Path) -> None:
+    """A sweep of the 250 kg spacecraft over its bus mass, no gains given: each row flies the
+    gains ``check_gains`` gives that variant (lowered: the rule's attitude gain grows), says
+    so in its ``gain_check`` column, and is stable; with ``analysis = false`` the rows say
+    ``unchecked``. The check is the run's: row i's flown gains are check_gains(variant i)'s."""
+    from wbc_mujoco.config.parameters import apply_parameters
+    from wbc_mujoco.config.sweep import load_sweep
+    from wbc_mujoco.studies.sweep import run_chunk
+
+    base = write_sat250(tmp_path / "sat250.toml", horizon_s=5.5)
+    grid = '[grid]\n"spacecraft.bus.mass_kg" = [250.0, 300.0]\n'
+    path = tmp_path / "sweep.toml"
+    path.write_text(f'base = "{base}"\nhorizon_s = 5.5\n{grid}', encoding="utf-8")
+    sweep = load_sweep(path)
+    rows = run_chunk(sweep, [0, 1])
+    for run, row in enumerate(rows):
+        variant = apply_parameters(sweep.base, sweep.values[run])
+        check = check_gains(variant)
+        assert check is not None and check.outcome == "lowered" == row["gain_check"]
+        assert row["stable"] is True and row["max_growth_rate_per_s"] == pytest.approx(check.growth_per_s, abs=1e-9)
+    path.write_text(f'base = "{base}"\nhorizon_s = 5.5\nanalysis = false\n{grid}', encoding="utf-8")
+    assert [r["gain_check"] for r in run_chunk(load_sweep(path), [0, 1])] == ["unchecked", "unchecked"]
+
+
+def test_compare_flies_a_controllers_derived_gains_checked_and_given_ones_as_given(tmp_path: Path) -> None:
+    """A compare file on the 250 kg spacecraft: the force WBC with no gains gets the lowered
+    attitude gain ``run`` would fly (and a note), the one with the rule's gains typed in keeps
+    them (the user asked)."""
+    from wbc_mujoco.config.compare import load_compare
+    from wbc_mujoco.studies.compare import with_checked_gains
+
+    base = write_sat250(tmp_path / "sat250.toml", horizon_s=5.5)
+    derived = _scenario(SAT250).controller.gains(SAT250).k0  # type: ignore[attr-defined]
+    path = tmp_path / "c.toml"
+    path.write_text(
+        f'base = "{base}"\n[controllers.derived]\ntype = "force_wbc"\n[controllers.typed]\ntype = "force_wbc"\n'
+        f"k0x_n_per_m = {derived[0]!r}\nk0y_n_per_m = {derived[1]!r}\nkt_nm_per_rad = {derived[2]!r}\n",
+        encoding="utf-8",
+    )
+    spec = load_compare(path)
+    checked, said = with_checked_gains(spec)
+    expected = check_gains(spec.scenario("derived"))
+    assert expected is not None and "kt_nm_per_rad" in [c.gain for c in expected.lowered]
+    assert checked.scenario("derived").controller == expected.scenario.controller
+    assert checked.scenario("typed").controller == spec.scenario("typed").controller
+    assert [(name, level) for name, level, _ in said] == [("derived", "note")]

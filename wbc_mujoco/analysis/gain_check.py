@@ -40,7 +40,7 @@ from wbc_mujoco.analysis.modes import STABLE_TOL_PER_S
 from wbc_mujoco.analysis.stability import Shared, analysable
 from wbc_mujoco.config.scenario import Scenario
 
-__all__ = ["ROUNDS", "Z0_FACTORS", "GainCheck", "LoopCheck", "check_gains", "derived_gains"]
+__all__ = ["ROUNDS", "Z0_FACTORS", "GainCheck", "LoopCheck", "check_derived", "check_gains", "derived_gains"]
 
 ROUNDS: Final = 8  # loops lowered one at a time, the margins found again after each
 Z0_FACTORS: Final = tuple(10.0 ** (k / 2) for k in range(1, 7))  # sqrt 10 .. 1000: a derived Z0 raised
@@ -160,6 +160,14 @@ class GainCheck:
             )
         return out
 
+    @property
+    def outcome(self) -> str:
+        """One word for tables: ``held`` (as derived), ``lowered``, ``raised`` (a Z0 raised,
+        gains perhaps lowered too) or ``unstable`` (flown as it is, warned)."""
+        if not self.stable:
+            return "unstable"
+        return "raised" if self.raised else ("lowered" if self.lowered else "held")
+
     def as_dict(self) -> dict[str, Any]:
         return {
             "margin_required": tn.MARGIN,
@@ -240,6 +248,16 @@ def check_gains(scenario: Scenario, shared: Shared | None = None) -> GainCheck |
     # no better: flown as it is (the design rule's Z0 kept), with tune's suggestion in the warning
     full = [tn.margin(check.scenario, dict(check.gains), g, full=False, shared=shared) for g in check.gains]
     return dataclasses.replace(check, suggestion=tn.suggest(check.scenario, full, shared=shared).gains)
+
+
+def check_derived(scenario: Scenario, shared: Shared | None = None) -> tuple[Scenario, GainCheck | None]:
+    """The scenario to fly and its check, for the studies that fly many (sweeps, compare):
+    checked only where the spec derives gains from the plant (given gains are flown as given
+    and the run command warns about them), else the scenario as it is and None."""
+    if not derived_gains(scenario):
+        return scenario, None
+    check = check_gains(scenario, shared)
+    return (scenario, None) if check is None else (check.scenario, check)
 
 
 def _raised_impedance(

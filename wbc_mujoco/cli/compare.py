@@ -4,6 +4,7 @@ on stdout, the issue's JSON layout with ``--json`` and the overlay figure with `
 from __future__ import annotations
 
 import argparse
+import sys
 import time
 from typing import Any
 
@@ -104,13 +105,16 @@ def format_compare(
 
 def compare(args: argparse.Namespace) -> int:
     from wbc_mujoco.config.compare import load_compare
-    from wbc_mujoco.studies.compare import compare_json, run_compare
+    from wbc_mujoco.studies.compare import compare_json, run_compare, with_checked_gains
 
     spec = load_compare(args.compare)
     check_output_path("--json", args.json)
     check_output_path("--plot", args.plot, ".png")
     if args.workers is not None and args.workers < 1:
         raise ParameterError("--workers", args.workers, "must be an integer >= 1")
+    spec, said = with_checked_gains(spec)
+    for name, level, line in said:
+        print(f"{level}: {spec.id}.{name}: {line}", file=sys.stderr)
     runs = len(spec.names) * (1 + (spec.robustness.runs if spec.robustness else 0))
     bar = progress_bar(args, f"{spec.id} ({runs} runs)")
     start = time.perf_counter()

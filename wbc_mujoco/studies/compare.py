@@ -46,6 +46,7 @@ time, or residual if it diverged; an infinite quantile is null in the JSON.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
@@ -285,6 +286,21 @@ def compare_json(outcome: CompareOutcome) -> dict[str, Any]:
         "robustness": {name: summarize_runs(rows) for name, rows in outcome.robustness.items() if rows},
         "margins": {name: r.get("margins") for name, r in outcome.nominal.items()},
     }
+
+
+def with_checked_gains(compare: Compare) -> tuple[Compare, list[tuple[str, str, str]]]:
+    """The compare file with each controller's derived gains checked on the nominal plant as
+    ``run`` checks them (``analysis/gain_check.py``: lowered, or a Z0 raised, where they
+    would not hold), and (controller, level, line) of what the checks said. Controllers
+    whose gains the file gives are flown as given."""
+    from wbc_mujoco.analysis.gain_check import check_derived
+
+    controllers, said = [], []
+    for name in compare.names:
+        flown, check = check_derived(compare.scenario(name))
+        controllers.append((name, flown.controller))
+        said += [(name, level, line) for level, line in (check.lines() if check is not None else [])]
+    return dataclasses.replace(compare, controllers=tuple(controllers)), said
 
 
 def _tasks(compare: Compare) -> list[tuple[str, str, list[int]]]:

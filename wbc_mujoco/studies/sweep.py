@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Final
 
+from wbc_mujoco.analysis.gain_check import check_derived, derived_gains
 from wbc_mujoco.analysis.stability import StabilityResult, analyse
 from wbc_mujoco.config.parameters import apply_parameters
 from wbc_mujoco.config.scenario import Scenario
@@ -80,7 +81,10 @@ METRIC_COLUMNS: Final = (
 # stable / max_growth_rate_per_s: the eigen-analysis of the run's own linearised closed
 # loop at its target (stability.analyse, as `wbc-mujoco run` reports it); empty with
 # `analysis = false` in the sweep file.
-STATUS_COLUMNS: Final = ("diverged", "diverged_at_s", "stable", "max_growth_rate_per_s", "settled")
+# gain_check: where the run's gains are derived from its plant, what the check before flying
+# did to them (analysis/gain_check.py: held, lowered, raised or unstable; unchecked with
+# `analysis = false`); empty where the file gives them.
+STATUS_COLUMNS: Final = ("diverged", "diverged_at_s", "stable", "max_growth_rate_per_s", "settled", "gain_check")
 TABLE_STEM: Final = "results"
 MANIFEST_NAME: Final = "sweep.json"
 CHUNK_DIR: Final = "chunks"
@@ -95,9 +99,9 @@ def columns(sweep: Sweep) -> list[str]:
 
 
 def _row(
-    run: int, values: dict[str, Any], traj: Trajectory, stability: StabilityResult | None, kind: Any
+    run: int, values: dict[str, Any], traj: Trajectory, stability: StabilityResult | None, kind: Any, check: str | None
 ) -> dict[str, Any]:
-    row: dict[str, Any] = {"run": run, **values}
+    row: dict[str, Any] = {"run": run, **values, "gain_check": check}
     if stability is not None:
         row.update(stable=stability.stable, max_growth_rate_per_s=stability.max_growth_rate_per_s)
     if traj.diverged:
@@ -148,7 +152,16 @@ def run_chunk_timed(
     a Dask cluster) can run it.
     """
     timings = dict.fromkeys(TIMING_KEYS, 0.0)
-    scenarios = {run: apply_parameters(sweep.base, sweep.values[run]) for run in runs}
+    scenarios, checks = {}, {}
+    for run in runs:  # derived gains checked (and lowered where they would not hold) as `run` does
+        variant = apply_parameters(sweep.base, sweep.values[run])
+        if not sweep.analysis:  # no eigen-analysis asked for: flown as derived, and the column says so
+            scenarios[run], checks[run] = variant, "unchecked" if derived_gains(variant) else None
+            continue
+        start = time.perf_counter()
+        scenarios[run], check = check_derived(variant)
+        checks[run] = None if check is None else check.outcome
+        timings["analysis_s"] += time.perf_counter() - start
     groups: dict[str, list[int]] = {}
     for run, scenario in scenarios.items():
         groups.setdefault(batch_key(scenario), []).append(run)
@@ -165,7 +178,7 @@ def run_chunk_timed(
             timings["analysis_s"] += time.perf_counter() - start
         start = time.perf_counter()
         for run, traj, stability in zip(members, trajectories, stabilities, strict=True):
-            rows[run] = _row(run, sweep.values[run], traj, stability, scenarios[run].plant_kind)
+            rows[run] = _row(run, sweep.values[run], traj, stability, scenarios[run].plant_kind, checks[run])
         timings["metrics_s"] += time.perf_counter() - start
     return [rows[r] for r in sorted(rows)], timings
 

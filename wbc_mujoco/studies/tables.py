@@ -24,6 +24,7 @@ __all__ = ["SUFFIXES", "TABLE_FORMATS", "format_rows", "merge_chunks", "read_tab
 TABLE_FORMATS: Final = ("csv", "parquet")
 SUFFIXES: Final = {"csv": ".csv", "parquet": ".parquet"}
 BOOL_COLUMNS: Final = ("diverged", "stable", "settled")
+TEXT_COLUMNS: Final = ("gain_check",)  # one word (studies/sweep.py)
 
 
 def _cell(value: Any) -> str:
@@ -71,6 +72,8 @@ def schema(header: Sequence[str], parameters: dict[str, Sequence[Any]]) -> Any:
             kind = _value_type(parameters[name])
         elif name in BOOL_COLUMNS:
             kind = pa.bool_()
+        elif name in TEXT_COLUMNS:
+            kind = pa.string()
         else:
             kind = pa.float64()
         fields.append(pa.field(name, kind, nullable=True))
@@ -107,7 +110,8 @@ def merge_chunks(chunks: Sequence[Path], out: Path, header: Sequence[str], table
 
 
 def read_table(path: str | Path) -> list[dict[str, Any]]:
-    """A results table back as rows: numbers as float (run as int), flags as bool, empty as None."""
+    """A results table back as rows: numbers as float (run as int), flags as bool, words as
+    str, empty as None."""
     path = Path(path)
     if path.suffix == SUFFIXES["parquet"]:
         import pyarrow.parquet as pq
@@ -124,6 +128,8 @@ def read_table(path: str | Path) -> list[dict[str, Any]]:
                     row[key] = text == "true"
                 elif text == "":
                     row[key] = None
+                elif key in TEXT_COLUMNS:
+                    row[key] = text
                 else:
                     row[key] = float(text)
             out.append(row)
