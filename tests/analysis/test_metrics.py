@@ -89,4 +89,4 @@ def test_the_runs_table_json_and_sweep_row_give_one_settling_time(tmp_path) -> N
     settling = summary["metrics"]["settling_time_s"]
     assert settling == max(summary["metrics"][p]["settling_time_s"] for p in ("bus", "tip_left", "tip_right"))
     assert f"settled at {settling:.3f} s" in format_table(summary)
-    assert _row(0, {}, traj, None, plant_kind("spacecraft"))["settling_time_s"] == settling
+    assert _row(0, {}, traj, None, plant_kind("spacecraft"), None)["settling_time_s"] == settling

@@ -207,12 +207,14 @@ class PlanarForceWbcSpec(ControllerSpec):
         return tuple(g for g in _GAINS if getattr(self, g) is None)
 
     def derived_impedances(self, plant: SpacecraftParams) -> dict[str, float]:
-        """The returning-wave impedances Z0 (x, y, theta) not given, from the design lattice
-        by Sec. 3.1's rule (sqrt(k m); the paper: "their values are not crucial")."""
+        """The returning-wave impedances Z0 (x, y, theta) not given, of the loops whose gain
+        is derived too, from the design lattice by Sec. 3.1's rule (sqrt(k m); the paper:
+        "their values are not crucial"). A loop whose gain the file gives is flown as given."""
         if not self.use_interface:  # no interface term: Z0 is not used
             return {}
         values = self.resolved_fields(plant)
-        return {f: values[f] for f in ("z0x", "z0y", "z0t") if getattr(self, f) is None}
+        loops = zip(("z0x", "z0y", "z0t"), _GAINS, strict=True)
+        return {z: values[z] for z, k in loops if getattr(self, z) is None and getattr(self, k) is None}
 
     def mismatches(self, plant: SpacecraftParams) -> list[tuple[str, float, float]]:
         """(field, given, the plant's) for every design_* given that differs from the panels'
