@@ -88,8 +88,15 @@ def loop(plant, read, controller, n_periods, period_steps, period_s, **session):
 
 
 def run(scenario: Scenario) -> Trajectory:
-    return simulate_spacecraft(
-        scenario.plant, scenario.make_controller(), scenario.reference, scenario.horizon_s, scenario.simulation
+    """A planar spacecraft scenario's run, on the fastest engine (``fastest_engine``)."""
+    return simulate(
+        SPACECRAFT,
+        scenario.plant,
+        scenario.make_controller(),
+        scenario.reference,
+        scenario.horizon_s,
+        scenario.simulation,
+        engine=fastest_engine(),
     )
 
 
@@ -115,15 +122,28 @@ SHARED_PLANAR = ("fig09_xy_translation", "fig11_translate_and_slew", "fig14_asym
 
 @cache
 def _shared_run(path: Path) -> Trajectory:
-    traj = run_scenario(load_scenario(path), allow_divergence=True)
+    traj = run_scenario(load_scenario(path), allow_divergence=True, engine=fastest_engine())
     return dataclasses.replace(traj, truth={k: v for k, v in traj.truth.items() if k not in HEAVY_CHANNELS})
 
 
+def fastest_engine() -> str:
+    """The compiled loop where numba is installed (the [compiled] extra), else Python. The
+    compiled loop runs what it has a form of and equals the Python loop there (to 1e-9 of
+    each array's range; bitwise on the machines we ran: test_scenarios' equality test); a
+    scenario with a piece it has none of runs in Python, as ``run_scenario`` falls back."""
+    try:
+        import numba  # noqa: F401
+    except ImportError:
+        return "python"
+    return "compiled"
+
+
 def scenario_run(path: Path) -> Trajectory:
-    """The run of a scenario file from rest (divergence allowed); the shared ones once per session."""
+    """The run of a scenario file from rest (divergence allowed), on the fastest engine;
+    the shared ones once per session."""
     if path.stem in SHARED_PLANAR or load_scenario(path).kind == "spacecraft6":
         return _shared_run(path)
-    return run_scenario(load_scenario(path), allow_divergence=True)
+    return run_scenario(load_scenario(path), allow_divergence=True, engine=fastest_engine())
 
 
 @cache

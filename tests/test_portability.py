@@ -51,6 +51,7 @@ from baseline import record
 from wbc_mujoco.analysis.stability import analyse
 from wbc_mujoco.config.scenario import load_scenario
 from wbc_mujoco.sim.run import run_scenario
+from conftest import fastest_engine
 from wbc_mujoco.sinks.summary import summarize
 lib = glob.glob(os.path.join(os.path.dirname(numpy.__file__), os.pardir, "numpy.libs", "libscipy_openblas*.so"))
 core = None
@@ -62,7 +63,7 @@ if lib:
 out = {"core": core, "records": {}}
 for path in sys.argv[2:]:
     scenario = load_scenario(path)
-    traj = run_scenario(scenario, allow_divergence=True)
+    traj = run_scenario(scenario, allow_divergence=True, engine=fastest_engine())  # as test_scenarios flies it
     out["records"][scenario.id] = record(summarize(scenario, traj, analyse(scenario), 0.0))
 print(json.dumps(out))
 """

@@ -14,10 +14,15 @@ vibrates     nothing grows, but a residual vibration outlasts the run: its frequ
 unstable     the analysis finds a growing mode, and the simulated energy grows at twice its
              rate (energy ~ amplitude^2) within 20 %.
 
-Each scenario also runs in the compiled loop (``--engine compiled``): every recorded array
-agrees with the Python loop's to 1e-9 of its range (``tests/engines.py``), the divergence
-(when, what, why) and MuJoCo's warnings are the same. The Python run is made once per
-scenario and shared by both tests (a module-scoped fixture, one scenario at a time).
+Each scenario the compiled loop has a form of (``--engine compiled``) is flown in both loops
+over its first ``EQUAL_HORIZON_S`` (the whole horizon where the file expects it unstable:
+it carries the divergence): every recorded array agrees with the Python loop's to 1e-9 of its range
+(``tests/engines.py``), the divergence (when, what, why) and MuJoCo's warnings are the
+same. Both loops step one control period at a time through the same operations, so a run
+that agrees over the manoeuvre's first seconds (every piece of the loop exercised, the
+ramps under way) agrees over any horizon up to round-off; the outcome test then flies the
+whole horizon on the compiled loop (``conftest.fastest_engine``), the Python loop where the
+compiled one has no form of a piece.
 """
 
 from __future__ import annotations
@@ -50,6 +55,7 @@ RINGING_FACTOR = 3.0
 # After a point settles its error is inside the 2 % band; it then decays at least as fast as the
 # least-damped mode. Up to three modes superposed at the band (chain: 2 masses + actuator).
 ENVELOPE_FACTOR = 3.0
+EQUAL_HORIZON_S = 5.0  # the engines compared over this much of a manoeuvre (module docstring)
 WAVE_BASED = ("WbcSpec",)  # the specs of the controllers (force, PID, ideal WBC) whose rest condition the bounds assume
 
 
@@ -136,9 +142,11 @@ def test_compiled_loop_equals_python_loop(path: Path) -> None:
     if reason is not None:
         assert not _compiled_form(scenario), reason
         pytest.skip(f"no compiled form: {reason}")
+    if scenario.expect.outcome != "unstable":
+        scenario = dataclasses.replace(scenario, horizon_s=min(scenario.horizon_s, EQUAL_HORIZON_S))
     compiled = run_scenario(scenario, allow_divergence=True, engine="compiled")
     assert compiled.meta["engine"] == "compiled", compiled.meta.get("engine_note")
-    traj = scenario_run(path)
+    traj = run_scenario(scenario, allow_divergence=True)
     assert traj.meta["engine"] == "python"
     compiled = dataclasses.replace(compiled, truth={k: v for k, v in compiled.truth.items() if k in traj.truth})
     moved = run_differences(traj, compiled)

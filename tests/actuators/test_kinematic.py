@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import SCENARIOS
+from conftest import SCENARIOS, fastest_engine
 
 from wbc_mujoco.actuators.kinematic import KinematicActuator
 from wbc_mujoco.analysis.stability import scenario_plant
@@ -40,7 +40,7 @@ def test_the_ideal_actuator_ends_at_the_reference(dt: float) -> None:
     """Moving continuously within the period, the actuator's f0 is continuous, its trapezoid
     is the momentum to O(dt^2) end terms that vanish at rest: every point ends within 1e-6 m
     (what remains is the physical transient at 60 s, ~1e-10 m, the same at both steps)."""
-    m = chain_metrics(run_scenario(_fig01(dt))).as_dict()
+    m = chain_metrics(run_scenario(_fig01(dt), engine=fastest_engine())).as_dict()
     for point in ("actuator", "m1", "m2"):
         assert m[point]["final_error_m"] < 1e-6, point
     assert abs(m["f0_impulse_ns"]) < 1e-6 * Z  # x0 error = int f0 dt / Z
@@ -49,7 +49,10 @@ def test_the_ideal_actuator_ends_at_the_reference(dt: float) -> None:
 
 def test_the_error_does_not_halve_with_the_step() -> None:
     """A bias would halve with dt; the residual transient does not depend on it to first order."""
-    errors = [chain_metrics(run_scenario(_fig01(dt))).points["actuator"].final_error for dt in (2e-3, 1e-3)]
+    errors = [
+        chain_metrics(run_scenario(_fig01(dt), engine=fastest_engine())).points["actuator"].final_error
+        for dt in (2e-3, 1e-3)
+    ]
     assert errors[0] / errors[1] == pytest.approx(1.0, abs=0.3)
 
 

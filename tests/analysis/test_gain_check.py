@@ -134,8 +134,8 @@ def test_a_loop_no_lower_gain_can_hold_gets_its_derived_z0_raised_and_then_holds
     translational impedance (N s/m), some 300 times below what the attitude loop needs, and
     leaves a real pole that no gain lowers (checked here: at every derived gain scaled by
     1/64 .. 1, all together, the loop grows). The check raises the derived Z0t (not Z0x,
-    Z0y) and the loop then holds with a margin of 2 on every loop; given Z0s are never
-    raised."""
+    Z0y) and the loop then holds with a margin of 2 on every loop; a given Z0, or the Z0 of a
+    loop whose gain is given, is never a candidate."""
     scenario = _scenario(family_plant(1000.0, 0.05, 20, 0.01))
     gains = tn.loop_gains(scenario)
     assert gains is not None
@@ -149,9 +149,10 @@ def test_a_loop_no_lower_gain_can_hold_gets_its_derived_z0_raised_and_then_holds
     assert math.isclose(derived, scenario.controller.resolved_fields(scenario.plant)["z0t"]) and flown > derived
     assert check.scenario.controller.z0t == flown
     assert any(level == "note" and "z0t" in line for level, line in check.lines())
-    given = _scenario(family_plant(1000.0, 0.05, 20, 0.01), controller=f"z0t = {derived!r}")
-    kept = check_gains(given, shared)
-    assert kept is not None and not kept.stable and kept.raised == {} and kept.scenario.controller.z0t == derived
+    # only a Z0 the file leaves out, on a loop whose gain is derived, is ever a candidate
+    for given in (f"z0t = {derived!r}", f"kt_nm_per_rad = {check.gains['kt_nm_per_rad']!r}"):
+        spec = _scenario(family_plant(1000.0, 0.05, 20, 0.01), controller=given).controller
+        assert set(spec.derived_impedances(scenario.plant)) == {"z0x", "z0y"}, given
 
 
 def test_a_sweep_flies_each_variants_derived_gains_checked_as_run_does(tmp_path: Path) -> None:

@@ -13,7 +13,7 @@ from __future__ import annotations
 import dataclasses
 
 import pytest
-from conftest import SCENARIOS, run
+from conftest import SCENARIOS, fastest_engine, run
 
 from wbc_mujoco.analysis.convergence import RULE_RELATIVE, step_convergence
 from wbc_mujoco.config.scenario import Scenario, load_scenario, scenario_files
@@ -67,7 +67,7 @@ def test_every_chain_controller_is_converged_at_its_step(name: str) -> None:
     """Ideal-actuator, PID and force WBC chains: the rule at the step the file runs at."""
     scenario = load_scenario(SCENARIOS / f"{name}.toml")
     dt = scenario.simulation.timestep_s
-    result = step_convergence(scenario, (dt, dt / 2), horizon_s=_horizon(scenario))
+    result = step_convergence(scenario, (dt, dt / 2), horizon_s=_horizon(scenario), engine=fastest_engine())
     failing = [f"{c.metric}: {c.values}" for c in result.changes if not c.holds]
     assert not failing, failing
     names = {c.metric for c in result.changes}
@@ -90,7 +90,8 @@ def test_the_growth_rate_of_an_unstable_pid_chain_converges_from_above() -> None
     than 0.5 %, while from 2 ms it moves it by about 0.9 % (and from the old 5 ms by 2.2 %)."""
     scenario = load_scenario(SCENARIOS / "fig03_pid_subcontroller_m0_5.toml")
     dt = scenario.simulation.timestep_s
-    growth = step_convergence(scenario, (4 * dt, 2 * dt, dt, dt / 2), horizon_s=3.0).changes[-1]
+    steps = (4 * dt, 2 * dt, dt, dt / 2)
+    growth = step_convergence(scenario, steps, horizon_s=3.0, engine=fastest_engine()).changes[-1]
     assert growth.metric == "max_growth_rate_per_s"
     values = growth.values
     assert all(a > b > 0 for a, b in zip(values, values[1:], strict=False))  # type: ignore[operator]

@@ -124,7 +124,9 @@ class Convergence:
         return max(live, key=lambda c: max(r for r in c.relative() if r is not None), default=None)
 
 
-def step_convergence(scenario: Scenario, steps_s: Sequence[float], horizon_s: float | None = None) -> Convergence:
+def step_convergence(
+    scenario: Scenario, steps_s: Sequence[float], horizon_s: float | None = None, engine: str = "python"
+) -> Convergence:
     """Run and analyse the scenario at each step size (coarse to fine).
 
     Args:
@@ -133,11 +135,13 @@ def step_convergence(scenario: Scenario, steps_s: Sequence[float], horizon_s: fl
         horizon_s: a shorter horizon for the runs (the peaks, overshoots and settling times
             the rule is about come early); the values at the horizon (final errors, int f0
             dt) are then left out, since they are not the scenario's.
+        engine: the closed loop's (``sim.loop.run_loop``: the compiled one equals the
+            Python one where it has a form of every piece, and falls back where not).
     """
     flats, diverged, growth = [], [], []
     for dt in steps_s:
         sc = with_step(scenario, dt, horizon_s)
-        traj = run_scenario(sc, allow_divergence=True)
+        traj = run_scenario(sc, allow_divergence=True, engine=engine)
         diverged.append(traj.diverged)
         metrics = None if traj.diverged else sc.plant_kind.metrics(traj).as_dict()
         flats.append(flatten(metrics, at_horizon=horizon_s is None))
