@@ -13,6 +13,8 @@ from conftest import ROOT
 
 from wbc_mujoco.plants import KINDS, plant_kind
 
+pytestmark = pytest.mark.slow  # every test reads the matrix's flights (a 14 s fixture)
+
 DOC = ROOT / "docs" / "combinations.md"
 
 
@@ -29,6 +31,7 @@ def test_every_registered_kind_and_controller_type_is_in_the_matrix() -> None:
     assert offered <= set(mx.CONTROLLERS)
 
 
+@pytest.mark.slow
 def test_every_cell_passes_or_says_why_not(rows: tuple[mx.Row, ...]) -> None:
     """No crash, no failed outcome: a refused cell carries the refusal's message (the kind's
     parsing or checks, a hook's NotSupported), a flying cell passes on every engine (the
@@ -71,6 +74,7 @@ def test_a_kind_without_a_recording_refuses_it_in_one_line(rows: tuple[mx.Row, .
     )
 
 
+@pytest.mark.slow
 def test_the_combinations_page_is_the_matrix(rows: tuple[mx.Row, ...]) -> None:
     """docs/combinations.md is what the matrix gives now (``tools/combinations.py`` writes it)."""
     assert DOC.read_text(encoding="utf-8") == mx.render(rows), "stale: run tools/combinations.py"

@@ -11,6 +11,7 @@ import re
 import subprocess
 import sys
 
+import pytest
 from conftest import ROOT
 
 README = ROOT / "README.md"
@@ -38,6 +39,7 @@ def test_the_readme_keeps_the_two_commands_and_the_convergence_rule() -> None:
     assert "0.5 %" in text and "docs/numerics.md" in text
 
 
+@pytest.mark.slow
 def test_the_readme_python_example_runs(tmp_path) -> None:
     (example,) = _blocks(README.read_text(), "python")
     script = tmp_path / "example.py"

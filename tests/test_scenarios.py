@@ -133,6 +133,7 @@ def _compiled_form(scenario) -> bool:  # type: ignore[no-untyped-def]
 
 
 @pytest.mark.parametrize("path", [pytest.param(p, id=p.stem, marks=_marks(p)) for p in FILES])
+@pytest.mark.slow
 def test_compiled_loop_equals_python_loop(path: Path) -> None:
     """Every scenario the compiled loop can run gives the Python loop's run (engines.py's
     bound); a scenario it refuses must be one with a piece it has no compiled form of."""
@@ -154,6 +155,7 @@ def test_compiled_loop_equals_python_loop(path: Path) -> None:
 
 
 @pytest.mark.parametrize("path", [pytest.param(p, id=p.stem, marks=_marks(p)) for p in FILES])
+@pytest.mark.slow
 def test_scenario_outcome(path: Path) -> None:
     scenario = load_scenario(path)
     traj = scenario_run(path)

@@ -56,6 +56,7 @@ def test_the_error_does_not_halve_with_the_step() -> None:
     assert errors[0] / errors[1] == pytest.approx(1.0, abs=0.3)
 
 
+@pytest.mark.slow
 def test_a_jumping_actuator_has_the_first_order_bias(monkeypatch: pytest.MonkeyPatch) -> None:
     """motion = "hold" (jump to c_k at t_k): f0 jumps by k1 (c_k - c_(k-1)) at every sample and
     the trapezoid misses half of each: int f0 dt is off by dt k1 r / 2, and x0 by dt k1 r / (2 Z)

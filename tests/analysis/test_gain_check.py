@@ -48,6 +48,7 @@ def test_the_derivation_rule_alone_gives_this_spacecraft_a_growing_attitude_loop
     assert tn.growth_rate(scenario, tn.loop_gains(scenario)) > STABLE_TOL_PER_S  # type: ignore[arg-type]
 
 
+@pytest.mark.slow
 def test_with_no_gains_the_user_spacecraft_flies_stable_and_settles_first_time(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -70,6 +71,7 @@ def test_with_no_gains_the_user_spacecraft_flies_stable_and_settles_first_time(
     assert metrics["bus"]["final_error_m"] < 1e-3 and metrics["tip_left"]["final_error_m"] < 5e-3
 
 
+@pytest.mark.slow
 def test_given_gains_that_grow_are_flown_and_warned_about_with_tunes_suggestion(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -99,6 +101,7 @@ FAMILY = [
 
 
 @pytest.mark.parametrize("case", FAMILY, ids=lambda c: f"{c[0]:g}kg-{c[1]:g}Hz-{c[2]}seg-{c[3]:g}")
+@pytest.mark.slow
 def test_no_derived_default_of_the_family_is_unstable_or_short_of_margin(case: tuple) -> None:  # type: ignore[type-arg]
     """Each derived loop as flown (with any Z0 the check raised): the closed loop stable, and
     stable with that gain doubled (its margin 2) and at sqrt 2 (tune's grid between), each
@@ -114,6 +117,7 @@ def test_no_derived_default_of_the_family_is_unstable_or_short_of_margin(case: t
             assert grown < STABLE_TOL_PER_S, (c, f)
 
 
+@pytest.mark.slow
 def test_a_one_panel_twenty_segment_plant_is_checked_and_one_flight_stays_bounded() -> None:
     """The family's longest panel (20 segments, 10 kg bus, 0.05 Hz, panel as heavy as the
     bus, one side only), analysed, and one short flight of the middle plant: it does not
@@ -129,6 +133,7 @@ def test_a_one_panel_twenty_segment_plant_is_checked_and_one_flight_stays_bounde
     assert energy[-1] < 0.2 * energy[half:].max()
 
 
+@pytest.mark.slow
 def test_a_loop_no_lower_gain_can_hold_gets_its_derived_z0_raised_and_then_holds() -> None:
     """1000 kg bus, two 10 m panels of 5 kg at 0.05 Hz: the paper's Z0t = sqrt(kd m) is a
     translational impedance (N s/m), some 300 times below what the attitude loop needs, and
@@ -155,6 +160,7 @@ def test_a_loop_no_lower_gain_can_hold_gets_its_derived_z0_raised_and_then_holds
         assert set(spec.derived_impedances(scenario.plant)) == {"z0x", "z0y"}, given
 
 
+@pytest.mark.slow
 def test_a_sweep_flies_each_variants_derived_gains_checked_as_run_does(tmp_path: Path) -> None:
     """A sweep of the 250 kg spacecraft over its bus mass, no gains given: each row flies the
     gains ``check_gains`` gives that variant (lowered: the rule's attitude gain grows), says

@@ -76,6 +76,7 @@ CASES = {
 
 
 @pytest.mark.parametrize("case", ["chain", "chain_delay_split", "planar", "hardware_delay", "wheel", "oracle"])
+@pytest.mark.slow
 def test_the_rollout_gives_the_reference_matrices(case: str) -> None:
     scenario = CASES[case]()
     oracle = is_oracle(scenario.make_controller())
@@ -89,6 +90,7 @@ def test_the_rollout_gives_the_reference_matrices(case: str) -> None:
 
 
 @pytest.mark.parametrize("case", ["chain", "planar", "six_dof", "hardware_delay"])
+@pytest.mark.slow
 def test_the_eigenvalues_agree_within_the_verdicts_stated_error(case: str) -> None:
     """Every growth rate of the new analysis is the reference loop's to within the error the
     verdict states for it (with a floor of 1e-12 1/s for modes stated exact)."""

@@ -30,6 +30,7 @@ def test_natural_frequencies_are_those_of_the_independent_lattice() -> None:
 
 
 @pytest.mark.parametrize("path", scenario_files(SCENARIOS), ids=lambda p: p.stem)
+@pytest.mark.slow
 def test_the_paper_cases_raise_no_warning(path: Path) -> None:
     assert [w.line() for w in scenario_warnings(load_scenario(path))] == []
 

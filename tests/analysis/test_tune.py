@@ -47,6 +47,7 @@ def test_the_chain_margin_brackets_a_sign_change_and_agrees_with_the_report() ->
     assert found is not None and 50.0 * lo <= found <= 50.0 * hi
 
 
+@pytest.mark.slow
 def test_the_suggestion_has_margin_two_on_every_loop_and_settles(tmp_path: Path) -> None:
     """The new user's spacecraft with Table 1's bandwidths and no panel cap: its attitude
     loop is unstable at kt = J w_t^2 (the 0.93 Hz mode grows). The suggestion must be stable with

@@ -31,6 +31,7 @@ def _scenario(tmp_path: Path, **replace: str) -> Path:
     return path
 
 
+@pytest.mark.slow
 def test_run_writes_the_documented_json(tmp_path: Path) -> None:
     out = tmp_path / "deep" / "summary.json"
     result = cli("run", str(FIG09), "--horizon", "3", "--json", str(out))
@@ -64,6 +65,7 @@ def test_run_writes_the_documented_json(tmp_path: Path) -> None:
     assert [p.name for p in out.parent.iterdir()] == ["summary.json"]  # no temporary files left
 
 
+@pytest.mark.slow
 def test_the_json_metrics_are_the_librarys_numbers(tmp_path: Path) -> None:
     """Not only the keys: every metric the CLI writes is the library's value for the same run
     (the run is bitwise deterministic across processes, and JSON floats round-trip exactly),
@@ -101,6 +103,7 @@ def test_the_json_metrics_are_the_librarys_numbers(tmp_path: Path) -> None:
         (("fly",), "invalid choice: 'fly'"),
     ],
 )
+@pytest.mark.slow
 def test_bad_input_exits_2_with_one_line(args: tuple[str, ...], fragment: str) -> None:
     result = cli(*args)
     assert result.returncode == 2
@@ -134,6 +137,7 @@ def test_bad_output_options_exit_2_before_the_run(
     assert fragment in err and len(err.strip().splitlines()) == 1
 
 
+@pytest.mark.slow
 def test_run_writes_a_recording_and_a_figure(tmp_path: Path) -> None:
     from conftest import png_size
 
@@ -173,6 +177,7 @@ def test_an_interrupted_run_leaves_no_output(tmp_path: Path, monkeypatch: pytest
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.slow
 def test_bad_field_in_a_file_names_file_and_field(tmp_path: Path) -> None:
     path = _scenario(tmp_path, **{"mass_kg = 50.0": "mass_kg = -50.0"})
     result = cli("run", str(path))
@@ -180,6 +185,7 @@ def test_bad_field_in_a_file_names_file_and_field(tmp_path: Path) -> None:
     assert result.stderr.strip() == f"error: {path}: spacecraft.bus.mass_kg = -50.0: must be a finite number > 0"
 
 
+@pytest.mark.slow
 def test_divergence_is_reported_with_its_time(tmp_path: Path) -> None:
     """RK4 is unstable for omega dt > 2.83; at dt = 10 ms the 475 rad/s lattice mode blows up."""
     path = _scenario(tmp_path, **{"timestep_s = 0.001": "timestep_s = 0.01"})
@@ -192,11 +198,13 @@ def test_divergence_is_reported_with_its_time(tmp_path: Path) -> None:
     assert summary["metrics"] is None  # numbers from a run cut short would mislead
 
 
+@pytest.mark.slow
 def test_models_check_passes_on_the_committed_files() -> None:
     result = cli("models", "--check")
     assert result.returncode == 0, result.stderr
 
 
+@pytest.mark.slow
 def test_models_check_fails_on_a_stale_file(tmp_path: Path) -> None:
     (tmp_path / "scenarios").mkdir()
     (tmp_path / "models").mkdir()
@@ -208,6 +216,7 @@ def test_models_check_fails_on_a_stale_file(tmp_path: Path) -> None:
     assert cli("models", "--check", cwd=tmp_path).returncode == 0
 
 
+@pytest.mark.slow
 def test_chain_run_and_stability_commands(tmp_path: Path) -> None:
     chain = ROOT / "scenarios" / "fig03_pid_subcontroller_m0_50.toml"
     out = tmp_path / "s.json"
@@ -222,6 +231,7 @@ def test_chain_run_and_stability_commands(tmp_path: Path) -> None:
     assert result.returncode == 2 and "--rrd" in result.stderr and "Traceback" not in result.stderr
 
 
+@pytest.mark.slow
 def test_report_and_models_refuse_an_empty_scenario_directory(tmp_path: Path) -> None:
     for args in (
         ("report", "--scenarios", str(tmp_path / "none"), "--out", str(tmp_path / "r.md")),
@@ -238,6 +248,7 @@ def _broken_recording(*_: object, **__: object) -> None:
     raise TypeError("TimePanel.__init__() got an unexpected keyword argument 'expanded'")
 
 
+@pytest.mark.slow
 def test_a_failing_recording_spares_the_json_figure_and_table(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
@@ -288,6 +299,7 @@ def test_an_unsupported_rerun_is_named_with_its_version(
     assert len(err) == 1 and "rerun-sdk 0.47.0 is installed" in err[0] and "rerun-sdk<0.47" in err[0]
 
 
+@pytest.mark.slow
 def test_the_summary_shows_the_gains_used_and_the_warnings(tmp_path: Path) -> None:
     """A spacecraft with no [controller]: the JSON and the table give the k0, Zc and Z0 it got
     from the plant and say which were derived; the warnings go to stderr and to the JSON."""
@@ -310,6 +322,7 @@ def test_the_summary_shows_the_gains_used_and_the_warnings(tmp_path: Path) -> No
     assert summary["run"]["warnings"] == [line.split(": ", 2)[2] for line in warned]
 
 
+@pytest.mark.slow
 def test_run_engine_compiled_says_which_loop_ran(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:

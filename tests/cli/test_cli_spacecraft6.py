@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import pytest
 from conftest import SCENARIOS, png_size
 
 from wbc_mujoco import cli
@@ -24,6 +25,7 @@ def _quick(tmp_path: Path) -> Path:
     return path
 
 
+@pytest.mark.slow
 def test_run_writes_the_summary_the_recording_and_the_figure(tmp_path: Path, capsys) -> None:
     out = tmp_path / "out"
     args = ["run", str(_quick(tmp_path)), "--horizon", "0.4", "--json", str(out / "s.json")]
@@ -49,6 +51,7 @@ def test_run_writes_the_summary_the_recording_and_the_figure(tmp_path: Path, cap
     assert (out / "s.rrd").stat().st_size > 0
 
 
+@pytest.mark.slow
 def test_stability_of_a_six_dof_scenario(tmp_path: Path, capsys) -> None:
     assert cli.main(["stability", str(_quick(tmp_path)), "--json", str(tmp_path / "st.json")]) == 0
     result = json.loads((tmp_path / "st.json").read_text())

@@ -34,6 +34,7 @@ def cli(*args: str, env: dict | None = None) -> subprocess.CompletedProcess[str]
     )  # fmt: skip
 
 
+@pytest.mark.slow
 def test_realtime_paces_the_run_and_changes_no_result(tmp_path):
     """500 periods of 5 ms: a paced run cannot end before 500 x 5 ms = 2.5 s of wall time
     (each sample is released no earlier than t0 + k T), and pacing touches no number."""
@@ -59,6 +60,7 @@ def _free_port() -> int:
         return int(s.getsockname()[1])
 
 
+@pytest.mark.slow
 def test_live_streams_the_recordings_entities_and_the_runs_values_to_a_rerun_server(tmp_path):
     """A real ``rerun --serve-grpc --save`` on 127.0.0.1 receives the stream; read back, the
     bus x series is the run's sensed x, sample for sample (float64 as logged)."""
@@ -108,6 +110,7 @@ def test_live_streams_the_recordings_entities_and_the_runs_values_to_a_rerun_ser
     np.testing.assert_allclose(np.array(times)[order] * 1e-9, traj.time_s[:-1], atol=1e-9)
 
 
+@pytest.mark.slow
 def test_view_without_a_display_is_one_line_and_exit_5():
     env = {k: v for k, v in ENV.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
     done = cli("view", str(FIG09), env=env)

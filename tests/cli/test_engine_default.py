@@ -40,6 +40,7 @@ def test_the_default_is_the_compiled_loop_and_moves_no_metric(
     assert "note:" not in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_where_the_compiled_loop_cannot_run_the_python_loop_says_why_once(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

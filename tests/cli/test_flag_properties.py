@@ -11,6 +11,7 @@ import os
 import subprocess
 import sys
 
+import pytest
 from conftest import ROOT
 from hostile import FAST, main
 from hypothesis import event, given, settings
@@ -73,6 +74,7 @@ def _subprocess(*args: str) -> subprocess.CompletedProcess:
     )
 
 
+@pytest.mark.slow
 def test_a_real_process_prints_one_line_and_no_traceback(tmp_path):
     """inf and 1e300 where NaN was always refused: exit 2 and the same one line each."""
     bad = tmp_path / "delay.toml"
@@ -90,6 +92,7 @@ def test_a_real_process_prints_one_line_and_no_traceback(tmp_path):
     ]
 
 
+@pytest.mark.slow
 def test_a_real_process_reports_a_first_sample_divergence_without_numpy_warnings(tmp_path):
     path = tmp_path / "bias.toml"
     path.write_text(

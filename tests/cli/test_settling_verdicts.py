@@ -10,6 +10,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 from conftest import ROOT
 from user_spacecraft import write_sat120
 
@@ -26,6 +27,7 @@ def cli(*args: str) -> subprocess.CompletedProcess[str]:
     )
 
 
+@pytest.mark.slow
 def test_a_run_that_settles_says_when_and_passes_fail_on_unsettled(tmp_path: Path) -> None:
     """kt = 700 N m/rad on the 120 kg satellite: the run settles, and no later than the
     analysis allows: the least-damped mode the controller damps, excited at the full move when
@@ -45,6 +47,7 @@ def test_a_run_that_settles_says_when_and_passes_fail_on_unsettled(tmp_path: Pat
     assert summary["verdict_line"] == line.removeprefix("verdict: ")
 
 
+@pytest.mark.slow
 def test_a_stable_loop_too_slow_for_its_horizon_is_not_settled_and_exits_7_when_asked(tmp_path: Path) -> None:
     """k0 = 5 N/m on a 120 kg bus (a stiffness typed 100x too soft): the translation loop is
     stable but decays at -0.1 1/s, ln 50 / 0.1 = 39 s, against a 6 s horizon. The verdict says

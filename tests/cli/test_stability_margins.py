@@ -16,6 +16,7 @@ from wbc_mujoco.cli.status import EXIT_BAD_INPUT, EXIT_OK
 KEYS = {"gain_db", "gain_hz", "phase_deg", "crossover_hz", "delay_s", "modulus_db"}
 
 
+@pytest.mark.slow
 def test_stability_prints_writes_and_draws_every_loops_margins(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

@@ -9,6 +9,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 from conftest import ROOT, SCENARIOS, png_size
 from user_spacecraft import UNCAPPED, write_sat120
 
@@ -28,6 +29,7 @@ def _last(result: subprocess.CompletedProcess[str]) -> str:
     return result.stdout.strip().splitlines()[-1]
 
 
+@pytest.mark.slow
 def test_a_damped_loop_is_stable_and_exits_0_even_when_asked_to_fail(tmp_path: Path) -> None:
     case = write_sat120(tmp_path / "sat.toml", controller="kt_nm_per_rad = 700.0")
     result = cli("stability", str(case), "--fail-on-unstable")
@@ -35,6 +37,7 @@ def test_a_damped_loop_is_stable_and_exits_0_even_when_asked_to_fail(tmp_path: P
     assert _last(result) == "verdict: stable"
 
 
+@pytest.mark.slow
 def test_stiffness_typed_in_n_per_mm_is_unstable_and_exits_6_only_when_asked(tmp_path: Path) -> None:
     """Springs 1000x too stiff (N/mm typed as N/m): the panel modes beyond 100 Hz outrun the
     1 ms RK4 step and grow; the verdict names the growth rate and where it lives."""
@@ -47,6 +50,7 @@ def test_stiffness_typed_in_n_per_mm_is_unstable_and_exits_6_only_when_asked(tmp
     assert failing.returncode == EXIT_UNSTABLE and _last(failing) == line
 
 
+@pytest.mark.slow
 def test_an_unstable_loop_that_happens_to_settle_gets_no_bare_settling_time(tmp_path: Path) -> None:
     """Table 1's attitude bandwidth on this plant (no panel cap) makes the attitude loop
     unstable; an x move never excites it, so the run settles: every line that shows a
@@ -63,6 +67,7 @@ def test_an_unstable_loop_that_happens_to_settle_gets_no_bare_settling_time(tmp_
     assert cli("run", str(case)).returncode == EXIT_OK
 
 
+@pytest.mark.slow
 def test_modes_the_bus_sees_within_their_error_are_marginal_without_blame(tmp_path: Path) -> None:
     """Fig. 9's undamped panels: some marginal modes are seen by the bus, so the verdict does
     not say only that the bus cannot see them; its counts are the analysis's, and it says
@@ -82,6 +87,7 @@ def test_modes_the_bus_sees_within_their_error_are_marginal_without_blame(tmp_pa
     assert written["structurally_damped"] is False and written["verdict_line"] == line.removeprefix("verdict: ")
 
 
+@pytest.mark.slow
 def test_a_run_the_analysis_cannot_judge_says_so_last(tmp_path: Path) -> None:
     """A delayed sensor makes the loop periodic, not time-invariant at the period: no verdict."""
     case = write_sat120(tmp_path / "delayed.toml", horizon_s=3.0, extra="\n[sensors.bus_pos]\ndelay_s = 0.002\n")
@@ -90,6 +96,7 @@ def test_a_run_the_analysis_cannot_judge_says_so_last(tmp_path: Path) -> None:
     assert _last(result).startswith("verdict: not analysed (no linear form")
 
 
+@pytest.mark.slow
 def test_an_undamped_panel_mode_the_bus_cannot_see_is_marginal_not_damped(tmp_path: Path) -> None:
     """No structural damping, one-segment panels: the symmetric panel modes are invisible to
     the bus and so undamped by anything; every other mode the controller damps."""
@@ -112,6 +119,7 @@ def test_an_undamped_panel_mode_the_bus_cannot_see_is_marginal_not_damped(tmp_pa
     assert all("participation" in m for m in written["modes"])
 
 
+@pytest.mark.slow
 def test_a_diverged_run_says_so_last(tmp_path: Path) -> None:
     """Springs 1000x too soft (kN/m typed as N/m): the bus runs away; exit 3 as before."""
     case = write_sat120(tmp_path / "soft.toml", stiffness=(3.0, 3.5, 4.0), controller=UNCAPPED)
@@ -123,6 +131,7 @@ def test_a_diverged_run_says_so_last(tmp_path: Path) -> None:
 MARGIN_KEYS = ("gain_db", "gain_hz", "phase_deg", "crossover_hz", "delay_s", "modulus_db")
 
 
+@pytest.mark.slow
 def test_tune_writes_margins_a_figure_and_a_confirmed_suggestion(tmp_path: Path) -> None:
     out, plot = tmp_path / "tune.json", tmp_path / "tune.png"
     result = cli("tune", str(SCENARIOS / "fig05_force_wbc_k0_50.toml"), "--json", str(out), "--plot", str(plot))
@@ -140,6 +149,7 @@ def test_tune_writes_margins_a_figure_and_a_confirmed_suggestion(tmp_path: Path)
     assert _last(result) == "verdict: suggestion confirmed (it settles)"
 
 
+@pytest.mark.slow
 def test_tune_names_a_controller_it_cannot_tune(tmp_path: Path) -> None:
     """A controller with no gains to scale (the LQR oracle), and a loop with no linear form at
     the control period (a delayed sensor makes it periodic): exit 2, the controller named."""
@@ -153,6 +163,7 @@ def test_tune_names_a_controller_it_cannot_tune(tmp_path: Path) -> None:
         assert fragment in result.stderr and "Traceback" not in result.stderr
 
 
+@pytest.mark.slow
 def test_a_sweep_with_an_unstable_run_exits_6_only_when_asked(tmp_path: Path) -> None:
     """kt = 700 N m/rad is stable on the user's spacecraft, the derived 2860 is not (above the
     bisected limit of 0.68 x 2860 = 1950)."""

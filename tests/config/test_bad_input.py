@@ -227,6 +227,7 @@ def test_library_constructors_report_every_bad_field() -> None:
         BusParams(bar_height_m=0)
 
 
+@pytest.mark.slow
 def test_the_console_script_exits_2_with_no_traceback_and_debug_shows_one(tmp_path: Path) -> None:
     path = _case_file(tmp_path, SC + "[spacecraft.bus]\nmass_kg = nan\n")
     env = {**os.environ, "MUJOCO_GL": "disable"}

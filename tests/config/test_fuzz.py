@@ -11,6 +11,7 @@ import math
 import tomllib
 from datetime import timedelta
 
+import pytest
 from conftest import FIG09, ROOT
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -70,6 +71,7 @@ def _outcome(doc: dict) -> Scenario | ScenarioError:
 
 @SETTINGS
 @given(documents)
+@pytest.mark.slow
 def test_random_documents_give_a_scenario_or_a_scenario_error(doc: dict) -> None:
     _outcome(doc)
 

@@ -110,6 +110,7 @@ def test_given_numbers_win_and_the_sources_say_which_were_derived() -> None:
     ]
 
 
+@pytest.mark.slow
 def test_a_new_spacecraft_with_only_its_plant_and_manoeuvre_settles(tmp_path: Path) -> None:
     """The user's 120 kg bus, two 4-segment panels of 0.5 kg masses, 3000-4000 N/m springs, no
     [controller] table, a translation and a 0.2 rad slew: the analysis finds no growing mode,

@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
 from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.sim.trajectory import Trajectory
@@ -28,6 +29,7 @@ def _impedances(scenario: Scenario) -> tuple[np.ndarray, np.ndarray, np.ndarray]
     return k0, zc, z0
 
 
+@pytest.mark.slow
 def test_return_wave_is_eq_14_of_the_recorded_signals(fig09: Scenario, fig09_run: Trajectory) -> None:
     traj = fig09_run
     k0, zc, z0 = _impedances(fig09)

@@ -34,6 +34,7 @@ def test_the_shipped_scenarios_are_all_here():
 
 
 @pytest.mark.parametrize("path", FILES, ids=[p.stem for p in FILES])
+@pytest.mark.slow
 def test_a_seeded_reset_and_a_step_in_both_environments(path):
     env = WbcEnvironment(path, seed=3)
     first = env.reset()

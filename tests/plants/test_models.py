@@ -5,15 +5,18 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
+import pytest
 from conftest import MODELS, SCENARIOS
 
 from wbc_mujoco.plants.files import models_in, stale_models, write_models
 
 
+@pytest.mark.slow
 def test_committed_models_are_fresh() -> None:
     assert stale_models(SCENARIOS, MODELS) == [], "run: wbc-mujoco models"
 
 
+@pytest.mark.slow
 def test_every_spacecraft_of_the_scenarios_has_a_model_file() -> None:
     for name in models_in(SCENARIOS):
         assert (MODELS / f"{name}.xml").is_file()

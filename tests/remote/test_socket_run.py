@@ -89,6 +89,7 @@ def _assert_same_metrics(socket_run: dict, in_process: dict) -> None:
     assert sum(isinstance(v, float) for v in settling) >= 3  # bus and both tips settled: times, not "never"
 
 
+@pytest.mark.slow
 def test_the_python_reference_client_over_the_socket_is_the_in_process_run(tmp_path, in_process):
     status, out, err, client_out = _run_with([sys.executable, str(CLIENT), "tcp://127.0.0.1:PORT"], tmp_path / "s.json")
     assert status == 0, err
@@ -103,6 +104,7 @@ def test_the_python_reference_client_over_the_socket_is_the_in_process_run(tmp_p
 
 
 @pytest.mark.skipif(shutil.which("gcc") is None, reason="no gcc to compile examples/wbc_socket_client.c")
+@pytest.mark.slow
 def test_the_c_client_over_the_socket_is_the_in_process_run(tmp_path, in_process):
     binary = tmp_path / "wbc_socket_client"
     source = ROOT / "examples" / "wbc_socket_client.c"
@@ -137,6 +139,7 @@ print(kind, text.decode())
 """
 
 
+@pytest.mark.slow
 def test_a_nan_command_ends_the_cli_run_with_exit_4_and_writes_nothing(tmp_path):
     outputs = tmp_path / "out"
     outputs.mkdir()
@@ -156,6 +159,7 @@ def test_a_nan_command_ends_the_cli_run_with_exit_4_and_writes_nothing(tmp_path)
     assert list(outputs.iterdir()) == []  # no output, not even a temporary file
 
 
+@pytest.mark.slow
 def test_a_missing_client_times_out_with_one_clear_line(tmp_path):
     done = subprocess.run(
         [sys.executable, "-m", "wbc_mujoco.cli", "run", str(FIG09), "--controller", "tcp://127.0.0.1:0",

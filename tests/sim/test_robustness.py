@@ -54,6 +54,7 @@ def test_a_crash_mid_run_writes_no_output(tmp_path: Path, monkeypatch, capsys) -
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.slow
 def test_ctrl_c_stops_cleanly_with_one_line(tmp_path: Path) -> None:
     out = tmp_path / "s.json"
     proc = subprocess.Popen(
@@ -79,6 +80,7 @@ def test_ctrl_c_stops_cleanly_with_one_line(tmp_path: Path) -> None:
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.slow
 def test_cli_and_library_agree_bitwise_across_processes(tmp_path: Path) -> None:
     """Two CLI processes and this one: the same trajectory digest, the same metrics."""
     digests, metrics = [], []

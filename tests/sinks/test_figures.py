@@ -70,6 +70,7 @@ def test_chain_figure_has_every_mass_and_the_forces(tmp_path: Path) -> None:
     assert png_size(path) == figure_size_px(2)
 
 
+@pytest.mark.slow
 def test_report_embeds_a_family_figure_and_single_figures(tmp_path: Path) -> None:
     scenarios = tmp_path / "scenarios"
     scenarios.mkdir()

@@ -74,6 +74,7 @@ def test_recording_draws_each_firing_thruster_at_its_nozzle(flight: Scenario, fl
     np.testing.assert_allclose(np.ravel(total), traj.truth["thrust_n"][k].sum(axis=1), rtol=1e-15)
 
 
+@pytest.mark.slow
 def test_figure_gains_the_thrust_and_wheel_panels(flight: Scenario, flight_run: Trajectory, tmp_path: Path):
     path = write_run_figure(flight, flight_run, tmp_path / "flight.png")
     assert png_size(path) == figure_size_px(4)

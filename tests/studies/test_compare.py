@@ -75,6 +75,7 @@ def chain_outcome(chain_compare: Compare):  # type: ignore[no-untyped-def]
         return run_compare(chain_compare, executor=pool)
 
 
+@pytest.mark.slow
 def test_the_json_has_exactly_the_issues_layout(chain_outcome) -> None:  # type: ignore[no-untyped-def]
     report = json.loads(json.dumps(compare_json(chain_outcome)))
     assert set(report) == {
@@ -98,6 +99,7 @@ def test_the_json_has_exactly_the_issues_layout(chain_outcome) -> None:  # type:
         assert set(summary["settling_time_s"]) == set(summary["residual_m"]) == {"p50", "p95", "max"}
 
 
+@pytest.mark.slow  # the chain compare fixture: 8 s
 def test_the_bound_is_the_rigid_closed_form(chain_outcome) -> None:  # type: ignore[no-untyped-def]
     """2 sqrt(d M / F): d = 1 m, M = m0 + m1 + m2 = 52 kg, F the WBC run's own peak (1e-12)."""
     report = compare_json(chain_outcome)
@@ -107,6 +109,7 @@ def test_the_bound_is_the_rigid_closed_form(chain_outcome) -> None:  # type: ign
     assert report["bound_s"] == max(report["time_optimal_s"], 2.0)
 
 
+@pytest.mark.slow  # the chain compare fixture: 8 s
 def test_quantiles_are_the_empirical_ones(chain_outcome) -> None:  # type: ignore[no-untyped-def]
     """Inverted CDF: the p-th quantile of n sorted values is the ceil(p n / 100)-th."""
     report = compare_json(chain_outcome)
@@ -121,6 +124,7 @@ def test_quantiles_are_the_empirical_ones(chain_outcome) -> None:  # type: ignor
         assert report["robustness"][name]["stable_fraction"] == sum(r["stable"] for r in rows) / len(rows)
 
 
+@pytest.mark.slow
 def test_nominal_rows_are_single_runs(chain_compare: Compare, chain_outcome) -> None:  # type: ignore[no-untyped-def]
     for name in chain_compare.names:
         scenario = chain_compare.scenario(name)
@@ -133,6 +137,7 @@ def test_nominal_rows_are_single_runs(chain_compare: Compare, chain_outcome) -> 
         )
 
 
+@pytest.mark.slow  # the chain compare fixture: 8 s
 def test_robustness_flies_the_nominal_design(chain_compare: Compare, chain_outcome) -> None:  # type: ignore[no-untyped-def]
     """Run 0 of the notched PD: the design made on the nominal chain, flown on the dispersed
     one; a design made on the dispersed chain itself (its notch moved with the mode) flies
@@ -183,6 +188,7 @@ def test_the_planar_batch_is_the_single_runs(tmp_path: Path) -> None:
                 assert row[key] == pytest.approx(single[key], rel=1e-9)
 
 
+@pytest.mark.slow
 def test_the_command_end_to_end(chain_compare: Compare, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """One worker process: the table, the JSON (the same numbers as the study) and the figure."""
     small = tmp_path / "small.toml"

@@ -51,6 +51,7 @@ def test_the_shipped_six_dof_compare_file_loads() -> None:
     assert spec.base.kind == "spacecraft6" and spec.names == ["force_wbc", "soft_k0", "stiff_k0"]
 
 
+@pytest.mark.slow
 def test_compare_on_a_six_dof_base(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """slew_3axis_3d with one segment per panel: every controller flies and is stable, the
     bound is 2 sqrt(d M / F) with d = |(0.5, -0.3, 0.4)| m and M = m0 + 4 nodes x 0.2 kg =

@@ -32,6 +32,7 @@ def _increasing(values: list[float]) -> bool:
     return all(a < b for a, b in zip(values, values[1:], strict=False))
 
 
+@pytest.mark.slow
 def test_fig5_k0_trades_rise_time_against_overshoot() -> None:
     """k0 = 10, 50, 100 N/m: the actuator rises faster, the far mass overshoots more, and the
     chain settles sooner as the notional spring stiffens (Sec. 2.2)."""
@@ -64,6 +65,7 @@ def test_fig5_force_wbc_k0_threshold_is_the_continuous_models() -> None:
     assert verdicts == {100: STABLE, 200: UNSTABLE, 500: UNSTABLE}
 
 
+@pytest.mark.slow
 def test_fig6_more_actuator_mass_more_delay_no_instability() -> None:
     """m0 = 1 ... 100 kg (k0 = 50 N/m): every loop decays (by more than its stated error),
     every point settles, and from 5 kg on the actuator's rise time grows with m0. (At 1 kg

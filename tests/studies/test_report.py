@@ -6,6 +6,7 @@ import dataclasses
 from pathlib import Path
 
 import numpy as np
+import pytest
 from conftest import SCENARIOS
 
 from wbc_mujoco.analysis.metrics import PointMetrics, Tracking
@@ -135,6 +136,7 @@ def test_the_claims_column_says_what_was_checked() -> None:
     assert claims_cell(row).startswith("**does not hold** (settles at target, furthest points settle within")
 
 
+@pytest.mark.slow
 def test_report_command_logs_each_case_and_agrees_with_its_json(tmp_path: Path) -> None:
     """On a non-terminal: one line per case on stderr, in numeric order. The Markdown and the
     JSON say the same: a diverged run has null metrics and no numbers in the table."""

@@ -155,6 +155,7 @@ class _Interrupt(Exception):
     pass
 
 
+@pytest.mark.slow
 def test_interrupted_sweep_resumes_to_the_same_table(tmp_path: Path) -> None:
     sweep = load_sweep(_write(tmp_path, "resume", RESUME))
     with ThreadPoolExecutor(max_workers=1) as pool:
@@ -197,6 +198,7 @@ def test_a_diverging_run_is_recorded_and_the_others_complete(fig09: Scenario, tm
     assert good["bus_final_error_m"] == expected["bus"]["final_error_m"]
 
 
+@pytest.mark.slow
 def test_dask_local_cluster_gives_the_local_table(tmp_path: Path) -> None:
     distributed = pytest.importorskip("distributed")
     sweep = load_sweep(_write(tmp_path, "dask", RESUME))
@@ -282,6 +284,7 @@ def test_summary_percentiles_and_fractions_are_those_of_the_table(tmp_path: Path
     assert checked >= 10
 
 
+@pytest.mark.slow
 def test_dask_cluster_of_worker_processes_gives_the_local_table(tmp_path: Path) -> None:
     """Chunks pickled to two worker processes (not threads of this one) and back."""
     distributed = pytest.importorskip("distributed")

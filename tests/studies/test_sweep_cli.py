@@ -19,6 +19,7 @@ def _sweep(tmp_path: Path, body: str, base: str | None = None) -> Path:
     return path
 
 
+@pytest.mark.slow
 def test_sweep_command_with_the_default_process_pool(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     path = _sweep(
         tmp_path,
@@ -82,6 +83,7 @@ def test_missing_base_and_missing_file(tmp_path: Path, capsys: pytest.CaptureFix
     assert "no such sweep file" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_another_sweep_in_the_same_directory_is_refused(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     out = tmp_path / "out"
     first = _sweep(tmp_path, 'horizon_s = 0.15\n[grid]\n"controller.k0x_n_per_m" = [900.0]\n')
@@ -100,6 +102,7 @@ def test_committed_sweep_files_load() -> None:
         assert sweep.n_runs >= 1 and sweep.base.plant is not None
 
 
+@pytest.mark.slow
 def test_sweep_command_on_a_dask_cluster(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """--dask ADDRESS: the same table as the local process pool."""
     distributed = pytest.importorskip("distributed")
@@ -118,6 +121,7 @@ def test_sweep_command_on_a_dask_cluster(tmp_path: Path, capsys: pytest.CaptureF
     assert "no Dask scheduler answered there" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_ctrl_c_stops_a_sweep_at_once_and_keeps_the_finished_chunks(tmp_path: Path) -> None:
     """Ctrl-C reaches the whole process group, as from a terminal: exit 130, one line, the
     chunks already written kept (a restart resumes from them), no table."""
@@ -154,6 +158,7 @@ def test_ctrl_c_stops_a_sweep_at_once_and_keeps_the_finished_chunks(tmp_path: Pa
     assert all(p.read_text().count("\n") == 2 for p in done)  # header + one whole row each
 
 
+@pytest.mark.slow
 def test_a_sweep_stopped_by_a_real_ctrl_c_resumes_through_the_cli(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -193,6 +198,7 @@ def test_a_sweep_stopped_by_a_real_ctrl_c_resumes_through_the_cli(
     assert (out / "results.csv").read_bytes() == (tmp_path / "whole" / "results.csv").read_bytes()
 
 
+@pytest.mark.slow
 def test_sweep_to_parquet_with_the_compiled_engine(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """--table-format parquet writes results.parquet (and no CSV); --engine compiled runs the
     compiled loop, or says on stderr why it could not (numba absent), and the table is the same."""

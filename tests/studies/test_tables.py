@@ -64,6 +64,7 @@ def test_parquet_round_trips_every_kind_of_cell(tmp_path: Path) -> None:
         assert (got is None and want is None) or np.float64(got).tobytes() == np.float64(want).tobytes()
 
 
+@pytest.mark.slow
 def test_a_parquet_sweep_holds_the_csv_sweeps_rows_and_resumes_to_the_same_bytes(tmp_path: Path) -> None:
     sweep = load_sweep(_sweep(tmp_path, GRID))
     csv_rows = _run(sweep, tmp_path / "csv").rows
@@ -92,6 +93,7 @@ def test_a_parquet_sweep_holds_the_csv_sweeps_rows_and_resumes_to_the_same_bytes
     assert resumed.table.read_bytes() == whole.table.read_bytes()
 
 
+@pytest.mark.slow
 def test_a_started_sweep_resumes_only_the_way_it_was_started(tmp_path: Path) -> None:
     """CSV and Parquet chunks do not mix, nor do the two engines' (they agree to round-off,
     not byte for byte)."""

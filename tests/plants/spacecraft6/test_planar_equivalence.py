@@ -26,6 +26,13 @@ from wbc_mujoco.sim.trajectory import Trajectory
 
 pytestmark = pytest.mark.slow
 
+
+def _grouped(spatial: str) -> object:
+    """In the six-DOF scenario's xdist group (test_scenarios' too): its run and analysis,
+    cached per worker by conftest, are made once for every test that reads them."""
+    return pytest.param(spatial, marks=pytest.mark.xdist_group(spatial))
+
+
 PAIRS = {"fig09_3d": "fig09_xy_translation", "fig11_3d": "fig11_translate_and_slew", "fig14_3d": "fig14_asymmetric_1"}
 # The issue's bound: every metric within 1 % of the planar one, or within 1e-4 in its SI unit
 # (m, rad, J, N m) where the metric itself is near zero (final bus errors of nanometres,
@@ -48,7 +55,7 @@ def _flat(d: dict[str, Any], prefix: str = "") -> dict[str, Any]:
     return out
 
 
-@pytest.mark.parametrize("spatial", sorted(PAIRS))
+@pytest.mark.parametrize("spatial", [_grouped(s) for s in sorted(PAIRS)])
 def test_every_metric_is_the_planar_one(spatial: str) -> None:
     planar = _flat(run_metrics(scenario_run(_paths(PAIRS[spatial]))))
     three = _flat(run_metrics(scenario_run(_paths(spatial))))
@@ -72,7 +79,7 @@ def _in_plane_gaps(planar: Trajectory, spatial: Trajectory) -> dict[str, float]:
     return gaps
 
 
-@pytest.mark.parametrize("spatial", sorted(PAIRS))
+@pytest.mark.parametrize("spatial", [_grouped(s) for s in sorted(PAIRS)])
 def test_paths_are_the_planar_ones_and_stay_in_the_plane(spatial: str) -> None:
     """Bus and tips follow the planar model within 1e-4 m at every sample, the attitude
     within 1e-4 rad; nothing leaves the plane (mirror symmetry: round-off only) and the
@@ -113,7 +120,7 @@ def test_gap_is_second_order_in_the_strain() -> None:
     assert 3.6 < full / half < 4.4
 
 
-@pytest.mark.parametrize("spatial", ["fig09_3d", "fig14_3d"])
+@pytest.mark.parametrize("spatial", [_grouped(s) for s in ("fig09_3d", "fig14_3d")])
 def test_closed_loop_modes_contain_the_planar_ones(spatial: str) -> None:
     """The in-plane closed loop of the 3-D model is the planar one: every eigenvalue of the
     planar analysis (the loop linearised at its target) is one of the 3-D analysis's, to the

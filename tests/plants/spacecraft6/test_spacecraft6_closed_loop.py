@@ -33,7 +33,12 @@ def _deflection(traj: Trajectory, tip: str) -> np.ndarray:
     return np.einsum("ni,ni->n", traj.truth[tip] - rigid, normal)
 
 
-@pytest.mark.parametrize("path", [Z_MOVE, SLEW], ids=lambda p: Path(p).stem)
+# each test in its scenario's xdist group (test_scenarios' too): one worker flies each six-DOF
+# run once (conftest's session cache) for every test that reads it
+@pytest.mark.parametrize(
+    "path",
+    [pytest.param(p, id=p.stem, marks=pytest.mark.xdist_group(p.stem)) for p in (Z_MOVE, SLEW)],
+)
 def test_out_of_plane_vibration_is_excited_and_absorbed(path: Path) -> None:
     traj = scenario_run(path)
     assert not traj.diverged
@@ -45,6 +50,7 @@ def test_out_of_plane_vibration_is_excited_and_absorbed(path: Path) -> None:
         assert float(np.abs(d[tail]).max()) < ABSORBED * peak, tip
 
 
+@pytest.mark.xdist_group(Z_MOVE.stem)
 def test_z_translation_keeps_the_symmetry() -> None:
     """A move normal to a spacecraft symmetric under x -> -x and y -> -y excites neither x,
     y nor any rotation: they stay at round-off, and only the z loop commands anything."""
@@ -56,6 +62,7 @@ def test_z_translation_keeps_the_symmetry() -> None:
     np.testing.assert_allclose(traj.truth["tip_left"][:, 2], traj.truth["tip_right"][:, 2], rtol=0, atol=1e-12)
 
 
+@pytest.mark.xdist_group(SLEW.stem)
 def test_three_axis_manoeuvre_reports_the_final_attitude_error() -> None:
     """The slew about (1, 2, 2)/3 settles (2 % of the angle) and its final attitude error is
     an angle and a unit axis that are those of q_f^-1 q(T) computed here from the bus

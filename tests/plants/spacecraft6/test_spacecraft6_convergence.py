@@ -30,6 +30,7 @@ FLOOR = {
 }
 
 
+@pytest.mark.xdist_group("slew_3axis_3d")  # test_scenarios' group: the 1 ms run is flown once
 def test_halving_the_step_changes_metrics_by_less_than_half_a_percent() -> None:
     path = SCENARIOS / "slew_3axis_3d.toml"
     base = load_scenario(path)

@@ -113,6 +113,7 @@ VARIANTS = [
 ]
 
 
+@pytest.mark.slow
 def test_batched_variants_are_single_runs_of_their_own_models(tmp_path: Path) -> None:
     base = dataclasses.replace(load_scenario(quick(tmp_path)), horizon_s=0.3)
     scenarios = [apply_parameters(base, v) for v in VARIANTS]
@@ -138,6 +139,7 @@ def test_structural_variants_go_to_separate_batches(tmp_path: Path) -> None:
         assert batch_key(apply_parameters(base, change)) != batch_key(base)
 
 
+@pytest.mark.slow
 def test_a_sweep_chunk_gives_each_run_its_own_metrics(tmp_path: Path) -> None:
     sweep_file = tmp_path / "grid.toml"
     sweep_file.write_text(
