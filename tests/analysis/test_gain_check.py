@@ -12,6 +12,7 @@ import math
 import tomllib
 from pathlib import Path
 
+import numpy as np
 import pytest
 from user_spacecraft250 import (
     SAT250,
@@ -207,3 +208,40 @@ def test_compare_flies_a_controllers_derived_gains_checked_and_given_ones_as_giv
     assert checked.scenario("derived").controller == expected.scenario.controller
     assert checked.scenario("typed").controller == spec.scenario("typed").controller
     assert [(name, level) for name, level, _ in said] == [("derived", "note")]
+
+
+BEAMS_ONLY = (
+    """title = "600 kg bus, two 5 m arrays as beams"
+horizon_s = 40.0
+[spacecraft.bus]
+mass_kg = 600.0
+inertia_kgm2 = 324.0
+size_m = [1.8, 1.8]
+bar_height_m = 0.5
+"""
+    + "".join(
+        f'[[spacecraft.appendages]]\nmodel = "beam"\nside = "{side}"\nyoungs_modulus_pa = 70.0e9\nmass_kg = 15.0\n'
+        "length_m = 5.0\nwidth_m = 1.5\nthickness_m = 0.02\ndamping_ratio = 0.005\naxial = false\nsegments = 4\n"
+        for side in ("left", "right")
+    )
+    + '[reference.x]\ntype = "ramp"\namplitude = 2.0\nduration_s = 10.0\n'
+)
+
+
+def test_a_spacecraft_of_beams_alone_gets_its_design_lattice_from_the_beams_and_holds() -> None:
+    """No lattice panel and no [controller]: the design values (Z0 = sqrt(k m)) are each
+    beam's lumped chain, m = M / n and k such that a fixed-free chain of n masses m on
+    springs k has the beam's first clamped bending mode (checked with numpy's eigenvalues of
+    that chain); the derived gains are then checked and hold with a margin of 2."""
+    scenario = parse_scenario(tomllib.loads(BEAMS_ONLY), "beams600")
+    beam = scenario.plant.structures[0]  # type: ignore[attr-defined]
+    values = scenario.controller.resolved_fields(scenario.plant)
+    n, m, k = beam.segments, values["design_mass_kg"], values["design_kx_n_per_m"]
+    assert m == pytest.approx(15.0 / n, rel=1e-12)
+    assert values["design_ky_n_per_m"] == values["design_kd_n_per_m"] == k
+    chain = 2.0 * np.eye(n) - np.eye(n, k=1) - np.eye(n, k=-1)
+    chain[-1, -1] = 1.0  # the free end
+    first = math.sqrt(np.linalg.eigvalsh(chain * k / m)[0])
+    assert first == pytest.approx(beam.bending_rad_s(1), rel=1e-9)
+    check = check_gains(scenario)
+    assert check is not None and check.stable and all(c.holds for c in check.loops)

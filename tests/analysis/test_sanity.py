@@ -12,7 +12,7 @@ import pytest
 from conftest import FIG09, SCENARIOS
 from lattice_reference import modes
 
-from wbc_mujoco.analysis.sanity import STEP_ACCURACY, natural_frequencies, scenario_warnings
+from wbc_mujoco.analysis.sanity import RK4_LIMIT, STEP_ACCURACY, natural_frequencies, scenario_warnings, step_unstable
 from wbc_mujoco.config.scenario import load_scenario, scenario_files
 
 RIGID = 1e-3  # rad/s: the free body's rigid modes come out at ~1e-6 from the differences
@@ -89,6 +89,43 @@ def test_a_step_too_coarse_for_the_stiffest_mode(tmp_path: Path) -> None:
     assert _case(tmp_path, BASE + "[simulation]\ntimestep_s = 0.002\n") == []
     (line,) = _case(tmp_path, BASE + "[simulation]\ntimestep_s = 0.0025\n")
     assert line.startswith("simulation.timestep_s: the stiffest mode") and f"{top * 2.5e-3:.3g} > 1" in line
+
+
+def test_rk4s_stability_limit_is_2_sqrt_2() -> None:
+    """RK4 on x' = i w x multiplies by R(i y) = 1 + z + z^2/2 + z^3/6 + z^4/24 per step
+    (y = w dt), |R|^2 = 1 - y^6/72 + y^8/576: above 1 exactly for y > sqrt 8."""
+
+    def gain(y: float) -> float:
+        z = 1j * y
+        return abs(1 + z + z**2 / 2 + z**3 / 6 + z**4 / 24)
+
+    assert RK4_LIMIT == pytest.approx(math.sqrt(8.0), rel=1e-15)
+    assert gain(RK4_LIMIT * (1 - 1e-6)) < 1.0 < gain(RK4_LIMIT * (1 + 1e-6))
+
+
+def test_a_step_beyond_rk4s_limit_says_the_integration_grows_and_the_gain_check_blames_the_step(
+    tmp_path: Path,
+) -> None:
+    """Table 1's top mode, 475.15 rad/s, at 7 ms: omega dt 3.33 > 2 sqrt 2. The warning says
+    the integration grows and names the step to use (omega dt 1: 1 / 475 s); the gain check
+    leaves the gains as they are (no gain helps) and says why; the analysis finds the loop
+    growing, as RK4's |R| > 1 says it must."""
+    from wbc_mujoco.analysis.gain_check import check_gains
+
+    top = modes(load_scenario(FIG09).plant)[0][-1]
+    assert top * 7e-3 > RK4_LIMIT
+    path = _write(tmp_path, BASE.replace("20.0", "21.0") + "[simulation]\ntimestep_s = 0.007\n")
+    (line,) = [w.line() for w in scenario_warnings(load_scenario(path))]
+    assert "beyond RK4's stability limit" in line and "grows" in line and f"{1.0 / top:.2g}" in line
+    scenario = load_scenario(path)
+    assert step_unstable(scenario) == pytest.approx(top * 7e-3, rel=1e-6)
+    check = check_gains(scenario)
+    assert check is not None and check.step_wdt is not None and not check.stable and check.outcome == "step"
+    assert not check.lowered and check.scenario == scenario
+    (level, said), *_ = check.lines()
+    assert level == "warning" and "gains not checked" in said
+    fine = load_scenario(_write(tmp_path, BASE + "[simulation]\ntimestep_s = 0.002\n"))
+    assert step_unstable(fine) is None
 
 
 def test_a_horizon_shorter_than_the_slowest_period(tmp_path: Path) -> None:

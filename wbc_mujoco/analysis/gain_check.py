@@ -37,6 +37,7 @@ from typing import Any, Final
 
 from wbc_mujoco.analysis import tune as tn
 from wbc_mujoco.analysis.modes import STABLE_TOL_PER_S
+from wbc_mujoco.analysis.sanity import step_unstable
 from wbc_mujoco.analysis.stability import Shared, analysable
 from wbc_mujoco.config.scenario import Scenario
 
@@ -96,6 +97,8 @@ class GainCheck:
         shared: the plant's linearisations (for the run's own analysis).
         raised: impedance field -> (the design rule's value, the value flown) for each
             derived Z0 the check raised (module docstring).
+        step_wdt: omega dt of the plant's stiffest mode where it is beyond RK4's stability
+            limit: the gains were not judged (the step is the cause), else None.
     """
 
     scenario: Scenario
@@ -104,6 +107,7 @@ class GainCheck:
     suggestion: dict[str, float] | None = None
     shared: Shared = field(default_factory=dict, repr=False, compare=False)
     raised: dict[str, tuple[float, float]] = field(default_factory=dict)
+    step_wdt: float | None = None
 
     @property
     def gains(self) -> dict[str, float]:
@@ -137,6 +141,16 @@ class GainCheck:
                 for c in self.lowered
             )
             out.append(("note", f"derived gains lowered to keep a gain margin of {tn.MARGIN:g} on every loop: {moves}"))
+        if self.step_wdt is not None:
+            out.append(
+                (
+                    "warning",
+                    f"controller: gains not checked: the plant's stiffest mode is beyond RK4 at this step "
+                    f"(omega dt = {self.step_wdt:.3g}), so the loop grows (+{self.growth_per_s:.4g} 1/s) whatever "
+                    "the gains; see the simulation.timestep_s warning",
+                )
+            )
+            return out
         if not self.stable:
             derived = [c.gain for c in self.loops if c.source == "derived"]
             given = [c for c in self.loops if c.source != "derived"]
@@ -164,6 +178,8 @@ class GainCheck:
     def outcome(self) -> str:
         """One word for tables: ``held`` (as derived), ``lowered``, ``raised`` (a Z0 raised,
         gains perhaps lowered too) or ``unstable`` (flown as it is, warned)."""
+        if self.step_wdt is not None:
+            return "step"
         if not self.stable:
             return "unstable"
         return "raised" if self.raised else ("lowered" if self.lowered else "held")
@@ -177,6 +193,7 @@ class GainCheck:
             "lowered": [c.gain for c in self.lowered],
             "suggestion": self.suggestion,
             "raised": {k: {"derived": a, "flown": b} for k, (a, b) in self.raised.items()},
+            "step_omega_dt": self.step_wdt,
         }
 
 
@@ -235,6 +252,8 @@ def check_gains(scenario: Scenario, shared: Shared | None = None) -> GainCheck |
     Where derived gains cannot be made stable by lowering them, a derived Z0 is raised
     (module docstring) and the gains are checked again there."""
     shared = {} if shared is None else shared
+    if analysable(scenario) and tn.loop_gains(scenario) and (wdt := step_unstable(scenario)) is not None:
+        return _unjudged(scenario, shared, wdt)  # no gain helps: the step does
     check = _check(scenario, shared)
     if check is None or check.stable:
         return check
@@ -258,6 +277,28 @@ def check_derived(scenario: Scenario, shared: Shared | None = None) -> tuple[Sce
         return scenario, None
     check = check_gains(scenario, shared)
     return (scenario, None) if check is None else (check.scenario, check)
+
+
+def _unjudged(scenario: Scenario, shared: Shared, wdt: float) -> GainCheck:
+    """The gains as the file and the rule give them, unchanged: the plant's stiffest mode is
+    beyond the integrator's stability at this step, so the loop grows whatever the gains and
+    lowering them would only hide the cause (the sanity warning names the step to use)."""
+    gains = tn.loop_gains(scenario) or {}
+    growth = tn.growth_rate(scenario, gains, shared)
+    derived = derived_gains(scenario)
+    loops = tuple(
+        LoopCheck(
+            gain=g,
+            value=v,
+            source="derived" if g in derived else ("file" if f"controller.{g}" in scenario.given else "default"),
+            derived_value=None,
+            upper_factor=None,
+            upper_factor_at_least=None,
+            stable=growth < STABLE_TOL_PER_S,
+        )
+        for g, v in gains.items()
+    )
+    return GainCheck(scenario, loops, growth, None, shared, step_wdt=wdt)
 
 
 def _raised_impedance(

@@ -24,12 +24,21 @@ from wbc_mujoco.analysis import cache
 from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.references import Constant
 
-__all__ = ["STEP_ACCURACY", "SanityWarning", "natural_frequencies", "scenario_warnings", "settling_warning"]
+__all__ = [
+    "RK4_LIMIT",
+    "STEP_ACCURACY",
+    "SanityWarning",
+    "natural_frequencies",
+    "scenario_warnings",
+    "settling_warning",
+    "step_unstable",
+]
 
 # omega dt above which RK4 damps a mode fast: its amplitude gain per step is about
 # 1 - (omega dt)^6 / 144, so at 1.0 (6.3 steps per period) the mode loses 1.4 % of its
 # energy per step and is gone within ~0.1 s; the stability limit is 2.83.
 STEP_ACCURACY: Final = 1.0
+RK4_LIMIT: Final = 2.0 * math.sqrt(2.0)  # RK4's stability boundary on the imaginary axis: |omega dt| <= 2 sqrt 2
 FULL_TURN_RAD: Final = 2 * math.pi
 FD_STEP_M: Final = 1e-6
 MISSING: Final = object()  # settling_warning: the mode not given
@@ -107,7 +116,17 @@ def _mode_warnings(scenario: Scenario) -> list[SanityWarning]:
         return out
     top, slow = float(flexible[-1]), float(flexible[0])
     wdt = top * sim.timestep_s
-    if wdt > STEP_ACCURACY:
+    if wdt > RK4_LIMIT and sim.integrator == "RK4":
+        out.append(
+            SanityWarning(
+                ("simulation.timestep_s",),
+                f"the stiffest mode ({top / (2 * math.pi):.4g} Hz) is beyond RK4's stability limit at "
+                f"{sim.timestep_s:g} s (omega dt = {wdt:.3g} > {RK4_LIMIT:.3g}): the integration itself grows, "
+                f"whatever the controller; use timestep_s <= {STEP_ACCURACY / top:.2g} (omega dt <= "
+                f"{STEP_ACCURACY:g}), or fewer segments",
+            )
+        )
+    elif wdt > STEP_ACCURACY:
         out.append(
             SanityWarning(
                 ("simulation.timestep_s",),
@@ -157,3 +176,14 @@ def scenario_warnings(scenario: Scenario) -> list[SanityWarning]:
     """Every sanity warning of a scenario (empty for the paper's cases)."""
     own = scenario.plant_kind.sanity(scenario.plant, scenario.controller)
     return [*_reference_warnings(scenario), *own, *_mode_warnings(scenario)]
+
+
+def step_unstable(scenario: Scenario) -> float | None:
+    """omega dt of the plant's stiffest mode where it is beyond RK4's stability limit (the
+    open loop itself grows in the integration, whatever the controller), else None."""
+    sim = scenario.simulation
+    if sim.integrator != "RK4":
+        return None
+    omega = natural_frequencies(cache.compiled(scenario.plant_kind, scenario.plant, sim))
+    wdt = float(omega[-1]) * sim.timestep_s if omega.size else 0.0
+    return wdt if wdt > RK4_LIMIT else None

@@ -42,6 +42,7 @@ __all__ = [
     "Structure",
     "add_structure",
     "first_mode_rad_s",
+    "lumped_design",
     "mount_body",
     "mount_sensors",
     "parse_structure",
@@ -162,3 +163,23 @@ def first_mode_rad_s(s: Structure) -> float:
     if isinstance(s, BeamParams):
         return s.bending_rad_s(1)
     return min(2 * math.pi * m.frequency_hz for m in s.modes)
+
+
+def lumped_design(s: Structure) -> tuple[float, float]:
+    """(k, m): the lumped stiffness and mass of the appendage, for Z0 = sqrt(k m) (Sec. 3.1:
+    "representative values of the lumped stiffness and mass"), where the file gives no design
+    lattice and the spacecraft has no lattice panel to take one from.
+
+    The appendage as a fixed-free chain of n equal masses m on equal springs k, its first
+    mode the appendage's own, ``first_mode_rad_s``: w1 = 2 sqrt(k / m) sin(pi / (2 (2 n + 1))),
+    so k = m (w1 / (2 sin(pi / (4 n + 2))))^2, with m its mass over n (a beam's segments, the
+    hinged plates; for modal data one mass, the lowest mode's effective mass: k = m w1^2).
+    The lattice of Table 1 is read the same way by the rule's bandwidth cap."""
+    if isinstance(s, BeamParams):
+        n, m = s.segments, s.total_mass_kg / s.segments
+    elif isinstance(s, HingedPanelsParams):
+        n, m = s.panels, s.panel_mass_kg
+    else:
+        n, m = 1, min(s.modes, key=lambda mode: mode.frequency_hz).effective_mass_kg
+    w1 = first_mode_rad_s(s)
+    return m * (w1 / (2.0 * math.sin(math.pi / (4 * n + 2)))) ** 2, m

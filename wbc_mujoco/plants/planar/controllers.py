@@ -20,7 +20,7 @@ from wbc_mujoco.controllers.force_wbc import (
     ForceWbcGains,
 )
 from wbc_mujoco.errors import ParameterError, Problems
-from wbc_mujoco.plants.appendages.structures import first_mode_rad_s
+from wbc_mujoco.plants.appendages.structures import first_mode_rad_s, lumped_design
 from wbc_mujoco.plants.planar.baselines import PlanarLqrOracleSpec, PlanarPidWbcSpec, PlanarRigidPdSpec
 from wbc_mujoco.plants.planar.lattice import design_mass_centre, mass_properties
 from wbc_mujoco.plants.planar.params import SpacecraftParams
@@ -98,7 +98,10 @@ class PlanarForceWbcSpec(ControllerSpec):
       the structure as the paper's tuning does (without it a 120 kg bus with 0.5 kg,
       3000 N/m panels got a 0.93 Hz attitude mode growing at +0.48 1/s).
     * design_kx, design_ky, design_kd, design_mass (the Z0 of Sec. 3.1, Z0 = sqrt(k m)) are
-      the plant's own panel values (their mean if the panels differ).
+      the plant's own panel values (their mean if the panels differ); a spacecraft with no
+      lattice panel takes its beams', hinged panels' or modal data's lumped values
+      (``structures.lumped_design``: the appendage as a fixed-free chain of its own first
+      mode), the same k for the three.
     * Zc = 0.5 sqrt(k0 m0), 0.5 sqrt(kt I0) (Sec. 3.1); zc*/z0* set impedances directly.
 
     ``resolve(plant)`` says which numbers came from the file and which from the plant.
@@ -145,6 +148,11 @@ class PlanarForceWbcSpec(ControllerSpec):
             "design_kd_n_per_m": _mean(a.kd_n_per_m for a in plant.appendages),
             "design_mass_kg": _mean(a.mass_kg for a in plant.appendages),
         }
+        if not plant.appendages and plant.structures:  # beams, hinged panels, modal data: their lumped values
+            lumped = [lumped_design(s) for s in plant.structures]
+            for name in ("design_kx_n_per_m", "design_ky_n_per_m", "design_kd_n_per_m"):
+                derived[name] = _mean(k for k, _ in lumped)
+            derived["design_mass_kg"] = _mean(m for _, m in lumped)
         values = {k: getattr(self, k) if getattr(self, k) is not None else v for k, v in derived.items()}
         missing = [k for k, v in values.items() if math.isnan(v)]
         if missing:
