@@ -60,7 +60,6 @@ def _with(tmp_path: Path, old: str, new: str) -> Path:
         ('model = "hinged"', 'model = "hinge"', "spacecraft.appendages.left.model"),
         ("panels = 2", "panels = 0", "spacecraft.appendages.left.panels"),
         ("hinge_stiffness_nm_per_rad = 4000.0", "hinge_stiffnes = 4000.0", "spacecraft.appendages.left.hinge_stiffnes"),
-        ("design_kx_n_per_m = 7000.0\n", "", "controller.design_kx_n_per_m"),
     ],
 )
 def test_bad_tables_are_refused_by_name(tmp_path: Path, old: str, new: str, field: str) -> None:
@@ -68,3 +67,15 @@ def test_bad_tables_are_refused_by_name(tmp_path: Path, old: str, new: str, fiel
         scenario = load_scenario(_with(tmp_path, old, new))
         scenario.make_controller()
     assert field in {p.field for p in err.value.problems} or field in str(err.value)
+
+
+def test_a_design_value_left_out_comes_from_the_panels_lumped_chain(tmp_path: Path) -> None:
+    """Hinged panels and no lattice: design_kx_n_per_m left out is the hinged chain's lumped
+    stiffness (``structures.lumped_design``), not a refusal; the values given stay as given."""
+    from wbc_mujoco.plants.appendages.structures import lumped_design
+
+    scenario = load_scenario(_with(tmp_path, "design_kx_n_per_m = 7000.0\n", ""))
+    values = scenario.controller.resolved_fields(scenario.plant)
+    k = [lumped_design(s)[0] for s in scenario.plant.structures]
+    assert values["design_kx_n_per_m"] == pytest.approx(sum(k) / len(k), rel=1e-12)
+    assert values["design_ky_n_per_m"] == scenario.controller.design_ky_n_per_m
