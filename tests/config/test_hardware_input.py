@@ -30,7 +30,11 @@ CASES: list[tuple[str, str, str]] = [
     ),
     ("torque from thrusters on motors", SC + "[actuators]\ntorque = 'thrusters'\n", "actuators.torque = 'thrusters'"),
     ("thrusters but motor torque", SC + "[actuators]\nforces = 'thrusters'\n", "actuators.torque = 'motors'"),
-    ("thruster table unused", SC + "[actuators.thrusters]\nmax_thrust_n = 5.0\n", "actuators.thrusters = '(table)'"),
+    (
+        "thruster table unused",
+        SC + "[actuators.thrusters]\nmax_thrust_n = 5.0\n",
+        "actuators.thrusters = '(table)': is used only with forces = \"thrusters\" in [actuators]",
+    ),
     ("wheel table unused", SC + "[actuators.wheel]\nmass_kg = 1.0\n", "actuators.wheel = '(table)'"),
     ("thrust zero", THR + "[actuators.thrusters]\nmax_thrust_n = 0.0\n", "actuators.thrusters.max_thrust_n = 0.0"),
     ("isp negative", THR + "[actuators.thrusters]\nisp_s = -65.0\n", "actuators.thrusters.isp_s = -65.0"),

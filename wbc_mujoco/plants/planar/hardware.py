@@ -155,9 +155,15 @@ class ActuatorsParams:
             if self.torque == "wheel" and self.wheel is None:
                 object.__setattr__(self, "wheel", WheelParams())
             if self.thrusters is not None and not self.uses_thrusters:
-                p.add(ParameterError("thrusters", "(table)", 'is used only with forces = "thrusters"'))
+                p.add(
+                    ParameterError(
+                        "thrusters",
+                        "(table)",
+                        'is used only with forces = "thrusters" in [actuators], and torque = "thrusters" or "wheel"',
+                    )
+                )
             if self.wheel is not None and self.torque != "wheel":
-                p.add(ParameterError("wheel", "(table)", 'is used only with torque = "wheel"'))
+                p.add(ParameterError("wheel", "(table)", 'is used only with torque = "wheel" in [actuators] (add it)'))
             if self.saturation is not None and self.forces != "motors" and self.torque != "motors":
                 p.add(ParameterError("saturation", "(table)", "limits the ideal motors; none is in use"))
         p.raise_if_any()
