@@ -40,8 +40,8 @@ def test_the_six_dof_loops_scale_one_gain_each(slew, loop: int) -> None:  # type
     gains = loop_gains(slew)
     assert gains == {name: getattr(slew.controller, name) for name in LOOPS6}
     name = LOOPS6[loop]
-    before = slew.controller.gains(slew.plant.bus)
-    after = with_gains(slew, {name: 2.0 * gains[name]}).controller.gains(slew.plant.bus)
+    before = slew.controller.gains(slew.plant)
+    after = with_gains(slew, {name: 2.0 * gains[name]}).controller.gains(slew.plant)
     for i in range(6):
         scale = 2.0 if i == loop else 1.0
         assert after.k0[i] == pytest.approx(scale * before.k0[i], rel=1e-12)

@@ -16,7 +16,7 @@ from wbc_mujoco.controllers.linear import PoseLayout
 from wbc_mujoco.controllers.so3 import axis_angle_to_quat, quat_exp, quat_log, quat_mul
 from wbc_mujoco.errors import ParameterError, UsageError
 from wbc_mujoco.plants.spacecraft6.controllers import ForceWbc6Spec
-from wbc_mujoco.plants.spacecraft6.params import Bus6Params
+from wbc_mujoco.plants.spacecraft6.params import Bus6Params, Spacecraft6Params
 from wbc_mujoco.references import Constant, Ramp, Reference
 from wbc_mujoco.sensing.observation import Observation
 
@@ -52,10 +52,14 @@ def test_design_impedances_are_section_3_1() -> None:
 
 
 def test_spec_defaults_and_overrides() -> None:
-    """The spec's defaults are the design above; zc/z0 fields replace one loop's impedance."""
-    spec = ForceWbc6Spec(zcrz=7.0, z0z=3.0)
+    """With Table 1's gains given, the spec's design is the one above; zc/z0 fields replace
+    one loop's impedance."""
+    given = {"k0x_n_per_m": 1000.0, "k0y_n_per_m": 1000.0, "k0z_n_per_m": 1000.0}
+    given |= {"ktx_nm_per_rad": 500.0, "kty_nm_per_rad": 500.0, "ktz_nm_per_rad": 500.0}
+    spec = ForceWbc6Spec(zcrz=7.0, z0z=3.0, **given)  # type: ignore[arg-type]
     bus = Bus6Params(inertia_kgm2=tuple(map(tuple, INERTIA)))  # type: ignore[arg-type]
-    g, want = spec.gains(bus), ForceWbc6Gains.design(50.0, INERTIA, **DESIGN)  # type: ignore[arg-type]
+    plant = Spacecraft6Params(bus=bus)
+    g, want = spec.gains(plant), ForceWbc6Gains.design(50.0, INERTIA, **DESIGN)  # type: ignore[arg-type]
     assert g.k0 == want.k0
     assert g.zc == (*want.zc[:5], 7.0) and g.z0 == (*want.z0[:2], 3.0, *want.z0[3:])
     with pytest.raises(ParameterError) as err:
@@ -202,3 +206,52 @@ def test_linear_form_is_the_controller_near_its_target(moment_axis: str) -> None
         u = controller(k * dt, _pose_obs(y, layout))[0]
         xi = form.A @ xi + form.B @ dy
         np.testing.assert_allclose(u, form.C @ xi + form.D @ dy, rtol=0, atol=1e-9 * np.abs(u).max())
+
+
+def test_a_bare_bus_has_its_own_mass_and_inertia_and_table1_gets_the_papers_gains() -> None:
+    """The rigid mass properties behind the derived gains: a bus with no panel is its own
+    mass and the diagonal of its own tensor (exactly: one body at the origin); on Table 1 in
+    six DOF the rule gives the paper's k0 = 1000 N/m on x, y, z and kt = 500 N m/rad about the
+    planar model's axis (its J is the planar J about the mass centre)."""
+    from wbc_mujoco.config.scenario import load_scenario
+    from wbc_mujoco.plants.spacecraft6.controllers import derived_loop_gains, rigid_mass_properties
+
+    bus = Bus6Params(mass_kg=80.0, inertia_kgm2=tuple(map(tuple, INERTIA)))  # type: ignore[arg-type]
+    mass, diag = rigid_mass_properties(Spacecraft6Params(bus=bus, panels=()))
+    assert mass == pytest.approx(80.0, rel=1e-12)
+    np.testing.assert_allclose(diag, np.diag(INERTIA), rtol=1e-9)
+    gains = derived_loop_gains(load_scenario("scenarios/fig09_3d.toml").plant)
+    for axis in "xyz":
+        assert gains[f"k0{axis}_n_per_m"] == pytest.approx(1000.0, rel=1e-9)
+    assert max(gains[f"kt{a}_nm_per_rad"] for a in "yz") == pytest.approx(500.0, rel=1e-6)
+
+
+@pytest.mark.slow
+def test_a_six_dof_spacecraft_with_no_gains_flies_checked_derived_gains_that_hold() -> None:
+    """A 250 kg bus with 3 m, 0.6 Hz arrays in six DOF and no [controller]: Table 1's constant
+    gains (the old default) make its ry loop grow; the derived gains, checked, hold with a
+    margin of 2 on every loop."""
+    import tomllib
+
+    from wbc_mujoco.analysis import tune as tn
+    from wbc_mujoco.analysis.gain_check import check_gains
+    from wbc_mujoco.analysis.modes import STABLE_TOL_PER_S
+    from wbc_mujoco.config.scenario import parse_scenario
+
+    panel = (
+        "segments = 4\nmass_kg = 1.5\ngap_m = 0.75\nkx_n_per_m = 3094.4\nky_n_per_m = 3536.4\nkd_n_per_m = 4420.5\n"
+        "thickness_m = 0.75\nweb_x_n_per_m = 1500.0\nweb_y_n_per_m = 1500.0\ndamping_ns_per_m = 8.39\n"
+    )
+    text = (
+        'title = "sat250 6-DOF"\nkind = "spacecraft6"\nhorizon_s = 40.0\n[spacecraft6.bus]\nmass_kg = 250.0\n'
+        "bar_height_m = 0.75\ninertia_kgm2 = [[110.0, 0.0, 0.0], [0.0, 90.0, 0.0], [0.0, 0.0, 150.0]]\n"
+        + "".join(f'[[spacecraft6.panels]]\nside = "{s}"\n{panel}' for s in ("left", "right"))
+        + '[reference.x]\ntype = "ramp"\namplitude = 1.0\nduration_s = 5.0\n'
+    )
+    scenario = parse_scenario(tomllib.loads(text), "sat250_6dof")
+    table1 = {f"k0{a}_n_per_m": 1000.0 for a in "xyz"} | {f"kt{a}_nm_per_rad": 500.0 for a in "xyz"}
+    shared: dict = {}  # type: ignore[type-arg]
+    assert tn.growth_rate(scenario, table1, shared) > STABLE_TOL_PER_S
+    check = check_gains(scenario, shared)
+    assert check is not None and check.stable and all(c.holds for c in check.loops)
+    assert {c.source for c in check.loops} == {"derived"}

@@ -6,14 +6,28 @@ The paper gives Z0 for x (kx), y (ky) and theta (kd). Out of the plane it gives 
 defaults take the springs of the in-plane counterparts: z like x (kx, the springs along the
 panel that bend with it), rotations about x and y like theta (kd). Every number is a
 scalar field of its own, so a sweep can vary any of them.
+
+Loop gains the file leaves out are derived from the spacecraft by the planar kind's rule
+(``PlanarForceWbcSpec``), per axis: k0 = 1000 N/m x M / M_Table1 and kt = 500 N m/rad x
+I_axis / J_Table1, with M the spacecraft's mass and I_axis the diagonal of its inertia tensor
+about its mass centre (frozen rigid, world axes at rest), both times the bandwidth cap of
+the lowest in-plane panel mode ((w1 / w1_Table1)^2 where softer). Table 1 itself gets the
+paper's numbers for x, y, z and rz. Then ``wbc-mujoco run`` checks them before flying
+(``analysis/gain_check.py``): a 250 kg bus with 0.6 Hz arrays got Table 1's constants before
+and its ry loop grew at +0.34 1/s.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import functools
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Final
+
+import mujoco
+import numpy as np
 
 from wbc_mujoco.config.checks import check_bool, check_choice, check_positive
 from wbc_mujoco.config.simulation import SimulationParams
@@ -21,14 +35,68 @@ from wbc_mujoco.controllers.base import Controller
 from wbc_mujoco.controllers.force_wbc import DEFAULT_K0_N_PER_M, DEFAULT_KT_NM_PER_RAD, MOMENT_AXES
 from wbc_mujoco.controllers.force_wbc6 import ForceWbc6, ForceWbc6Gains
 from wbc_mujoco.errors import Problems
-from wbc_mujoco.plants.planar.params import TABLE1_KD_N_PER_M, TABLE1_KX_N_PER_M, TABLE1_KY_N_PER_M, TABLE1_MASS_KG
-from wbc_mujoco.plants.spacecraft6.params import Bus6Params, Spacecraft6Params
+from wbc_mujoco.plants.mjcf import compile_model
+from wbc_mujoco.plants.planar.controllers import first_panel_mode_rad_s
+from wbc_mujoco.plants.planar.lattice import mass_properties
+from wbc_mujoco.plants.planar.params import (
+    TABLE1_KD_N_PER_M,
+    TABLE1_KX_N_PER_M,
+    TABLE1_KY_N_PER_M,
+    TABLE1_MASS_KG,
+    SpacecraftParams,
+)
+from wbc_mujoco.plants.spacecraft6.build import build_spacecraft6
+from wbc_mujoco.plants.spacecraft6.params import Spacecraft6Params
 from wbc_mujoco.plants.specs import ControllerSpec, optional_positive
 from wbc_mujoco.references import Reference
 
 __all__ = ["CONTROLLERS", "LOOPS", "ForceWbc6Spec"]
 
 LOOPS: Final = ("x", "y", "z", "rx", "ry", "rz")  # force along, then torque about, world x, y, z
+
+
+@functools.lru_cache(maxsize=32)
+def rigid_mass_properties(plant: Spacecraft6Params) -> tuple[float, tuple[float, float, float]]:
+    """M and the diagonal of the inertia tensor about the mass centre (world axes, at rest)
+    of the spacecraft frozen rigid, from its compiled model: sum over bodies of
+    R I_b R^T + m (|r|^2 1 - r r^T), r from the mass centre."""
+    model = compile_model(build_spacecraft6(plant))
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    m = model.body_mass
+    total = float(m.sum())
+    com = (m[:, None] * data.xipos).sum(axis=0) / total
+    tensor = np.zeros((3, 3))
+    for b in range(model.nbody):
+        rot = data.ximat[b].reshape(3, 3)
+        r = data.xipos[b] - com
+        tensor += rot @ np.diag(model.body_inertia[b]) @ rot.T + m[b] * (float(r @ r) * np.eye(3) - np.outer(r, r))
+    d = np.diag(tensor)
+    return total, (float(d[0]), float(d[1]), float(d[2]))
+
+
+def _in_plane_first_mode_rad_s(plant: Spacecraft6Params) -> float:
+    """The lowest in-plane panel mode by the planar rule's fixed-free chain (inf: no panel)."""
+    return min(
+        (
+            2.0
+            * math.sqrt(min(a.kx_n_per_m, a.ky_n_per_m, a.kd_n_per_m) / a.mass_kg)
+            * math.sin(math.pi / (2 * (2 * a.segments + 1)))
+            for a in plant.panels
+        ),
+        default=math.inf,
+    )
+
+
+def derived_loop_gains(plant: Spacecraft6Params) -> dict[str, float]:
+    """The six loop gains by the rule of the module docstring (field -> value)."""
+    mass, inertia = rigid_mass_properties(plant)
+    mass_t1, _, inertia_t1 = mass_properties(SpacecraftParams())
+    cap = min(1.0, (_in_plane_first_mode_rad_s(plant) / first_panel_mode_rad_s(SpacecraftParams())) ** 2)
+    out = {f"k0{a}_n_per_m": DEFAULT_K0_N_PER_M * mass / mass_t1 * cap for a in "xyz"}
+    for a, i in zip("xyz", inertia, strict=True):
+        out[f"kt{a}_nm_per_rad"] = DEFAULT_KT_NM_PER_RAD * i / inertia_t1 * cap
+    return out
 
 
 @dataclass(frozen=True)
@@ -41,12 +109,12 @@ class ForceWbc6Spec(ControllerSpec):
     ``zc{loop}`` / ``z0{loop}`` set impedances directly.
     """
 
-    k0x_n_per_m: float = DEFAULT_K0_N_PER_M
-    k0y_n_per_m: float = DEFAULT_K0_N_PER_M
-    k0z_n_per_m: float = DEFAULT_K0_N_PER_M
-    ktx_nm_per_rad: float = DEFAULT_KT_NM_PER_RAD
-    kty_nm_per_rad: float = DEFAULT_KT_NM_PER_RAD
-    ktz_nm_per_rad: float = DEFAULT_KT_NM_PER_RAD
+    k0x_n_per_m: float | None = None  # None: derived from the spacecraft (module docstring)
+    k0y_n_per_m: float | None = None
+    k0z_n_per_m: float | None = None
+    ktx_nm_per_rad: float | None = None
+    kty_nm_per_rad: float | None = None
+    ktz_nm_per_rad: float | None = None
     moment_axis: str = "system_com"
     use_interface: bool = True
     design_kx_n_per_m: float = TABLE1_KX_N_PER_M
@@ -74,7 +142,9 @@ class ForceWbc6Spec(ControllerSpec):
         for loop in LOOPS:
             p.check(optional_positive, f"zc{loop}", getattr(self, f"zc{loop}"))
             p.check(optional_positive, f"z0{loop}", getattr(self, f"z0{loop}"))
-        for name in (*self._k0_fields(), *self._design_fields(), "design_mass_kg"):
+        for name in self._k0_fields():
+            p.check(optional_positive, name, getattr(self, name))
+        for name in (*self._design_fields(), "design_mass_kg"):
             p.check(check_positive, name, getattr(self, name))
         p.check(check_bool, "use_interface", self.use_interface)
         p.check(check_choice, "moment_axis", self.moment_axis, MOMENT_AXES)
@@ -88,8 +158,21 @@ class ForceWbc6Spec(ControllerSpec):
     def _design_fields() -> tuple[str, ...]:
         return tuple(f"design_k{loop}_n_per_m" for loop in LOOPS)
 
-    def gains(self, bus: Bus6Params) -> ForceWbc6Gains:
-        k0 = [getattr(self, f) for f in self._k0_fields()]
+    def loop_gains(self, plant: Spacecraft6Params) -> dict[str, float]:
+        """The six loop gains on this spacecraft: the file's, else derived (module docstring)."""
+        given = {f: getattr(self, f) for f in self._k0_fields()}
+        if all(v is not None for v in given.values()):
+            return given  # type: ignore[return-value]
+        derived = derived_loop_gains(plant)
+        return {f: v if v is not None else derived[f] for f, v in given.items()}
+
+    def derived_gains(self, plant: Spacecraft6Params) -> tuple[str, ...]:
+        """The loop gains this spec derives from the plant: those not given."""
+        return tuple(f for f in self._k0_fields() if getattr(self, f) is None)
+
+    def gains(self, plant: Spacecraft6Params) -> ForceWbc6Gains:
+        bus = plant.bus
+        k0 = list(self.loop_gains(plant).values())
         design = [getattr(self, f) for f in self._design_fields()]
         base = ForceWbc6Gains.design(
             bus.mass_kg,
@@ -109,12 +192,12 @@ class ForceWbc6Spec(ControllerSpec):
     def make(
         self, plant: Spacecraft6Params, reference: Reference, simulation: SimulationParams | None = None
     ) -> Controller:
-        return ForceWbc6(self.gains(plant.bus), reference)
+        return ForceWbc6(self.gains(plant), reference)
 
     def tunable(self, plant: Spacecraft6Params) -> dict[str, float]:
         """The six loop gains ``wbc-mujoco tune`` scales (Zc follows each by the design rule
         unless zc* is given)."""
-        return {name: float(getattr(self, name)) for name in self._k0_fields()}
+        return {name: float(v) for name, v in self.loop_gains(plant).items()}
 
     @classmethod
     def gain_fields(cls) -> tuple[str, ...]:
@@ -125,7 +208,7 @@ class ForceWbc6Spec(ControllerSpec):
         self, specs: Sequence[ForceWbc6Spec], plants: Sequence[Spacecraft6Params], reference: Reference
     ) -> Controller:
         """One batch-first controller whose row i is specs[i] on plants[i] (bitwise)."""
-        return ForceWbc6.batched([s.gains(p.bus) for s, p in zip(specs, plants, strict=True)], reference)
+        return ForceWbc6.batched([s.gains(p) for s, p in zip(specs, plants, strict=True)], reference)
 
 
 CONTROLLERS: Final[dict[str, type]] = {"force_wbc": ForceWbc6Spec}

@@ -79,6 +79,11 @@ COLOURS: Final = {
 LOOPS: Final = ("x", "y", "z", "rx", "ry", "rz")
 
 
+def _no_nulls(values: dict[str, Any]) -> dict[str, Any]:
+    """Drop what has no value (None, flattened to the string "null") rather than show "null"."""
+    return {k: v for k, v in values.items() if v is not None and v != "null"}
+
+
 def _colours(tension: np.ndarray, scale: float) -> np.ndarray:
     u = np.clip(tension / scale, -1.0, 1.0)[..., None]
     end = np.where(u >= 0, np.array(STRETCHED, dtype=float), np.array(COMPRESSED, dtype=float))
@@ -317,9 +322,11 @@ def write_recording3d(
             rec.send_property("versions", rr.AnyValues(**versions()))
             run = {k: v for k, v in traj.meta.items() if k not in ("node_names", "tips")}
             run.update(diverged_at_s=traj.diverged_at_s, divergence_reason=traj.divergence_reason)
-            rec.send_property("run", rr.AnyValues(**flatten(run)))
+            rec.send_property("run", rr.AnyValues(**_no_nulls(flatten(run))))
             parameters = scenario_parameters(scenario) if scenario is not None else flatten({"spacecraft6": params})
-            rec.send_property("scenario", rr.AnyValues(**parameters))
+            # a value left out (a derived gain: None, flattened to "null") is not shown: a string
+            # there would also clash with the float another recording of this process logs
+            rec.send_property("scenario", rr.AnyValues(**_no_nulls(parameters)))
             rec.send_property(
                 "drawing",
                 rr.AnyValues(**scales, series_every_periods=float(every), scene_every_periods=float(stride)),
