@@ -255,3 +255,14 @@ def test_a_six_dof_spacecraft_with_no_gains_flies_checked_derived_gains_that_hol
     check = check_gains(scenario, shared)
     assert check is not None and check.stable and all(c.holds for c in check.loops)
     assert {c.source for c in check.loops} == {"derived"}
+
+
+def test_the_summary_names_the_six_loops_gains_and_which_were_derived() -> None:
+    """describe (the JSON's ``controller`` and the run table's line): the gains flown, the
+    Sec. 3.1 impedances, and the loops whose gain came from the plant (the others given)."""
+    spec = ForceWbc6Spec(k0x_n_per_m=800.0, ktz_nm_per_rad=300.0)
+    plant = Spacecraft6Params()
+    record, g = spec.describe(plant), spec.gains(plant)
+    assert record["k0"] == list(g.k0) and record["zc"] == list(g.zc) and record["z0"] == list(g.z0)
+    assert record["k0"][0] == 800.0 and record["k0"][5] == 300.0
+    assert record["from_plant"] == ["k0y_n_per_m", "k0z_n_per_m", "ktx_nm_per_rad", "kty_nm_per_rad"]

@@ -24,7 +24,7 @@ import functools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Final
+from typing import Any, Final
 
 import mujoco
 import numpy as np
@@ -193,6 +193,19 @@ class ForceWbc6Spec(ControllerSpec):
         self, plant: Spacecraft6Params, reference: Reference, simulation: SimulationParams | None = None
     ) -> Controller:
         return ForceWbc6(self.gains(plant), reference)
+
+    def describe(self, plant: Spacecraft6Params) -> dict[str, Any]:
+        """The gains and impedances used on this plant, and which gains were derived from it."""
+        g = self.gains(plant)
+        return {
+            "k0": list(g.k0),
+            "zc": list(g.zc),
+            "z0": list(g.z0),
+            "units": "k0: N/m x3, N m/rad x3; zc, z0: N s/m x3, N m s/rad x3 (x, y, z, rx, ry, rz)",
+            "moment_axis": g.moment_axis,
+            "use_interface": g.use_interface,
+            "from_plant": list(self.derived_gains(plant)),
+        }
 
     def tunable(self, plant: Spacecraft6Params) -> dict[str, float]:
         """The six loop gains ``wbc-mujoco tune`` scales (Zc follows each by the design rule
