@@ -24,6 +24,7 @@ from typing import TYPE_CHECKING, Any, Final
 
 from wbc_mujoco.config.schema import construct, fields, unknown_keys
 from wbc_mujoco.errors import ParameterError, Problems
+from wbc_mujoco.plants import fixed_free
 from wbc_mujoco.plants.appendages.beam import BeamParams, add_beam, beam_body
 from wbc_mujoco.plants.appendages.hinged import HingedPanelsParams, add_hinged_panels, panel_body
 from wbc_mujoco.plants.appendages.modal import (
@@ -181,5 +182,4 @@ def lumped_design(s: Structure) -> tuple[float, float]:
         n, m = s.panels, s.panel_mass_kg
     else:
         n, m = 1, min(s.modes, key=lambda mode: mode.frequency_hz).effective_mass_kg
-    w1 = first_mode_rad_s(s)
-    return m * (w1 / (2.0 * math.sin(math.pi / (4 * n + 2)))) ** 2, m
+    return fixed_free.stiffness_for(first_mode_rad_s(s), m, n), m

@@ -20,6 +20,7 @@ from wbc_mujoco.controllers.force_wbc import (
     ForceWbcGains,
 )
 from wbc_mujoco.errors import ParameterError, Problems
+from wbc_mujoco.plants import fixed_free
 from wbc_mujoco.plants.appendages.structures import first_mode_rad_s, lumped_design
 from wbc_mujoco.plants.planar.baselines import PlanarLqrOracleSpec, PlanarPidWbcSpec, PlanarRigidPdSpec
 from wbc_mujoco.plants.planar.lattice import design_mass_centre, mass_properties
@@ -52,9 +53,7 @@ def first_panel_mode_rad_s(plant: SpacecraftParams) -> float:
     w1 = 2 sqrt(k / m) sin(pi / (2 (2n + 1))); the other appendage models' own estimates
     (``structures.first_mode_rad_s``); the lowest over the panels (inf: none)."""
     lattices = [
-        2.0
-        * math.sqrt(min(a.kx_n_per_m, a.ky_n_per_m, a.kd_n_per_m) / a.mass_kg)
-        * math.sin(math.pi / (2 * (2 * a.segments + 1)))
+        fixed_free.first_mode_rad_s(min(a.kx_n_per_m, a.ky_n_per_m, a.kd_n_per_m), a.mass_kg, a.segments)
         for a in plant.appendages
     ]
     return min([*lattices, *(first_mode_rad_s(s) for s in plant.structures)], default=math.inf)

@@ -35,6 +35,7 @@ from wbc_mujoco.controllers.base import Controller
 from wbc_mujoco.controllers.force_wbc import DEFAULT_K0_N_PER_M, DEFAULT_KT_NM_PER_RAD, MOMENT_AXES
 from wbc_mujoco.controllers.force_wbc6 import ForceWbc6, ForceWbc6Gains
 from wbc_mujoco.errors import Problems
+from wbc_mujoco.plants import fixed_free
 from wbc_mujoco.plants.mjcf import compile_model
 from wbc_mujoco.plants.planar.controllers import first_panel_mode_rad_s
 from wbc_mujoco.plants.planar.lattice import mass_properties
@@ -79,9 +80,7 @@ def _in_plane_first_mode_rad_s(plant: Spacecraft6Params) -> float:
     """The lowest in-plane panel mode by the planar rule's fixed-free chain (inf: no panel)."""
     return min(
         (
-            2.0
-            * math.sqrt(min(a.kx_n_per_m, a.ky_n_per_m, a.kd_n_per_m) / a.mass_kg)
-            * math.sin(math.pi / (2 * (2 * a.segments + 1)))
+            fixed_free.first_mode_rad_s(min(a.kx_n_per_m, a.ky_n_per_m, a.kd_n_per_m), a.mass_kg, a.segments)
             for a in plant.panels
         ),
         default=math.inf,
