@@ -26,22 +26,6 @@ def _time(value: float | None) -> str:
     return "never" if value is None else f"{value:.3g}"
 
 
-# the table's own columns; any other number a controller's row has is its hardware's
-_COLUMNS = frozenset(
-    (
-        "settling_time_s",
-        "settling_after_reference_s",
-        "residual_m",
-        "force_peak_n",
-        "force_impulse_ns",
-        "torque_peak_nm",
-        "attitude_error_rad",
-        "stable",
-        "stability",
-    )
-)
-
-
 def format_compare(
     report: dict[str, Any], title: str, bound_from: str | None, worst: dict[str, float | None] | None = None
 ) -> str:
@@ -76,7 +60,10 @@ def format_compare(
         lines.append("  worst loop margins (gain dB / phase deg / delay ms / sensitivity peak dB):")
         for name, m in margins.items():
             lines.append(f"  {name:<14} {worst_text(m)}" + ("" if m else " (no linear form)"))
-    hardware = {name: {k: v for k, v in m.items() if k not in _COLUMNS} for name, m in report["controllers"].items()}
+    from wbc_mujoco.studies.compare import METRIC_KEYS  # here: the study's imports are heavy for every command
+
+    columns = {*METRIC_KEYS, "stable", "stability"}  # the table's own; any other number of a row is its hardware's
+    hardware = {name: {k: v for k, v in m.items() if k not in columns} for name, m in report["controllers"].items()}
     if any(hardware.values()):
         lines.append("  hardware (from each run's metrics):")
         for name, extra in hardware.items():

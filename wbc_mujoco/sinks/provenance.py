@@ -15,7 +15,7 @@ import numpy as np
 import wbc_mujoco
 from wbc_mujoco.config.scenario import Scenario
 
-__all__ = ["flatten", "scenario_parameters", "versions"]
+__all__ = ["no_nulls", "flatten", "scenario_parameters", "versions"]
 
 
 def flatten(value: Any, prefix: str = "") -> dict[str, Any]:
@@ -73,3 +73,10 @@ def versions() -> dict[str, str]:
         "rerun_sdk": metadata.version("rerun-sdk"),
         "numpy": np.__version__,
     }
+
+
+def no_nulls(values: dict[str, Any]) -> dict[str, Any]:
+    """Drop what has no value (None, flattened to the string "null") rather than show "null":
+    rerun fixes a property's type per process by its name, so a "null" string would also
+    clash with the number another recording logs under that name."""
+    return {k: v for k, v in values.items() if v is not None and v != "null"}

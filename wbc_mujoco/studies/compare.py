@@ -88,6 +88,18 @@ FIGURE_POINTS: Final = 2000  # samples kept per line for the overlay figure
 Progress = Callable[[float], None]
 
 
+# the numbers every controller's row has (module docstring); a row's others are its hardware's
+METRIC_KEYS: Final = (
+    "settling_time_s",
+    "settling_after_reference_s",
+    "residual_m",
+    "force_peak_n",
+    "force_impulse_ns",
+    "torque_peak_nm",
+    "attitude_error_rad",
+)
+
+
 def compare_metrics(
     kind: Any, traj: Trajectory, stability: StabilityResult | None, reference_end_s: float = 0.0
 ) -> dict[str, Any]:
@@ -96,18 +108,7 @@ def compare_metrics(
     word = None if stability is None else stability_word(stability.verdict, stability.max_growth_rate_per_s)
     stable = word != "unstable" and not traj.diverged
     if traj.diverged:
-        return dict.fromkeys(
-            (
-                "settling_time_s",
-                "settling_after_reference_s",
-                "residual_m",
-                "force_peak_n",
-                "force_impulse_ns",
-                "torque_peak_nm",
-                "attitude_error_rad",
-            ),
-            None,
-        ) | {"stable": False, "stability": "diverged"}
+        return dict.fromkeys(METRIC_KEYS, None) | {"stable": False, "stability": "diverged"}
     metrics = kind.metrics(traj)
     d = metrics.as_dict()
     settling = metrics.settling_time_s

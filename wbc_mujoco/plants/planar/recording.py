@@ -55,7 +55,7 @@ from wbc_mujoco.sinks.palette import (
     TENSION_STRETCHED,
     rgba,
 )
-from wbc_mujoco.sinks.provenance import flatten, scenario_parameters, versions
+from wbc_mujoco.sinks.provenance import flatten, no_nulls, scenario_parameters, versions
 from wbc_mujoco.sinks.recording import (
     APP_ID,
     DEFAULT_EVERY,
@@ -260,11 +260,6 @@ def write_recording(
     return atomic_write(path, write)
 
 
-def _no_nulls(values: dict[str, Any]) -> dict[str, Any]:
-    """Drop what has no value (None, flattened to the string "null") rather than show "null"."""
-    return {k: v for k, v in values.items() if v is not None and v != "null"}
-
-
 def _properties(
     rec: rr.RecordingStream, traj: Trajectory, params: SpacecraftParams, scenario: Any, drawing: dict
 ) -> None:
@@ -274,7 +269,7 @@ def _properties(
     run["diverged"] = traj.diverged_at_s is not None
     if traj.diverged_at_s is not None:
         run.update(diverged_at_s=traj.diverged_at_s, divergence_reason=traj.divergence_reason)
-    rec.send_property("run", rr.AnyValues(**_no_nulls(flatten(run))))
+    rec.send_property("run", rr.AnyValues(**no_nulls(flatten(run))))
     parameters = scenario_parameters(scenario) if scenario is not None else flatten({"spacecraft": params})
-    rec.send_property("scenario", rr.AnyValues(**_no_nulls(parameters)))
+    rec.send_property("scenario", rr.AnyValues(**no_nulls(parameters)))
     rec.send_property("drawing", rr.AnyValues(**{k: float(v) for k, v in drawing.items()}))

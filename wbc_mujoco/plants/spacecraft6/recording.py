@@ -48,7 +48,7 @@ from wbc_mujoco.plants.spacecraft6 import naming as nm
 from wbc_mujoco.plants.spacecraft6.lattice import site_position, spacecraft_springs
 from wbc_mujoco.plants.spacecraft6.params import Spacecraft6Params
 from wbc_mujoco.sim.trajectory import Trajectory
-from wbc_mujoco.sinks.provenance import flatten, scenario_parameters, versions
+from wbc_mujoco.sinks.provenance import flatten, no_nulls, scenario_parameters, versions
 from wbc_mujoco.sinks.recording import APP_ID, DEFAULT_EVERY, TIMELINE
 
 __all__ = ["blueprint3d", "site_paths", "tip_deflection", "write_recording3d"]
@@ -77,11 +77,6 @@ COLOURS: Final = {
     "energy": (200, 120, 230),
 }
 LOOPS: Final = ("x", "y", "z", "rx", "ry", "rz")
-
-
-def _no_nulls(values: dict[str, Any]) -> dict[str, Any]:
-    """Drop what has no value (None, flattened to the string "null") rather than show "null"."""
-    return {k: v for k, v in values.items() if v is not None and v != "null"}
 
 
 def _colours(tension: np.ndarray, scale: float) -> np.ndarray:
@@ -322,11 +317,11 @@ def write_recording3d(
             rec.send_property("versions", rr.AnyValues(**versions()))
             run = {k: v for k, v in traj.meta.items() if k not in ("node_names", "tips")}
             run.update(diverged_at_s=traj.diverged_at_s, divergence_reason=traj.divergence_reason)
-            rec.send_property("run", rr.AnyValues(**_no_nulls(flatten(run))))
+            rec.send_property("run", rr.AnyValues(**no_nulls(flatten(run))))
             parameters = scenario_parameters(scenario) if scenario is not None else flatten({"spacecraft6": params})
             # a value left out (a derived gain: None, flattened to "null") is not shown: a string
             # there would also clash with the float another recording of this process logs
-            rec.send_property("scenario", rr.AnyValues(**_no_nulls(parameters)))
+            rec.send_property("scenario", rr.AnyValues(**no_nulls(parameters)))
             rec.send_property(
                 "drawing",
                 rr.AnyValues(**scales, series_every_periods=float(every), scene_every_periods=float(stride)),
