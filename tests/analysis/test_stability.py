@@ -175,3 +175,34 @@ def test_retuned_pid_is_stable_at_every_mass() -> None:
         sc = with_actuator_mass(base, m)
         sc = dataclasses.replace(sc, controller=dataclasses.replace(sc.controller, tuning_mass_kg=m))
         assert analyse(sc).stable
+
+
+def test_a_split_jordan_block_at_one_is_an_invariant_and_a_slow_mode_is_not():
+    """A Jordan block of size 3 at z = 1 (superdiagonal c = 1e-3) perturbed by e = 1e-12 in
+    its corner splits into three eigenvalues on a circle of radius (c^2 e)^(1/3) = 1e-6
+    about 1 (beyond INVARIANT_TOL), of mean 1 to O(e): counted with the invariants. A
+    genuine slow mode near 1 (a decaying conjugate pair at the same radius, a real one)
+    keeps its growth rate."""
+    from scipy.linalg import block_diag
+
+    from wbc_mujoco.analysis.modes import INVARIANT_TOL, modes_of
+
+    period = 0.025
+    jordan = np.eye(3) + np.diag([1e-3, 1e-3], 1)
+    jordan[2, 0] = 1e-12
+    z = np.linalg.eigvals(jordan)
+    assert (np.abs(z - 1) > 10 * INVARIANT_TOL).all()  # the split is real: the old rule kept them
+    sigma, omega = -4e-5, 3e-5  # 1/s and rad/s: |s| T ~ 1.25e-6, as near 1 as the split
+    pair = np.exp(sigma * period) * np.array(
+        [[np.cos(omega * period), -np.sin(omega * period)], [np.sin(omega * period), np.cos(omega * period)]]
+    )
+    real_slow = np.array([[np.exp(2e-5 * period)]])  # a slowly growing real mode
+    fast = np.diag([0.5, 0.9])
+    result = modes_of(block_diag(jordan, pair, real_slow, fast), period)
+    assert result.invariants == 3
+    growths = sorted(m.growth_rate_per_s for m in result.least_damped)
+    assert growths[-1] == pytest.approx(2e-5, rel=1e-6)  # the real slow mode is still there, on top
+    assert any(abs(m.growth_rate_per_s - sigma) < 1e-6 * abs(sigma) + 1e-12 for m in result.least_damped)
+    # three eigenvalues on a circle whose mean is not 1 (a cluster of genuine modes) stay too
+    trio = np.diag([1 + 3e-6, 1 + 3.01e-6, 1 + 2.99e-6])
+    assert modes_of(block_diag(trio, fast), period).invariants == 0

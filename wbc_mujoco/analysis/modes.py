@@ -3,9 +3,18 @@
 Eigenvalues z of the one-period transition matrix give growth rates ln|z| / T and
 frequencies arg(z) / (2 pi T). Eigenvalues at z = 1 to round-off are the exact invariants
 of the loop (total momentum minus the integral of the thrust, and the equilibria they
-select); they are counted and left out of the growth rate. ``stable`` is docs/numerics.md's: no
-remaining growth rate above ``STABLE_TOL_PER_S``. The three-way ``verdict``, with each
-mode's stated error and whether the bus sees it, is added by ``analysis.verdict``.
+select); they are counted and left out of the growth rate. Some of them form Jordan
+blocks (an invariant that moves an equilibrium that moves another): a block of size k
+perturbed by the finite differences' error e splits into k eigenvalues on a circle of
+radius ~ e^(1/k) about 1 (e ~ 1e-17 gives 3e-6 for k = 3, beyond ``INVARIANT_TOL`` at a
+25 ms period), whose mean stays 1 to O(e), the trace being linear in the perturbation. So
+a cluster of three or more eigenvalues on one such circle (radii within
+``JORDAN_RADIUS_SPREAD`` of each other, all within ``JORDAN_RADIUS`` of 1) whose mean is
+within ``INVARIANT_TOL`` of 1 is counted with the invariants too. A genuine slow mode is a
+single real eigenvalue or a conjugate pair, whose mean is off 1 by its decay: it stays.
+``stable`` is docs/numerics.md's: no remaining growth rate above ``STABLE_TOL_PER_S``. The
+three-way ``verdict``, with each mode's stated error and whether the bus sees it, is added
+by ``analysis.verdict``.
 """
 
 from __future__ import annotations
@@ -19,6 +28,8 @@ import numpy as np
 __all__ = [
     "DEADBEAT_TOL",
     "INVARIANT_TOL",
+    "JORDAN_RADIUS",
+    "JORDAN_RADIUS_SPREAD",
     "N_LEAST_DAMPED",
     "STABLE_TOL_PER_S",
     "Mode",
@@ -27,6 +38,8 @@ __all__ = [
 ]
 
 INVARIANT_TOL: Final = 1e-7  # |z - 1| below this is an exact invariant (FD error is ~1e-10)
+JORDAN_RADIUS: Final = 1e-5  # a split Jordan block at z = 1 lies within this (module docstring)
+JORDAN_RADIUS_SPREAD: Final = 1e-2  # its eigenvalues' distances to 1 agree to this (relative)
 STABLE_TOL_PER_S: Final = 1e-6  # a growth rate below this is not growth (e-folding > 11 days)
 DEADBEAT_TOL: Final = 1e-12  # |z| below this: states that vanish in one step (no growth rate)
 N_LEAST_DAMPED: Final = 6
@@ -134,8 +147,29 @@ def _mode(z: complex, period_s: float) -> Mode:
     )
 
 
+def _jordan_split(z: np.ndarray, invariant: np.ndarray) -> np.ndarray:
+    """Where z holds the eigenvalues of a Jordan block at 1 split by round-off (module
+    docstring): clusters of >= 3 on one circle about 1, of mean 1."""
+    radius = np.abs(z - 1.0)
+    near = np.flatnonzero(~invariant & (radius < JORDAN_RADIUS))
+    found = np.zeros(z.shape, dtype=bool)
+    if near.size < 3:
+        return found
+    near = near[np.argsort(radius[near], kind="stable")]
+    clusters, start = [], 0
+    for i in range(1, near.size + 1):
+        if i == near.size or radius[near[i]] > radius[near[i - 1]] * (1.0 + JORDAN_RADIUS_SPREAD):
+            clusters.append(near[start:i])
+            start = i
+    for members in clusters:
+        if members.size >= 3 and abs(complex(z[members].mean()) - 1.0) < INVARIANT_TOL:
+            found[members] = True
+    return found
+
+
 def _live(z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     invariant = np.abs(z - 1.0) < INVARIANT_TOL
+    invariant |= _jordan_split(z, invariant)
     return invariant, ~invariant & (np.abs(z) > DEADBEAT_TOL)
 
 
