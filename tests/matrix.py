@@ -61,7 +61,7 @@ KINDS: Final = {
     + _RAMP.format(axis="x", a=0.05)
     + "[reference.attitude]\naxis = [0.0, 0.0, 1.0]\nangle_rad = 0.02\nstart_s = 0.0\nduration_s = 0.1\n",
 }
-# actuator set -> what the scenario file adds (planar [actuators] tables; the chain's kinematic actuator)
+# actuator set -> what the scenario file adds (the spacecraft kinds' [actuators] tables; the chain's kinematic actuator)
 ACTUATORS: Final = {
     "motors": "",
     "saturated": "[actuators.saturation]\nmax_force_n = 5.0\nmax_torque_nm = 1.0\n",
@@ -72,7 +72,9 @@ ACTUATORS: Final = {
 # sensor model -> what the scenario file adds
 SENSORS: Final = {
     "perfect": "",
-    "noisy": "[sensors.bus_pos]\nwhite_std = 1.0e-4\nbias = 5.0e-5\n[sensors.bus_theta]\nwhite_std = 2.4e-5\n",
+    "noisy": "[sensors.bus_pos]\nwhite_std = 1.0e-4\nbias = 5.0e-5\n[sensors.applied]\nwhite_std = 0.01\n",
+    "attitude": "[sensors.bus_theta]\nwhite_std = 2.4e-5\ndelay_s = 0.01\n",  # a planar bus's angle
+    "star_tracker": "[sensors.bus_quat]\nwhite_std = 2.4e-5\ndelay_s = 0.01\n",  # a six-DOF bus's quaternion
 }
 # controller -> its [controller] table (each kind's design rules fill in the rest)
 CONTROLLERS: Final = {

@@ -61,8 +61,11 @@ def test_each_kind_flies_with_its_own_hardware_and_every_controller(rows: tuple[
             actuators = "kinematic" if (kind, controller) == ("chain", "ideal_wbc") else "motors"
             assert (kind, actuators, "perfect", controller) in flown
     for actuators in ("motors", "saturated", "thrusters", "wheel"):
-        for sensors in mx.SENSORS:
+        for sensors in ("perfect", "noisy", "attitude"):
             assert ("spacecraft", actuators, sensors, "force_wbc") in flown
+    for actuators in ("motors", "saturated", "thrusters"):  # six-DOF hardware and sensor models
+        for sensors in ("perfect", "noisy", "star_tracker"):
+            assert ("spacecraft6", actuators, sensors, "force_wbc") in flown
 
 
 def test_a_kind_without_a_recording_refuses_it_in_one_line(rows: tuple[mx.Row, ...]) -> None:

@@ -15,8 +15,8 @@ from planar_bus import TIMESTEP_S, compile_root, momentum, planar_bus
 from wbc_mujoco.actuators.modulation import PwmParams
 from wbc_mujoco.actuators.thruster_drive import ThrusterDrive
 from wbc_mujoco.actuators.thrusters import G0_M_PER_S2, corner_thrusters, propellant_mass_kg
+from wbc_mujoco.plants.mjcf import add_thrusters
 from wbc_mujoco.plants.planar import naming as nm
-from wbc_mujoco.plants.planar.build import add_thrusters
 from wbc_mujoco.sim.plant import SinglePlant
 
 COMMAND = np.array([[6.0, -4.0, 0.8]])  # world f_x, f_y [N], M_z [N m]: inside the 8 x 10 N set

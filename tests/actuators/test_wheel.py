@@ -11,10 +11,10 @@ from planar_bus import BUS_INERTIA_KGM2, compile_root, momentum, planar_bus
 
 from wbc_mujoco.actuators.wheel import WheelActuator, WheelParams
 from wbc_mujoco.errors import ParameterError
+from wbc_mujoco.plants.hardware import ActuatorsParams
 from wbc_mujoco.plants.mjcf import compile_model
 from wbc_mujoco.plants.planar import naming as nm
 from wbc_mujoco.plants.planar.build import add_reaction_wheel, build_spacecraft
-from wbc_mujoco.plants.planar.hardware import ActuatorsParams
 from wbc_mujoco.plants.planar.params import SpacecraftParams
 from wbc_mujoco.sim.plant import SinglePlant
 

@@ -10,9 +10,9 @@ import pytest
 
 from wbc_mujoco.actuators.thrusters import ThrusterParams
 from wbc_mujoco.errors import ParameterError
+from wbc_mujoco.plants.hardware import ActuatorsParams
 from wbc_mujoco.plants.mjcf import BUS_HALF_WIDTH_M, compile_model
 from wbc_mujoco.plants.planar.build import build_spacecraft, thruster_set
-from wbc_mujoco.plants.planar.hardware import ActuatorsParams
 from wbc_mujoco.plants.planar.params import BusParams, SpacecraftParams
 
 
@@ -40,6 +40,7 @@ def test_bad_sizes_and_positions_say_what_is_needed() -> None:
         BusParams(bar_height_m=0.75, attach_offset_x_m=0.8, size_m=(1.0, 1.6))
     with pytest.raises(ParameterError, match=r"size_m = \[1.6\]: must list 2 lengths"):
         BusParams(size_m=(1.6,))  # type: ignore[arg-type]
-    with pytest.raises(ParameterError) as err:
-        ThrusterParams("a", (0.1, 0.2, 0.3), (1.0, 0.0))  # type: ignore[arg-type]
-    assert "must list 2 coordinates (x, y)" in str(err.value) and "2 to 2" not in str(err.value)
+    with pytest.raises(ParameterError, match=r"position_m = \[0.1, 0.2, 0.3, 0.4\]: must list 2 to 3 coordinates"):
+        ThrusterParams("a", (0.1, 0.2, 0.3, 0.4), (1.0, 0.0))
+    with pytest.raises(ParameterError, match=r"direction = \[1.0, 0.0\]: must have as many components as position_m"):
+        ThrusterParams("a", (0.1, 0.2, 0.3), (1.0, 0.0))  # a six-DOF jet's position, a planar direction

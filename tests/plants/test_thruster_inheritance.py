@@ -15,7 +15,7 @@ from wbc_mujoco.actuators.modulation import PwmParams
 from wbc_mujoco.actuators.thruster_drive import ThrusterDrive
 from wbc_mujoco.actuators.thrusters import G0_M_PER_S2, ThrusterParams, ThrusterSet
 from wbc_mujoco.config.scenario import parse_scenario
-from wbc_mujoco.plants.planar.hardware import ThrustersParams
+from wbc_mujoco.plants.hardware import ThrustersParams
 from wbc_mujoco.sim.run import run_scenario
 
 GROUP = {  # every field of [actuators.thrusters] but set, none at its default

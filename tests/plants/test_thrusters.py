@@ -19,10 +19,10 @@ from planar_bus import (
 )
 
 from wbc_mujoco.actuators.thrusters import corner_thrusters, rotation
-from wbc_mujoco.plants.mjcf import BUS_HALF_WIDTH_M, compile_model
+from wbc_mujoco.plants.hardware import ActuatorsParams, ThrustersParams
+from wbc_mujoco.plants.mjcf import BUS_HALF_WIDTH_M, add_thrusters, compile_model
 from wbc_mujoco.plants.planar import naming as nm
-from wbc_mujoco.plants.planar.build import add_thrusters, build_spacecraft, thruster_set
-from wbc_mujoco.plants.planar.hardware import ActuatorsParams, ThrustersParams
+from wbc_mujoco.plants.planar.build import build_spacecraft, thruster_set
 from wbc_mujoco.plants.planar.params import BusParams, SpacecraftParams
 
 STEPS = 400

@@ -1,7 +1,8 @@
 """What an actuator model can deliver: the largest steady command along a direction.
 
 ``capability(model, direction)`` is the largest ``s`` for which ``s * direction`` (a unit
-vector of the command's axes, bus frame: (f_x, f_y, M_z) for a planar bus) is delivered in
+vector of the command's axes, bus frame: (f_x, f_y, M_z) for a planar bus, (f, M) for a
+six-DOF one) is delivered in
 full, or None where the model sets no limit (the ideal motors). It is what a time-optimal
 bound needs: a rigid body moved by bang-bang force along a line can use at most this force
 (``studies/compare.py``), whatever peak the controller commanded.
@@ -48,9 +49,9 @@ def _saturated(model: SaturatedMotors, d: np.ndarray) -> float | None:
 
 
 def _thrusters(model: ThrusterDrive, d: np.ndarray) -> float | None:
-    wrench = np.array(d[:3], dtype=float)
+    wrench = np.array(d[: model.size], dtype=float)
     if not model.moment:
-        wrench[_TORQUE] = 0.0
+        wrench[model.moment_rows] = 0.0
     if not wrench.any():
         return None
     top = float(model.thrusters.max_thrust_n.sum())  # no wrench of the set is longer than this

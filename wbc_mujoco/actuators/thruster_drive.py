@@ -1,12 +1,13 @@
 """The thruster actuator model: wrench command -> allocation -> modulation -> thruster ctrl.
 
-An ``ActuatorModel`` for a controller whose command is the planar wrench (f_x, f_y, M_z)
-on the bus, world axes, moment about the bus centre (the ideal motors' command). Each
-control period it
+An ``ActuatorModel`` for a controller whose command is the wrench on the bus, world axes,
+moment about the bus centre (the ideal motors' command): (f_x, f_y, M_z) on a planar bus,
+(f, M) on a six-DOF one. Each control period it
 
-1. allocates the command with the bus angle the observation reports (the sensed angle:
-   an attitude-knowledge error becomes an allocation error); with ``moment = False`` the
-   moment is left to another actuator (a reaction wheel) and only the force is allocated;
+1. allocates the command with the bus attitude the observation reports (the sensed angle,
+   or the sensed quaternion in 6-D: an attitude-knowledge error becomes an allocation
+   error); with ``moment = False`` the moment is left to another actuator (a reaction
+   wheel) and only the force is allocated;
 2. modulates the thrusts: pulse-width modulation, a Schmitt trigger, or none
    (``throttled``: each thruster holds its allocated thrust over the period);
 3. writes each segment's *true* thrust into the thrusters' ctrl columns and yields its
@@ -24,7 +25,7 @@ control period it
 * ``commanded``: what a real spacecraft knows, commanded on-time x nominal thrust; the
   thrust errors and valve lag are invisible to it.
 
-Either is turned into world axes with the allocation's (sensed) angle, held over the
+Either is turned into world axes with the allocation's (sensed) attitude, held over the
 period; a bus turning within the period moves the true world force by O(omega T).
 
 Valve lag: MuJoCo integrates each thruster's first-order filter (``dyntype="filter"``);
@@ -42,7 +43,7 @@ import numpy as np
 
 from wbc_mujoco.actuators.allocation import Allocation, ThrustAllocator
 from wbc_mujoco.actuators.modulation import PulseWidthModulator, PwmParams, SchmittParams, SchmittTrigger, Segment
-from wbc_mujoco.actuators.thrusters import ThrusterSet, rotation
+from wbc_mujoco.actuators.thrusters import ThrusterSet, rotation, spatial_rotation
 from wbc_mujoco.config.checks import check_bool, check_choice, check_finite, check_non_negative
 from wbc_mujoco.errors import ParameterError, Problems, UsageError
 from wbc_mujoco.sensing.observation import Observation
@@ -51,10 +52,20 @@ from wbc_mujoco.streams import ACTUATORS, generators
 if TYPE_CHECKING:
     from wbc_mujoco.sim.plant import Plant
 
-__all__ = ["KNOWLEDGE", "ThrusterDrive", "thrust_error_problems"]
+__all__ = ["KNOWLEDGE", "ThrusterDrive", "bus_to_world", "thrust_error_problems"]
 
 KNOWLEDGE: Final = ("measured", "commanded")
 THETA_COLUMN: Final = 2  # Observation.position: (x, y, theta)
+
+
+def bus_to_world(obs: Observation, spatial: bool) -> np.ndarray:
+    """(B, d, d) the wrench's rotation from bus to world axes by the sensed attitude: the
+    planar bus angle, or a six-DOF bus's quaternion (``Observation.attitude``)."""
+    if not spatial:
+        return rotation(np.asarray(obs.position)[:, THETA_COLUMN])
+    if obs.attitude is None:
+        raise UsageError("six-DOF thrusters need the sensed attitude quaternion (Observation.attitude)")
+    return spatial_rotation(obs.attitude)
 
 
 def thrust_error_problems(bias: float, std: float) -> list[ParameterError]:
@@ -117,6 +128,8 @@ class ThrusterDrive:
         self.error_bias, self.error_std = float(thrust_error_bias), float(thrust_error_std)
         self.allocator = ThrustAllocator(thrusters, priority=priority)
         self.matrix = self.allocator.matrix
+        self.size = thrusters.wrench_size
+        self.moment_rows = [i for i in range(self.size) if i not in thrusters.force_rows]
         self.tau_s = thrusters.response_time_s
         self._ctrl: np.ndarray | None = None
         self._seeds: np.ndarray | None = None
@@ -151,8 +164,8 @@ class ThrusterDrive:
         self.impulse_ns = np.zeros((b, n))  # true impulse since reset [N s]
         self.on_s = np.zeros((b, n))  # commanded on-time since reset [s]
         self.firings = np.zeros((b, n))  # valve openings since reset
-        self.undelivered = np.zeros((b, 3))  # allocation shortfall, last period (request frame)
-        self._known = np.zeros((b, 3))
+        self.undelivered = np.zeros((b, self.size))  # allocation shortfall, last period (request frame)
+        self._known = np.zeros((b, self.size))
         self._open = np.zeros((b, n), dtype=bool)
         self._filter = np.zeros((b, n))  # the valves' first-order state [N]
 
@@ -177,11 +190,13 @@ class ThrusterDrive:
             "thrust_undelivered": lambda: self.undelivered,
         }
 
-    def allocate(self, command: np.ndarray, obs: Observation) -> Allocation:
+    def allocate(self, command: np.ndarray, obs: Observation, to_world: np.ndarray | None = None) -> Allocation:
         wrench = np.array(command, dtype=float, copy=True)
         if not self.moment:
-            wrench[:, 2] = 0.0
-        return self.allocator(wrench, np.asarray(obs.position)[:, THETA_COLUMN])
+            wrench[:, self.moment_rows] = 0.0
+        if to_world is None:
+            to_world = bus_to_world(obs, self.thrusters.spatial)
+        return self.allocator(wrench, to_world=to_world)
 
     def _segment(self, steps: int, nominal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(true impulse, nominal impulse) (B, n) of one segment; advances the valve filters."""
@@ -204,7 +219,8 @@ class ThrusterDrive:
         """Write the thrusters' true ctrl for each segment of the period and yield its steps."""
         if self._ctrl is None:
             raise UsageError("bind() the thruster model to a plant first")
-        allocation = self.allocate(command, obs)
+        to_world = bus_to_world(obs, self.thrusters.spatial)
+        allocation = self.allocate(command, obs, to_world)
         self.undelivered = allocation.undelivered
         segments: list[Segment] = (
             [(period_steps, allocation.thrust_n)]
@@ -220,12 +236,12 @@ class ThrusterDrive:
         self.thrust_n = true_ns / period_s
         self.impulse_ns = self.impulse_ns + true_ns
         average = self.thrust_n if self.knowledge == "measured" else nominal_ns / period_s
-        self._known = np.einsum("bij,bj->bi", rotation(obs.position[:, THETA_COLUMN]), average @ self.matrix.T)
+        self._known = np.einsum("bij,bj->bi", to_world, average @ self.matrix.T)
         for steps, nominal in segments:
             self._ctrl[:, self.ids] = nominal * self.scale
             yield steps
 
     def delivered(self) -> np.ndarray:
-        """(B, 3) the wrench the spacecraft knows it delivered over the last period (world
+        """(B, d) the wrench the spacecraft knows it delivered over the last period (world
         axes, moment about the bus centre; ``knowledge``)."""
         return self._known

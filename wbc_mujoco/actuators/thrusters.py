@@ -1,29 +1,39 @@
-"""Body-fixed on/off thrusters of a planar bus: parameters, geometry and propellant.
+"""Body-fixed on/off thrusters of a bus, planar or spatial: parameters, geometry, propellant.
 
-Each thruster pushes the bus along a fixed unit direction ``u`` (bus frame, in the plane)
-from a fixed point ``r`` (bus frame, relative to the bus centre). Thrust ``f >= 0``; the
-wrench on the bus in its own frame is ``(f u_x, f u_y, f (r_x u_y - r_y u_x))``, so the
-geometry matrix ``A`` (3, n_thr) has one such column per thruster. In world axes the force
-turns with the bus angle theta, ``R(theta) [f_x, f_y]``; the moment about the bus centre
-is the same in both frames (a planar rotation leaves z alone).
+Each thruster pushes the bus along a fixed unit direction ``u`` (bus frame) from a fixed
+point ``r`` (bus frame, relative to the bus centre). Thrust ``f >= 0``. On a **planar** bus
+(``r`` and ``u`` in the plane, two components) the wrench on the bus in its own frame is
+``(f u_x, f u_y, f (r_x u_y - r_y u_x))``, so the geometry matrix ``A`` is (3, n_thr); in
+world axes the force turns with the bus angle theta, ``R(theta) [f_x, f_y]``, and the
+moment about the bus centre is the same in both frames. On a **six-DOF** bus (three
+components) the wrench is ``(f u, f r x u)``, ``A`` is (6, n_thr), and both halves turn
+with the bus attitude into world axes.
 
-The default set (``corner_thrusters``): eight thrusters, two per corner of the bus box,
-each pair firing its plumes outwards along the two edges that meet there, so every force
-points inwards. Corners give the largest moment arms the bus offers; the set positively
-spans (f_x, f_y, M_z): opposite jets on one face make a pure force, diagonal pairs a pure
-couple. This is the layout of planar air-bearing test vehicles. The plane model ignores
-plume impingement (the x jets fire along the panels' rows, which a real spacecraft avoids
-by canting them out of the plane).
+The default planar set (``corner_thrusters``): eight thrusters, two per corner of the bus
+box, each pair firing its plumes outwards along the two edges that meet there, so every
+force points inwards. Corners give the largest moment arms the bus offers; the set
+positively spans (f_x, f_y, M_z): opposite jets on one face make a pure force, diagonal
+pairs a pure couple. This is the layout of planar air-bearing test vehicles. The plane
+model ignores plume impingement (the x jets fire along the panels' rows, which a real
+spacecraft avoids by canting them out of the plane).
+
+The default six-DOF set (``box_thrusters``): twelve jets, the fewest a decoupled set can
+have (each force axis and each moment axis both ways): for each axis a, four jets push
+along +-a from the two bus faces across the next axis b (x jets on the +-y faces, y jets
+on the +-z faces, z jets on the +-x faces), so two of them together give a pure force
+along a and two a pure couple about the third axis c. It positively spans all six
+directions, with every jet's moment arm the bus's half-size.
 
 Figures (typical of cold-gas systems, not one datasheet): thrusts from about 5 mN to 10 N,
 a minimum on-time of a few ms, nitrogen's specific impulse near 68 s in vacuum (65 s here,
-allowing for nozzle losses). The MJCF of a set is built by the plant kind
-(``plants/planar/build.py``); nothing here imports MuJoCo.
+allowing for nozzle losses). The MJCF of a set is built by ``plants/mjcf.add_thrusters``;
+nothing here imports MuJoCo.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import math
 from dataclasses import dataclass
 from typing import Final
@@ -40,10 +50,12 @@ __all__ = [
     "PER_JET",
     "ThrusterParams",
     "ThrusterSet",
+    "box_thrusters",
     "corner_thrusters",
     "missing_directions",
     "propellant_mass_kg",
     "rotation",
+    "spatial_rotation",
 ]
 
 G0_M_PER_S2: Final = 9.80665  # standard gravity: defines Isp in seconds
@@ -59,8 +71,10 @@ class ThrusterParams:
 
     Attributes:
         name: actuator name in the model.
-        position_m: (x, y) of the nozzle in the bus frame, from the bus centre [m].
-        direction: (x, y) unit vector of the force on the bus, bus frame (opposite the plume).
+        position_m: (x, y) of the nozzle in the bus frame, from the bus centre [m]; (x, y, z)
+            on a six-DOF bus.
+        direction: (x, y) unit vector of the force on the bus, bus frame (opposite the
+            plume); (x, y, z) on a six-DOF bus, as many components as ``position_m``.
         max_thrust_n: nominal thrust when open [N].
         response_time_s: first-order time constant of the thrust build-up and tail (valve
             and chamber) [s]; 0 is an ideal valve.
@@ -72,8 +86,8 @@ class ThrusterParams:
     """
 
     name: str
-    position_m: tuple[float, float]
-    direction: tuple[float, float]
+    position_m: tuple[float, ...]
+    direction: tuple[float, ...]
     max_thrust_n: float | None = None
     response_time_s: float | None = None
     isp_s: float | None = None
@@ -81,16 +95,22 @@ class ThrusterParams:
     def __post_init__(self) -> None:
         p = Problems()
         p.check(check_name, "name", self.name)
-        position = p.attempt(check_list, "position_m", self.position_m, 2, 2, "coordinates (x, y)")
+        position = p.attempt(check_list, "position_m", self.position_m, 2, 3, "coordinates (x, y) or (x, y, z)")
         if position is not None and all(p.check(check_finite, f"position_m[{i}]", v) for i, v in enumerate(position)):
-            object.__setattr__(self, "position_m", (float(position[0]), float(position[1])))
-        direction = p.attempt(check_list, "direction", self.direction, 2, 2, "components (x, y)")
+            object.__setattr__(self, "position_m", tuple(float(v) for v in position))
+        direction = p.attempt(check_list, "direction", self.direction, 2, 3, "components (x, y) or (x, y, z)")
         if direction is not None and all(p.check(check_finite, f"direction[{i}]", v) for i, v in enumerate(direction)):
             norm = math.hypot(*direction)
             if abs(norm - 1.0) > _UNIT_TOLERANCE:
                 p.add(ParameterError("direction", list(direction), f"must be a unit vector (its length is {norm:g})"))
+            elif position is not None and len(direction) != len(position):
+                p.add(
+                    ParameterError(
+                        "direction", list(direction), f"must have as many components as position_m ({len(position)})"
+                    )
+                )
             else:
-                object.__setattr__(self, "direction", (direction[0] / norm, direction[1] / norm))
+                object.__setattr__(self, "direction", tuple(v / norm for v in direction))
         for name, check in (
             ("max_thrust_n", check_positive),
             ("response_time_s", check_non_negative),
@@ -109,10 +129,23 @@ class ThrusterParams:
         )
 
     @property
+    def spatial(self) -> bool:
+        """Whether this is a six-DOF bus's jet (three components)."""
+        return len(self.position_m) == 3
+
+    @property
     def moment_arm_m(self) -> float:
-        """Moment about the bus centre per newton of thrust: r_x u_y - r_y u_x [m]."""
-        (x, y), (ux, uy) = self.position_m, self.direction
+        """Moment about the bus centre per newton of thrust: r_x u_y - r_y u_x [m] (planar)."""
+        (x, y), (ux, uy) = self.position_m[:2], self.direction[:2]
         return x * uy - y * ux
+
+    def column(self) -> list[float]:
+        """The wrench per newton of thrust, bus frame: (u_x, u_y, r x u . z) on a planar
+        bus, (u, r x u) on a six-DOF bus."""
+        if not self.spatial:
+            return [self.direction[0], self.direction[1], self.moment_arm_m]
+        r, u = np.array(self.position_m), np.array(self.direction)
+        return [*u.tolist(), *np.cross(r, u).tolist()]
 
 
 @dataclass(frozen=True)
@@ -120,8 +153,9 @@ class ThrusterSet:
     """The thrusters of one bus, in actuator order.
 
     Attributes:
-        thrusters: one ``ThrusterParams`` per thruster; names must differ, and together
-            the thrusters must span (f_x, f_y, M_z).
+        thrusters: one ``ThrusterParams`` per thruster; names must differ, all planar or
+            all six-DOF, and together the thrusters must positively span the wrench:
+            (f_x, f_y, M_z), or the three forces and three moments.
     """
 
     thrusters: tuple[ThrusterParams, ...]
@@ -137,20 +171,40 @@ class ThrusterSet:
         defaults = (DEFAULT_MAX_THRUST_N, 0.0, NITROGEN_ISP_S)  # a set made without a group
         object.__setattr__(self, "thrusters", tuple(t.inheriting(*defaults) for t in self.thrusters))
         names = [t.name for t in self.thrusters]
+        spatial = self.thrusters[0].spatial
+        spans = "the forces and moments about x, y and z" if spatial else "f_x, f_y and M_z"
+        default = "twelve box" if spatial else "eight corner"
         if len(set(names)) != len(names):
             p.add(ParameterError("thrusters", names, "thruster names must differ"))
-        elif np.linalg.matrix_rank(self.bus_matrix(), tol=1e-9) < 3:
-            p.add(ParameterError("thrusters", names, "must span f_x, f_y and M_z (the geometry has rank < 3)"))
+        elif len({t.spatial for t in self.thrusters}) > 1:
+            p.add(ParameterError("thrusters", names, "must all be planar (x, y) or all six-DOF (x, y, z) jets"))
+        elif np.linalg.matrix_rank(self.bus_matrix(), tol=1e-9) < self.wrench_size:
+            p.add(ParameterError("thrusters", names, f"must span {spans} (the geometry has rank < {self.wrench_size})"))
         elif missing := missing_directions(self.bus_matrix()):
             p.add(
                 ParameterError(
                     "thrusters",
                     names,
                     f"cannot produce {', '.join(missing)}: thrust only pushes, so the set must "
-                    "positively span f_x, f_y and M_z (e.g. the default eight corner jets)",
+                    f"positively span {spans} (e.g. the default {default} jets)",
                 )
             )
         p.raise_if_any()
+
+    @property
+    def spatial(self) -> bool:
+        """Whether these are a six-DOF bus's jets."""
+        return self.thrusters[0].spatial
+
+    @property
+    def wrench_size(self) -> int:
+        """Rows of the geometry: 3 (f_x, f_y, M_z) or 6 (forces, then moments)."""
+        return 6 if self.spatial else 3
+
+    @property
+    def force_rows(self) -> tuple[int, ...]:
+        """The geometry's force rows (the rest are moments)."""
+        return (0, 1, 2) if self.spatial else (0, 1)
 
     @property
     def count(self) -> int:
@@ -176,38 +230,58 @@ class ThrusterSet:
         return np.array([t.response_time_s for t in self.thrusters])
 
     def bus_matrix(self) -> np.ndarray:
-        """(3, n_thr) map from thrusts [N] to (f_x [N], f_y [N], M_z [N m]) in the bus frame."""
-        return np.array([[t.direction[0], t.direction[1], t.moment_arm_m] for t in self.thrusters]).T
+        """(3, n_thr) map from thrusts [N] to (f_x [N], f_y [N], M_z [N m]) in the bus frame;
+        (6, n_thr) to (f [N], M [N m]) for a six-DOF bus."""
+        return np.array([t.column() for t in self.thrusters]).T
 
 
 AXIS_NAMES: Final = ("x force", "y force", "z moment")
+AXIS_NAMES_6: Final = ("x force", "y force", "z force", "x moment", "y moment", "z moment")
+
+
+def hyperplane_normals(matrix: np.ndarray, tol: float) -> np.ndarray:
+    """(F, d) unit normals, both signs, of every hyperplane that d - 1 of the columns of
+    ``matrix`` (d, n) span: the facet candidates of the cone and of the zonotope the columns
+    generate. In 3-D the cross product of each pair (the planar set's arithmetic); in d
+    dimensions the null vector of each (d - 1)-subset, by one batched SVD."""
+    d, n = matrix.shape
+    cols = matrix.T
+    if d == 3:
+        normals = []
+        for i in range(n):
+            for k in range(i + 1, n):
+                v = np.cross(cols[i], cols[k])
+                norm = np.linalg.norm(v)
+                if norm > tol:
+                    normals += [v / norm, -v / norm]
+        return np.array(normals).reshape(-1, 3)
+    subsets = np.array(list(itertools.combinations(range(n), d - 1)), dtype=int)
+    _, sigma, vt = np.linalg.svd(cols[subsets])  # (S, d-1, d): rows are the subset's columns
+    spanning = sigma[:, -1] > tol  # rank d - 1: a hyperplane
+    v = vt[spanning, -1, :]
+    return np.concatenate([v, -v]) if v.size else np.zeros((0, d))
 
 
 def missing_directions(matrix: np.ndarray) -> list[str]:
     """The axis directions (``+x force``, ``-z moment``, ...) that no thrusts f >= 0 give.
 
-    A set positively spans (f_x, f_y, M_z), every wrench being some ``A f`` with f >= 0,
-    exactly when it reaches all six. The thrusts reach the cone spanned by A's columns; a
-    direction d is outside it iff some facet of the cone separates it: a normal n, parallel
-    to a_i x a_k for a pair of columns, with ``n . a <= 0`` for every column and ``n . d > 0``.
+    A set positively spans the wrench space, every wrench being some ``A f`` with f >= 0,
+    exactly when it reaches both directions of every axis. The thrusts reach the cone
+    spanned by A's columns; a direction d is outside it iff some facet of the cone
+    separates it: a normal n of a hyperplane through d - 1 columns (``hyperplane_normals``)
+    with ``n . a <= 0`` for every column and ``n . d > 0``.
 
     Args:
-        matrix: (3, n_thr) the set's geometry, of rank 3.
+        matrix: (3, n_thr) or (6, n_thr) the set's geometry, of full rank.
     """
     cols = matrix.T
     tol = 1e-9 * max(1.0, float(np.abs(cols).max()))
-    normals = []
-    for i in range(len(cols)):
-        for k in range(i + 1, len(cols)):
-            n = np.cross(cols[i], cols[k])
-            norm = np.linalg.norm(n)
-            if norm > tol:
-                normals += [n / norm, -n / norm]
-    blocking = [n for n in normals if (cols @ n).max() <= tol]  # half-spaces holding every column
+    normals = hyperplane_normals(matrix, tol)
+    blocking = normals[(cols @ normals.T).max(axis=0) <= tol]  # half-spaces holding every column
     missing = []
-    for axis, name in enumerate(AXIS_NAMES):
+    for axis, name in enumerate(AXIS_NAMES if matrix.shape[0] == 3 else AXIS_NAMES_6):
         for sign in (1.0, -1.0):
-            if any(sign * n[axis] > tol for n in blocking):
+            if (sign * blocking[:, axis] > tol).any():
                 missing.append(f"{'+' if sign > 0 else '-'}{name}")
     return missing
 
@@ -219,6 +293,59 @@ def rotation(theta_rad: np.ndarray) -> np.ndarray:
     rot = np.zeros((theta.size, 3, 3))
     rot[:, 0, 0], rot[:, 0, 1], rot[:, 1, 0], rot[:, 1, 1], rot[:, 2, 2] = c, -s, s, c, 1.0
     return rot
+
+
+def spatial_rotation(quaternion_wxyz: np.ndarray) -> np.ndarray:
+    """(B, 6, 6) rotation of (f, M) from bus to world axes by each unit quaternion (B, 4),
+    wxyz: ``blockdiag(R, R)``."""
+    q = np.asarray(quaternion_wxyz, dtype=float).reshape(-1, 4)
+    q = q / np.linalg.norm(q, axis=1, keepdims=True)
+    w, x, y, z = q.T
+    r = np.empty((q.shape[0], 3, 3))
+    r[:, 0, 0], r[:, 0, 1], r[:, 0, 2] = 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)
+    r[:, 1, 0], r[:, 1, 1], r[:, 1, 2] = 2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)
+    r[:, 2, 0], r[:, 2, 1], r[:, 2, 2] = 2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)
+    out = np.zeros((q.shape[0], 6, 6))
+    out[:, :3, :3] = r
+    out[:, 3:, 3:] = r
+    return out
+
+
+def box_thrusters(
+    half_size_m: tuple[float, float, float],
+    max_thrust_n: float = DEFAULT_MAX_THRUST_N,
+    response_time_s: float = 0.0,
+    isp_s: float = NITROGEN_ISP_S,
+) -> ThrusterSet:
+    """Twelve jets on the faces of a six-DOF bus box (module docstring), forces inwards.
+
+    Names are ``thr_{a}{s}_{b}{t}``: the jet pushes along ``s`` a (``p``: +a, ``m``: -a)
+    from the ``t`` b face; x jets sit on the y faces, y jets on the z faces, z jets on the
+    x faces, each at the middle of its face's edge line through the bus centre plane.
+
+    Args:
+        half_size_m: the box's half-sizes along x, y, z [m] (the kind passes its bus box).
+        max_thrust_n, response_time_s, isp_s: each jet's (as ``corner_thrusters``).
+    """
+    p = Problems()
+    sizes = p.attempt(check_list, "half_size_m", half_size_m, 3, 3, "half-sizes (x, y, z) [m]")
+    if sizes is not None:
+        for i, v in enumerate(sizes):
+            p.check(check_positive, f"half_size_m[{i}]", v)
+    p.raise_if_any()
+    thrusters = []
+    for a, b in ((0, 1), (1, 2), (2, 0)):
+        for push in (1.0, -1.0):
+            for face in (1.0, -1.0):
+                position, direction = [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]
+                position[a] = -push * float(sizes[a])  # on the far side: the plume points away
+                position[b] = face * float(sizes[b])
+                direction[a] = push
+                name = f"thr_{'xyz'[a]}{'p' if push > 0 else 'm'}_{'xyz'[b]}{'p' if face > 0 else 'm'}"
+                thrusters.append(
+                    ThrusterParams(name, tuple(position), tuple(direction), max_thrust_n, response_time_s, isp_s)
+                )
+    return ThrusterSet(tuple(thrusters))
 
 
 def corner_thrusters(

@@ -13,8 +13,10 @@ and ``[sensors]`` tables as frozen, validated dataclasses. Everything is off by 
 
 from __future__ import annotations
 
+import dataclasses
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Final
+from typing import Any, Final
 
 from wbc_mujoco.actuators.allocation import PRIORITIES
 from wbc_mujoco.actuators.modulation import ALIGNMENTS, PwmParams, SchmittParams
@@ -25,7 +27,7 @@ from wbc_mujoco.actuators.wheel import WheelParams
 from wbc_mujoco.config.checks import check_bool, check_choice, check_finite, check_non_negative, check_positive
 from wbc_mujoco.errors import ParameterError, Problems
 from wbc_mujoco.sensing.delay import whole_periods
-from wbc_mujoco.sensing.noise import SensorNoiseParams
+from wbc_mujoco.sensing.noise import SensorNoiseModel, SensorNoiseParams
 
 __all__ = [
     "FORCE_SOURCES",
@@ -35,6 +37,8 @@ __all__ = [
     "SensorsParams",
     "ThrustersParams",
     "check_timing",
+    "jet_dimension_problems",
+    "sensor_noise_model",
 ]
 
 FORCE_SOURCES: Final = ("motors", "thrusters")
@@ -232,3 +236,49 @@ def check_timing(actuators: ActuatorsParams, sensors: SensorsParams, period_s: f
             )
         )
     return found
+
+
+def jet_dimension_problems(actuators: ActuatorsParams, spatial: bool) -> list[ParameterError]:
+    """An explicit thruster set must be the bus's kind: (x, y) jets on a planar bus,
+    (x, y, z) jets on a six-DOF one."""
+    t = actuators.thrusters
+    if t is None or not actuators.uses_thrusters or not t.set:
+        return []
+    want, shape = (3, "(x, y, z)") if spatial else (2, "(x, y)")
+    kind = "a six-DOF" if spatial else "a planar"
+    return [
+        ParameterError(
+            f"actuators.thrusters.set[{i}].position_m", list(jet.position_m), f"{kind} bus's jets are {shape}"
+        )
+        for i, jet in enumerate(t.set)
+        if len(jet.position_m) != want
+    ]
+
+
+def sensor_noise_model(
+    model: Any,
+    sensors: SensorsParams,
+    groups: tuple[str, ...],
+    members: Callable[[str], tuple[str, ...]],
+    period_s: float,
+) -> SensorNoiseModel | None:
+    """The ``[sensors]`` imperfections on the named sensors of a compiled model, or None
+    (perfect sensors). A group's figures apply to each of its sensors (``members``), a
+    sensor's own table overrides its group's; white noise, bias and drift are scaled by
+    ``noise_scale``."""
+    if not sensors.specs:
+        return None
+    from wbc_mujoco.plants.mjcf import sensor_slice
+
+    scale = sensors.noise_scale
+    per_sensor: dict[str, SensorNoiseParams] = {}
+    for name, spec in sorted(sensors.specs, key=lambda item: item[0] not in groups):
+        scaled = dataclasses.replace(
+            spec,
+            white_std=spec.white_std * scale,
+            bias=spec.bias * scale,
+            bias_walk_std_per_sqrt_s=spec.bias_walk_std_per_sqrt_s * scale,
+        )
+        per_sensor.update(dict.fromkeys(members(name) if name in groups else (name,), scaled))
+    slices = {name: sensor_slice(model, name) for name in per_sensor}
+    return SensorNoiseModel(slices, per_sensor, period_s)

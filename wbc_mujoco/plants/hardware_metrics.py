@@ -12,7 +12,7 @@ import numpy as np
 from wbc_mujoco.actuators.thrusters import propellant_mass_kg
 from wbc_mujoco.sim.trajectory import Trajectory
 
-__all__ = ["ThrusterMetrics", "WheelMetrics", "thruster_metrics", "wheel_metrics"]
+__all__ = ["ThrusterMetrics", "WheelMetrics", "hardware_dict", "hardware_parts", "thruster_metrics", "wheel_metrics"]
 
 
 @dataclass(frozen=True)
@@ -25,7 +25,7 @@ class ThrusterMetrics:
         firings: valve openings, all thrusters.
         on_time_s: commanded valve-open time, all thrusters [s].
         undelivered_peak_n: largest force the allocation could not deliver, |(f_x, f_y)|
-            of the request minus the attainable [N].
+            (|f| on a six-DOF bus) of the request minus the attainable [N].
     """
 
     impulse_ns: float
@@ -74,7 +74,8 @@ def thruster_metrics(traj: Trajectory) -> ThrusterMetrics | None:
         return None
     impulse = traj.truth["thruster_impulse_ns"][-1]
     isp = np.array([t["isp_s"] for t in traj.meta["thrusters"]])
-    undelivered = np.linalg.norm(traj.truth["thrust_undelivered"][:, :2], axis=1)
+    forces = len(traj.meta["thrusters"][0]["position_m"])  # 2 in the plane, 3 in 6-DOF
+    undelivered = np.linalg.norm(traj.truth["thrust_undelivered"][:, :forces], axis=1)
     return ThrusterMetrics(
         impulse_ns=float(impulse.sum()),
         propellant_kg=float(propellant_mass_kg(impulse, isp).sum()),
@@ -93,3 +94,21 @@ def wheel_metrics(traj: Trajectory) -> WheelMetrics | None:
         momentum_final_nms=float(traj.truth["wheel_momentum_nms"][-1]),
         saturated_s=float(traj.truth["wheel_limited"][1:].sum() * traj.period_s),
     )
+
+
+def hardware_dict(thrusters: ThrusterMetrics | None, wheel: WheelMetrics | None) -> dict[str, dict[str, Any]]:
+    """The JSON's ``thrusters`` and ``wheel`` entries, those the run has."""
+    out = {}
+    if thrusters is not None:
+        out["thrusters"] = thrusters.as_dict()
+    if wheel is not None:
+        out["wheel"] = wheel.as_dict()
+    return out
+
+
+def hardware_parts(d: dict[str, Any]) -> dict[str, Any]:
+    """The ``thrusters`` and ``wheel`` arguments of a kind's metrics from its ``as_dict()``."""
+    return {
+        "thrusters": ThrusterMetrics(**d["thrusters"]) if "thrusters" in d else None,
+        "wheel": WheelMetrics(**d["wheel"]) if "wheel" in d else None,
+    }

@@ -1,6 +1,7 @@
-"""The ``[actuators]`` and ``[sensors]`` tables of a planar spacecraft's scenario file:
-parsing (every problem under its field path), the sensor names a ``[sensors.NAME]`` may
-use, and the dotted parameter names a sweep may vary under them.
+"""The ``[actuators]`` and ``[sensors]`` tables of a spacecraft's scenario file (every
+spacecraft kind reads them): parsing (every problem under its field path), the check of
+the names a ``[sensors.NAME]`` uses against the kind's own list, and the dotted parameter
+names a sweep may vary under them.
 
     [actuators]                  forces, torque
     [actuators.saturation]       SaturationParams fields
@@ -21,18 +22,16 @@ from wbc_mujoco.actuators.thrusters import ThrusterParams
 from wbc_mujoco.actuators.wheel import WheelParams
 from wbc_mujoco.config.schema import construct, fields, table, unknown_keys
 from wbc_mujoco.errors import ParameterError, Problems
-from wbc_mujoco.plants.planar import naming as nm
-from wbc_mujoco.plants.planar.hardware import ActuatorsParams, SensorsParams, ThrustersParams
+from wbc_mujoco.plants.hardware import ActuatorsParams, SensorsParams, ThrustersParams
 from wbc_mujoco.sensing.noise import SensorNoiseParams
 
 __all__ = [
     "TABLES",
-    "check_sensor_names",
     "get_parameter",
     "parameter_names",
     "parse_actuators",
     "parse_sensors",
-    "sensor_names",
+    "unknown_sensor_names",
     "with_parameters",
 ]
 
@@ -130,32 +129,14 @@ def parse_sensors(doc: dict[str, Any]) -> SensorsParams:
         raise err.within("sensors") from None
 
 
-def sensor_names(sc: Any) -> list[str]:
-    """Every name a ``[sensors.NAME]`` table may use: the groups, then each sensor the
-    spacecraft's reader and actuators offer."""
-    from wbc_mujoco.plants.planar.lattice import spacecraft_springs
-
-    roots = [s.name for s in spacecraft_springs(sc) if s.is_root]
-    names = [*nm.SENSOR_GROUPS, nm.SENSOR_BUS_POS, nm.SENSOR_BUS_THETA, nm.SENSOR_SYSTEM_COM]
-    names += list(nm.sensor_group("applied", roots))
-    for group in ("loadcell_length", "loadcell_rate", "loadcell_vector"):
-        names += list(nm.sensor_group(group, roots))
-    if sc.actuators.torque == "wheel":
-        names.append(nm.SENSOR_WHEEL_TORQUE)
-    return list(dict.fromkeys(names))
-
-
-def check_sensor_names(sc: Any) -> None:
-    """ParameterError for every ``[sensors.NAME]`` that names no sensor of this spacecraft."""
-    allowed = sensor_names(sc)
-    problems = Problems()
-    for name, _ in sc.sensors.specs:
-        if name not in allowed:
-            groups = ", ".join(nm.SENSOR_GROUPS)
-            problems.add(ParameterError(f"sensors.{name}", "(table)", f"no such sensor or group; groups: {groups}"))
-    if sc.actuators.torque != "wheel" and any(n == "wheel_speed" for n, _ in sc.sensors.specs):
-        problems.add(ParameterError("sensors.wheel_speed", "(table)", 'needs a reaction wheel (torque = "wheel")'))
-    problems.raise_if_any()
+def unknown_sensor_names(specs: Any, allowed: list[str], groups: tuple[str, ...]) -> list[ParameterError]:
+    """A problem for every ``[sensors.NAME]`` of ``specs`` (name, figures) pairs that is not
+    in ``allowed`` (the kind's groups, then each sensor of this spacecraft)."""
+    return [
+        ParameterError(f"sensors.{name}", "(table)", f"no such sensor or group; groups: {', '.join(groups)}")
+        for name, _ in specs
+        if name not in allowed
+    ]
 
 
 def parameter_names(sc: Any) -> list[str]:

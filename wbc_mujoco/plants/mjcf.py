@@ -17,11 +17,19 @@ os.environ.setdefault("MUJOCO_GL", "disable")  # no display here; dm_control loo
 import mujoco  # noqa: E402
 from dm_control import mjcf  # noqa: E402
 
+from wbc_mujoco.actuators.thrusters import ThrusterSet  # noqa: E402
 from wbc_mujoco.config.checks import BUS_HALF_WIDTH_M, POINT_MASS_RADIUS_M  # noqa: E402
 from wbc_mujoco.config.simulation import SimulationParams  # noqa: E402
-from wbc_mujoco.plants.names import loadcell_length, loadcell_rate, loadcell_vector  # noqa: E402
+from wbc_mujoco.plants.names import (  # noqa: E402
+    loadcell_length,
+    loadcell_rate,
+    loadcell_vector,
+    thrust_sensor,
+    thruster_site,
+)
 
 __all__ = [
+    "add_thrusters",
     "BUS_HALF_DEPTH_M",
     "BUS_HALF_WIDTH_M",
     "MJ_INTEGRATORS",
@@ -47,6 +55,7 @@ XML_PRECISION_DIGITS: Final = 15  # round-trips the decimal parameters of the sc
 # Visual sizes only: geoms take no part in dynamics (no contacts, explicit inertials).
 BUS_HALF_DEPTH_M: Final = 0.04
 TENDON_WIDTH_M: Final = 0.004
+THRUSTER_SITE_SIZE_M: Final = 0.005  # drawing only
 # A point mass has no rotational inertia, but MuJoCo wants a positive one on every moving
 # body. Its bodies only slide, so this value never enters the dynamics.
 POINT_MASS_INERTIA_KGM2: Final = 1e-9
@@ -132,6 +141,39 @@ def add_load_cell(root: mjcf.RootElement, spring: str, site_a: str, site_b: str)
     root.sensor.add(
         "framepos", name=loadcell_vector(spring), objtype="site", objname=site_b, reftype="site", refname=site_a
     )
+
+
+def add_thrusters(root: mjcf.RootElement, bus: mjcf.Element, thrusters: ThrusterSet) -> None:
+    """Each thruster as a site actuator on the bus, with its thrust sensor.
+
+    MuJoCo 4's site transmission applies ``ctrl * gear[:3]`` as a force and ``ctrl *
+    gear[3:]`` as a torque, both in the site frame, at the site (a one-entry gear pushes
+    along the site's *x* axis; tests/plants/test_thrusters.py checks it). Each site keeps
+    the bus frame's orientation and ``gear = (u_x, u_y, u_z, 0, 0, 0)`` (u_z = 0 and the
+    nozzle at z = 0 for a planar bus's jet), so ``ctrl`` is the
+    thrust in newtons. No ctrlrange: the drive bounds the thrust (a thrust error may put
+    the true thrust above nominal). A thruster with a response time is a ``general``
+    actuator with ``dyntype="filter"``: its force is a state that follows ctrl with that
+    time constant, integrated by RK4 with the rest (local error (h/tau)^5 / 120). Not
+    ``filterexact``: MuJoCo 4.0.1 applies its exact update to the RK4-averaged rate, so
+    tau = 5 ms at h = 1 ms acts as about 5.6 ms (exact under Euler only).
+    """
+    for t in thrusters.thrusters:
+        position, direction = list(t.position_m), list(t.direction)
+        position, direction = position + [0.0] * (3 - len(position)), direction + [0.0] * (3 - len(direction))
+        site = bus.add("site", name=thruster_site(t.name), pos=position, size=[THRUSTER_SITE_SIZE_M])
+        lagged = t.response_time_s > 0
+        root.actuator.add(
+            "general",
+            name=t.name,
+            site=site,
+            gear=[*direction, 0.0, 0.0, 0.0],
+            ctrllimited="false",
+            gainprm=[1.0],
+            dyntype="filter" if lagged else "none",
+            dynprm=[t.response_time_s if lagged else 1.0],
+        )
+        root.sensor.add("actuatorfrc", name=thrust_sensor(t.name), actuator=t.name)
 
 
 def model_value(value: float) -> float:

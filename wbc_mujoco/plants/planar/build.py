@@ -12,7 +12,7 @@ Sensors (all at the bus; nothing measures the appendage beyond its root springs)
     {root spring}_rate      its rate of extension (damping part),
     {root spring}_vector    its far end in the attachment frame (line of action).
 
-Spacecraft-grade actuators (``[actuators]``, ``plants/planar/hardware.py``), only when a
+Spacecraft-grade actuators (``[actuators]``, ``plants/hardware.py``), only when a
 scenario asks for them, so the paper's models are unchanged:
     thr_*                   body-fixed thrusters: site actuators on the bus (``add_thrusters``)
                             with a thrust sensor each, ``thr_*_thrust``;
@@ -35,15 +35,15 @@ from wbc_mujoco.plants.mjcf import (
     add_load_cell,
     add_point_mass,
     add_spring,
+    add_thrusters,
     base_root,
 )
 from wbc_mujoco.plants.planar import naming as nm
 from wbc_mujoco.plants.planar.lattice import node_position, spacecraft_springs
 from wbc_mujoco.plants.planar.params import SpacecraftParams
 
-__all__ = ["add_reaction_wheel", "add_thrusters", "build_spacecraft", "thruster_set"]
+__all__ = ["add_reaction_wheel", "build_spacecraft", "thruster_set"]
 
-THRUSTER_SITE_SIZE_M = 0.005
 ROTOR_RADIUS_M = 0.035  # drawing only: the inertia is explicit
 ROTOR_RGBA = (0.8, 0.8, 0.2, 1.0)
 
@@ -58,36 +58,6 @@ def thruster_set(params: SpacecraftParams) -> ThrusterSet | None:
         return ThrusterSet(table.jets())
     half_width, half_height = params.bus.half_extent_m
     return corner_thrusters(half_width, half_height, table.max_thrust_n, table.response_time_s, table.isp_s)
-
-
-def add_thrusters(root: mjcf.RootElement, bus: mjcf.Element, thrusters: ThrusterSet) -> None:
-    """Each thruster as a site actuator on the bus, with its thrust sensor.
-
-    MuJoCo 4's site transmission applies ``ctrl * gear[:3]`` as a force and ``ctrl *
-    gear[3:]`` as a torque, both in the site frame, at the site (a one-entry gear pushes
-    along the site's *x* axis; tests/plants/test_thrusters.py checks it). Each site keeps
-    the bus frame's orientation and ``gear = (u_x, u_y, 0, 0, 0, 0)``, so ``ctrl`` is the
-    thrust in newtons. No ctrlrange: the drive bounds the thrust (a thrust error may put
-    the true thrust above nominal). A thruster with a response time is a ``general``
-    actuator with ``dyntype="filter"``: its force is a state that follows ctrl with that
-    time constant, integrated by RK4 with the rest (local error (h/tau)^5 / 120). Not
-    ``filterexact``: MuJoCo 4.0.1 applies its exact update to the RK4-averaged rate, so
-    tau = 5 ms at h = 1 ms acts as about 5.6 ms (exact under Euler only).
-    """
-    for t in thrusters.thrusters:
-        site = bus.add("site", name=nm.thruster_site(t.name), pos=[*t.position_m, 0.0], size=[THRUSTER_SITE_SIZE_M])
-        lagged = t.response_time_s > 0
-        root.actuator.add(
-            "general",
-            name=t.name,
-            site=site,
-            gear=[t.direction[0], t.direction[1], 0.0, 0.0, 0.0, 0.0],
-            ctrllimited="false",
-            gainprm=[1.0],
-            dyntype="filter" if lagged else "none",
-            dynprm=[t.response_time_s if lagged else 1.0],
-        )
-        root.sensor.add("actuatorfrc", name=nm.thrust_sensor(t.name), actuator=t.name)
 
 
 def add_reaction_wheel(root: mjcf.RootElement, bus: mjcf.Element, wheel: WheelParams) -> None:

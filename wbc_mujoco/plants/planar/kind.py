@@ -28,12 +28,12 @@ from wbc_mujoco.controllers.rigid_pd import RigidBody
 from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.plants.appendages.planar_sensors import MountedSensors, has_mounts
 from wbc_mujoco.plants.base import Channel, PlantKind
-from wbc_mujoco.plants.mjcf import compile_model, configure, sensor_slice
+from wbc_mujoco.plants.hardware import check_timing, sensor_noise_model
+from wbc_mujoco.plants.mjcf import compile_model, configure
 from wbc_mujoco.plants.planar import batch, drawing, table
 from wbc_mujoco.plants.planar import naming as nm
 from wbc_mujoco.plants.planar.build import build_spacecraft, thruster_set
 from wbc_mujoco.plants.planar.controllers import CONTROLLERS
-from wbc_mujoco.plants.planar.hardware import check_timing
 from wbc_mujoco.plants.planar.lattice import mass_names, tip_indices
 from wbc_mujoco.plants.planar.metrics import SpacecraftMetrics, spacecraft_metrics
 from wbc_mujoco.plants.planar.params import SpacecraftParams
@@ -42,7 +42,7 @@ from wbc_mujoco.plants.planar.rigid import rigid_body, rigid_motion
 from wbc_mujoco.plants.planar.sanity import planar_sanity
 from wbc_mujoco.plants.planar.sensors import SpacecraftSensors
 from wbc_mujoco.plants.planar.targets import rigid_target, tip_positions
-from wbc_mujoco.sensing.noise import SensorNoiseModel, SensorNoiseParams
+from wbc_mujoco.sensing.noise import SensorNoiseModel
 from wbc_mujoco.sim.trajectory import Trajectory
 
 __all__ = ["KIND", "PlanarSpacecraft"]
@@ -149,27 +149,14 @@ class PlanarSpacecraft(PlantKind):
         return bool(params.sensors.timed)
 
     def sensor_model(self, model: mujoco.MjModel, params: SpacecraftParams, period_s: float) -> SensorNoiseModel | None:
-        """The ``[sensors]`` imperfections on the named sensors, or None (perfect sensors).
-
-        A group's figures apply to each of its sensors, a sensor's own table overrides its
-        group's; white noise, bias and drift are scaled by ``noise_scale``."""
-        sensors = params.sensors
-        if not sensors.specs:
+        """The ``[sensors]`` imperfections on the named sensors, or None (perfect sensors)
+        (``plants/hardware.sensor_noise_model``)."""
+        if not params.sensors.specs:
             return None
         roots = SpacecraftSensors(model).root_springs
-        scale = sensors.noise_scale
-        per_sensor: dict[str, SensorNoiseParams] = {}
-        for name, spec in sorted(sensors.specs, key=lambda item: item[0] not in nm.SENSOR_GROUPS):
-            scaled = dataclasses.replace(
-                spec,
-                white_std=spec.white_std * scale,
-                bias=spec.bias * scale,
-                bias_walk_std_per_sqrt_s=spec.bias_walk_std_per_sqrt_s * scale,
-            )
-            members = nm.sensor_group(name, roots) if name in nm.SENSOR_GROUPS else (name,)
-            per_sensor.update(dict.fromkeys(members, scaled))
-        slices = {name: sensor_slice(model, name) for name in per_sensor}
-        return SensorNoiseModel(slices, per_sensor, period_s)
+        return sensor_noise_model(
+            model, params.sensors, nm.SENSOR_GROUPS, lambda g: nm.sensor_group(g, roots), period_s
+        )
 
     def truth(
         self, model: mujoco.MjModel, plant: Any, params: SpacecraftParams, masses: list[str] | None = None

@@ -15,7 +15,14 @@ import numpy as np
 from wbc_mujoco.analysis.body_metrics import POINTS, SpacecraftRunMetrics, effort
 from wbc_mujoco.analysis.metrics import fmt, move, point_metrics, residual, tracking_error
 from wbc_mujoco.analysis.settling import band_of, run_settling
-from wbc_mujoco.plants.planar.hardware_metrics import ThrusterMetrics, WheelMetrics, thruster_metrics, wheel_metrics
+from wbc_mujoco.plants.hardware_metrics import (
+    ThrusterMetrics,
+    WheelMetrics,
+    hardware_dict,
+    hardware_parts,
+    thruster_metrics,
+    wheel_metrics,
+)
 from wbc_mujoco.plants.planar.targets import rigid_target, tip_positions
 from wbc_mujoco.sim.trajectory import Trajectory
 
@@ -59,12 +66,7 @@ class SpacecraftMetrics(SpacecraftRunMetrics):
 
     def hardware(self) -> dict[str, dict[str, Any]]:
         """The thrusters' and the wheel's metrics, those the run has."""
-        out = {}
-        if self.thrusters is not None:
-            out["thrusters"] = self.thrusters.as_dict()
-        if self.wheel is not None:
-            out["wheel"] = self.wheel.as_dict()
-        return out
+        return hardware_dict(self.thrusters, self.wheel)
 
     def as_dict(self) -> dict[str, Any]:
         return super().as_dict() | self.hardware()
@@ -74,8 +76,7 @@ class SpacecraftMetrics(SpacecraftRunMetrics):
         return cls(
             **cls.common_fields(d),
             attitude=AttitudeMetrics(**d["attitude"]),
-            thrusters=ThrusterMetrics(**d["thrusters"]) if "thrusters" in d else None,
-            wheel=WheelMetrics(**d["wheel"]) if "wheel" in d else None,
+            **hardware_parts(d),
         )
 
     def lines(self) -> list[str]:

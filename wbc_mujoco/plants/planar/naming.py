@@ -15,7 +15,16 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Final, Literal
 
-from wbc_mujoco.plants.names import SENSOR_SYSTEM_COM, loadcell_length, loadcell_rate, loadcell_vector, sensor_applied
+from wbc_mujoco.plants import names
+from wbc_mujoco.plants.names import (
+    SENSOR_SYSTEM_COM,
+    loadcell_length,
+    loadcell_rate,
+    loadcell_vector,
+    sensor_applied,
+    thrust_sensor,
+    thruster_site,
+)
 
 __all__ = [
     "ACTUATORS",
@@ -96,17 +105,6 @@ SENSOR_WHEEL_TORQUE: Final = "wheel_torque"  # actuatorfrc: N m on the rotor (mi
 SENSOR_WHEEL_MOMENTUM: Final = "wheel_momentum"  # subtreeangmom of the rotor: absolute, N m s
 
 
-# --- thrusters (site actuators on the bus) -----------------------------------------------
-def thruster_site(thruster: str) -> str:
-    """Site of a thruster's nozzle on the bus (its force acts there)."""
-    return f"{thruster}_site"
-
-
-def thrust_sensor(thruster: str) -> str:
-    """actuatorfrc sensor of a thruster: its thrust in N (the valve's output)."""
-    return f"{thruster}_thrust"
-
-
 # --- groups of sensors a [sensors.NAME] table may name at once ------------------------------
 SENSOR_GROUPS: Final = (
     "bus_pos",
@@ -122,12 +120,7 @@ SENSOR_GROUPS: Final = (
 
 def sensor_group(group: str, root_springs: Sequence[str]) -> tuple[str, ...]:
     """The sensor names of a group (``SENSOR_GROUPS``), given the model's root springs."""
-    if group == "applied":
-        return tuple(sensor_applied(a) for a in ACTUATORS)
-    if group.startswith("loadcell_"):
-        name = {"loadcell_length": loadcell_length, "loadcell_rate": loadcell_rate, "loadcell_vector": loadcell_vector}
-        return tuple(name[group](s) for s in root_springs)
-    return (group,)
+    return names.sensor_group(group, ACTUATORS, root_springs)
 
 
 def attach_site(side: Side, row: Row) -> str:

@@ -26,7 +26,7 @@ from wbc_mujoco.config.checks import (
     check_spacing,
 )
 from wbc_mujoco.errors import ParameterError, Problems
-from wbc_mujoco.plants.planar.hardware import ActuatorsParams, SensorsParams
+from wbc_mujoco.plants.hardware import ActuatorsParams, SensorsParams, jet_dimension_problems
 from wbc_mujoco.plants.planar.naming import SIDES, Side
 
 __all__ = [
@@ -210,6 +210,9 @@ class SpacecraftParams:
             p.add(ParameterError("appendages", sides, "at most one appendage per side"))
         if not isinstance(self.actuators, ActuatorsParams):
             p.add(ParameterError("actuators", self.actuators, "must be an ActuatorsParams"))
+        elif problems := jet_dimension_problems(self.actuators, spatial=False):
+            for err in problems:
+                p.add(err)
         elif (wheel := self.actuators.wheel) is not None and isinstance(self.bus, BusParams):
             if wheel.mass_kg >= self.bus.mass_kg:
                 p.add(

@@ -21,9 +21,10 @@ from typing import Any
 
 from wbc_mujoco.config.schema import construct, fields, replace_within, table, unknown_keys
 from wbc_mujoco.errors import ParameterError, Problems
+from wbc_mujoco.plants import hardware_table
 from wbc_mujoco.plants.appendages.planar_panels import is_physical, physical_appendage
 from wbc_mujoco.plants.appendages.structures import parse_structure
-from wbc_mujoco.plants.planar import hardware_table
+from wbc_mujoco.plants.planar import naming as nm
 from wbc_mujoco.plants.planar.naming import SIDES
 from wbc_mujoco.plants.planar.params import AppendageParams, BusParams, SpacecraftParams
 
@@ -89,7 +90,7 @@ def parse_spacecraft(doc: dict[str, Any], extra: dict[str, Any] | None = None) -
         sc = dataclasses.replace(sc, actuators=actuators, sensors=sensors)
     except ParameterError as err:
         raise ParameterError.several([err]) from None
-    hardware_table.check_sensor_names(sc)
+    _check_sensor_names(sc)
     return sc
 
 
@@ -130,3 +131,28 @@ def with_parameters(sc: SpacecraftParams, values: dict[str, Any]) -> SpacecraftP
     new_bus = replace_within(sc.bus, bus, f"{TABLE}.bus")
     new_apps = tuple(replace_within(a, apps.get(a.side, {}), f"{TABLE}.appendages.{a.side}") for a in sc.appendages)
     return dataclasses.replace(sc, bus=new_bus, appendages=new_apps)
+
+
+def sensor_names(sc: SpacecraftParams) -> list[str]:
+    """Every name a ``[sensors.NAME]`` table may use: the groups, then each sensor the
+    spacecraft's reader and actuators offer."""
+    from wbc_mujoco.plants.planar.lattice import spacecraft_springs
+
+    roots = [s.name for s in spacecraft_springs(sc) if s.is_root]
+    names = [*nm.SENSOR_GROUPS, nm.SENSOR_BUS_POS, nm.SENSOR_BUS_THETA, nm.SENSOR_SYSTEM_COM]
+    names += list(nm.sensor_group("applied", roots))
+    for group in ("loadcell_length", "loadcell_rate", "loadcell_vector"):
+        names += list(nm.sensor_group(group, roots))
+    if sc.actuators.torque == "wheel":
+        names.append(nm.SENSOR_WHEEL_TORQUE)
+    return list(dict.fromkeys(names))
+
+
+def _check_sensor_names(sc: SpacecraftParams) -> None:
+    """ParameterError for every ``[sensors.NAME]`` that names no sensor of this spacecraft."""
+    problems = Problems()
+    for err in hardware_table.unknown_sensor_names(sc.sensors.specs, sensor_names(sc), nm.SENSOR_GROUPS):
+        problems.add(err)
+    if sc.actuators.torque != "wheel" and any(n == "wheel_speed" for n, _ in sc.sensors.specs):
+        problems.add(ParameterError("sensors.wheel_speed", "(table)", 'needs a reaction wheel (torque = "wheel")'))
+    problems.raise_if_any()

@@ -10,6 +10,10 @@ selects a force along a *world* axis (force_x/y/z) or a torque about a world axi
 (torque_x/y/z), applied at the bus centre whatever the attitude. (A motor on the free joint
 itself would give world-axis forces but bus-axis torques.)
 
+Thrusters (``[actuators] forces = torque = "thrusters"``): twelve box jets (or the explicit
+set) as site actuators on the bus (``plants/mjcf.add_thrusters``), each with its thrust
+sensor; the six motors stay, at zero command, so the model's sensors are the same.
+
 Sensors (all at the bus; nothing measures the panels beyond their root springs):
     bus_pos, bus_quat          framepos / framequat of the bus centre (world frame).
     applied_{actuator}         actuatorfrc of each motor.
@@ -26,6 +30,7 @@ from typing import Final
 
 from dm_control import mjcf
 
+from wbc_mujoco.actuators.thrusters import ThrusterSet, box_thrusters
 from wbc_mujoco.plants.mjcf import (
     BUS_HALF_DEPTH_M,
     BUS_HALF_WIDTH_M,
@@ -33,6 +38,7 @@ from wbc_mujoco.plants.mjcf import (
     RGBA,
     add_load_cell,
     add_spring,
+    add_thrusters,
     base_root,
 )
 from wbc_mujoco.plants.spacecraft6 import naming as nm
@@ -45,7 +51,7 @@ from wbc_mujoco.plants.spacecraft6.lattice import (
 )
 from wbc_mujoco.plants.spacecraft6.params import Spacecraft6Params
 
-__all__ = ["ACTUATOR_GEARS", "RGBA6", "build_spacecraft6"]
+__all__ = ["ACTUATOR_GEARS", "RGBA6", "bus_half_size_m", "build_spacecraft6", "thruster_set6"]
 
 # Visual only: geoms take no part in dynamics (no contacts, explicit inertials).
 RGBA6: Final = {**RGBA, "node": RGBA["mass"], "wx": (0.60, 0.40, 0.80, 1.0), "wy": (0.60, 0.60, 0.60, 1.0)}
@@ -53,7 +59,24 @@ RGBA6: Final = {**RGBA, "node": RGBA["mass"], "wx": (0.60, 0.40, 0.80, 1.0), "wy
 ACTUATOR_GEARS: Final = tuple(tuple(1.0 if i == k else 0.0 for i in range(6)) for k in range(6))
 
 
-def _add_bus(root: mjcf.RootElement, params: Spacecraft6Params) -> None:
+def bus_half_size_m(params: Spacecraft6Params) -> tuple[float, float, float]:
+    """Half-sizes (x, y, z) of the bus box the build draws and the default jets sit on [m]."""
+    bus = params.bus
+    return (bus.attach_offset_x_m + BUS_HALF_WIDTH_M, bus.bar_height_m / 2.0, BUS_HALF_DEPTH_M)
+
+
+def thruster_set6(params: Spacecraft6Params) -> ThrusterSet | None:
+    """The spacecraft's thrusters: the explicit set, or twelve on the faces of the bus box
+    (``actuators/thrusters.box_thrusters``); None when it has none."""
+    table = params.actuators.thrusters
+    if not params.actuators.uses_thrusters or table is None:
+        return None
+    if table.set:
+        return ThrusterSet(table.jets())
+    return box_thrusters(bus_half_size_m(params), table.max_thrust_n, table.response_time_s, table.isp_s)
+
+
+def _add_bus(root: mjcf.RootElement, params: Spacecraft6Params) -> mjcf.Element:
     bus_params = params.bus
     bus = root.worldbody.add("body", name=nm.BUS_BODY, pos=[0, 0, 0])
     bus.add("freejoint", name=nm.BUS_JOINT)
@@ -64,7 +87,7 @@ def _add_bus(root: mjcf.RootElement, params: Spacecraft6Params) -> None:
         mass=bus_params.mass_kg,
         fullinertia=[i[0, 0], i[1, 1], i[2, 2], i[0, 1], i[0, 2], i[1, 2]],
     )
-    size = [bus_params.attach_offset_x_m + BUS_HALF_WIDTH_M, bus_params.bar_height_m / 2.0, BUS_HALF_DEPTH_M]
+    size = list(bus_half_size_m(params))
     bus.add("geom", name="bus_geom", type="box", size=size, contype=0, conaffinity=0, rgba=RGBA6["bus"])
     bus.add("site", name=nm.BUS_CENTRE_SITE, pos=[0, 0, 0])
     for panel in params.panels:
@@ -72,6 +95,7 @@ def _add_bus(root: mjcf.RootElement, params: Spacecraft6Params) -> None:
             for layer in nm.LAYERS:
                 pos = site_position(params, (panel.side, 0, row, layer))
                 bus.add("site", name=nm.attach_site(panel.side, row, layer), pos=list(pos))
+    return bus
 
 
 def _add_nodes(root: mjcf.RootElement, params: Spacecraft6Params) -> None:
@@ -117,13 +141,16 @@ def build_spacecraft6(params: Spacecraft6Params) -> mjcf.RootElement:
     """The MJCF of a 6-DOF spacecraft: bus, panels, world-axis actuators, bus-side sensors."""
     root = base_root(params.name)
     root.worldbody.add("site", name=nm.WORLD_SITE, pos=[0, 0, 0])
-    _add_bus(root, params)
+    bus = _add_bus(root, params)
     _add_nodes(root, params)
     springs = spacecraft_springs(params)
     for spring in springs:
         _add_spring(root, spring)
     for actuator, gear in zip(nm.ACTUATORS, ACTUATOR_GEARS, strict=True):
         root.actuator.add("motor", name=actuator, site=nm.BUS_CENTRE_SITE, refsite=nm.WORLD_SITE, gear=list(gear))
+    thrusters = thruster_set6(params)
+    if thrusters is not None:
+        add_thrusters(root, bus, thrusters)
 
     sensor = root.sensor
     sensor.add("framepos", name=nm.SENSOR_BUS_POS, objtype="site", objname=nm.BUS_CENTRE_SITE)

@@ -3,8 +3,10 @@
 A bus on a free joint with a full inertia tensor, and double-layer panels whose nodes are
 rigid dumbbells on free joints, joined by spatial-tendon springs (``params``, ``lattice``);
 sensing at the bus only (pose with the attitude quaternion, applied force and torque, load
-cells on the root springs giving f0 and M0 as 3-vectors); ideal force/torque motors acting
-along and about world axes at the bus centre. Its coordinates are x, y, z and the rotation
+cells on the root springs giving f0 and M0 as 3-vectors, each with the ``[sensors]``
+imperfections a scenario gives); ideal force/torque motors acting along and about world
+axes at the bus centre, saturated motors, or twelve or more body-fixed thrusters with their
+modulation (``[actuators]``, as in the plane). Its coordinates are x, y, z and the rotation
 vector rx, ry, rz of the attitude (world axes), which are also the reference's and the
 command's (force along, torque about, world x, y, z).
 """
@@ -18,24 +20,34 @@ import mujoco
 import numpy as np
 from dm_control import mjcf
 
+from wbc_mujoco.actuators.base import ActuatorModel
 from wbc_mujoco.actuators.motors import IdealMotors
+from wbc_mujoco.actuators.saturation import SaturatedMotors
+from wbc_mujoco.actuators.thruster_drive import ThrusterDrive
 from wbc_mujoco.config.simulation import SimulationParams
 from wbc_mujoco.controllers.linear import PoseLayout
 from wbc_mujoco.controllers.rigid_pd import RigidBody
 from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.plants.base import Channel, PlantKind
+from wbc_mujoco.plants.hardware import check_timing, sensor_noise_model
 from wbc_mujoco.plants.mjcf import compile_model, configure
 from wbc_mujoco.plants.spacecraft6 import batch, drawing, table
-from wbc_mujoco.plants.spacecraft6.build import build_spacecraft6
+from wbc_mujoco.plants.spacecraft6 import naming as nm
+from wbc_mujoco.plants.spacecraft6.build import build_spacecraft6, thruster_set6
 from wbc_mujoco.plants.spacecraft6.controllers import CONTROLLERS
 from wbc_mujoco.plants.spacecraft6.metrics import Spacecraft6Metrics, spacecraft6_metrics
 from wbc_mujoco.plants.spacecraft6.params import Spacecraft6Params
 from wbc_mujoco.plants.spacecraft6.sensors import Spacecraft6Sensors
+from wbc_mujoco.plants.spacecraft6.table import EXTRA_TABLES
 from wbc_mujoco.plants.spacecraft6.targets import target_qpos
 from wbc_mujoco.plants.spacecraft6.truth import node_names, spacecraft6_truth, tip_nodes
+from wbc_mujoco.sensing.noise import SensorNoiseModel
 from wbc_mujoco.sim.trajectory import Trajectory
 
 __all__ = ["KIND", "Spacecraft6"]
+
+FORCE_COLUMNS: Final = (0, 1, 2)  # the command's force along world x, y, z ...
+TORQUE_COLUMNS: Final = (3, 4, 5)  # ... and its torque about them
 
 
 class Spacecraft6(PlantKind):
@@ -48,12 +60,32 @@ class Spacecraft6(PlantKind):
     controllers: Final = CONTROLLERS
     layout: Final = PoseLayout()
     drawing: Final = "spatial"
+    extra_tables: Final = EXTRA_TABLES  # [actuators], [sensors] (plants/hardware_table.py)
 
-    def parse(self, doc: dict[str, Any]) -> Spacecraft6Params:
-        return table.parse_spacecraft6(doc)
+    def parse(self, doc: dict[str, Any], extra: dict[str, Any] | None = None) -> Spacecraft6Params:
+        return table.parse_spacecraft6(doc, extra)
 
     def check(self, params: Spacecraft6Params, controller: Any) -> list[ParameterError]:
         return []
+
+    def check_simulation(self, params: Spacecraft6Params, sim: SimulationParams) -> list[ParameterError]:
+        """Rules that join the hardware and the [simulation] table (the control period)."""
+        return check_timing(params.actuators, params.sensors, sim.control_period_s)
+
+    def sensors_timed(self, params: Spacecraft6Params) -> bool:
+        return bool(params.sensors.timed)
+
+    def sensor_model(
+        self, model: mujoco.MjModel, params: Spacecraft6Params, period_s: float
+    ) -> SensorNoiseModel | None:
+        """The ``[sensors]`` imperfections on the named sensors, or None (perfect sensors).
+        Noise on ``bus_quat`` is what a star tracker reports: the reader renormalises it."""
+        if not params.sensors.specs:
+            return None
+        roots = Spacecraft6Sensors(model).root_springs
+        return sensor_noise_model(
+            model, params.sensors, nm.SENSOR_GROUPS, lambda g: nm.sensor_group(g, roots), period_s
+        )
 
     def parameter_names(self, params: Spacecraft6Params) -> list[str]:
         return table.parameter_names(params)
@@ -76,8 +108,31 @@ class Spacecraft6(PlantKind):
     def reader(self, model: mujoco.MjModel) -> Spacecraft6Sensors:
         return Spacecraft6Sensors(model)
 
-    def actuator(self, params: Spacecraft6Params) -> IdealMotors:
-        return IdealMotors()
+    def actuator(self, params: Spacecraft6Params) -> ActuatorModel:
+        """The scenario's actuators (``[actuators]``): the ideal motors by default, else
+        saturated motors or the body-fixed thrusters (``actuators/thruster_drive.py``)."""
+        a = params.actuators
+        if a.ideal:
+            return IdealMotors()
+        if a.forces == "motors":
+            assert a.saturation is not None
+            return SaturatedMotors(a.saturation, FORCE_COLUMNS, TORQUE_COLUMNS)
+        t = a.thrusters
+        assert t is not None
+        return ThrusterDrive(
+            thruster_set6(params),  # type: ignore[arg-type]
+            t.modulator(),
+            t.knowledge,
+            t.thrust_error_bias,
+            t.thrust_error_std,
+            priority=t.priority,
+        )
+
+    def analysis_actuator(self, params: Spacecraft6Params) -> ActuatorModel:
+        """The actuators as the linear analysis sees them at the target, where nothing
+        saturates: unlimited motors for what the thrusters or limited motors give (PWM as
+        its period average, the nominal thrust)."""
+        return IdealMotors() if params.actuators.ideal else IdealMotors(FORCE_COLUMNS + TORQUE_COLUMNS)
 
     def truth(
         self, model: mujoco.MjModel, plant: Any, params: Spacecraft6Params, masses: list[str] | None = None
@@ -86,12 +141,19 @@ class Spacecraft6(PlantKind):
         return spacecraft6_truth(model, params, plant.bind, masses)
 
     def meta(self, params: Spacecraft6Params, masses: list[str] | None = None) -> dict[str, Any]:
-        return {
+        out = {
             "kind": self.name,
             "model": params.name,
             "node_names": node_names(params) if masses is None else masses,
             "tips": tip_nodes(params),
         }
+        thrusters = thruster_set6(params)
+        if thrusters is not None:
+            out["thrusters"] = [
+                {"name": t.name, "position_m": list(t.position_m), "direction": list(t.direction), "isp_s": t.isp_s}
+                for t in thrusters.thrusters
+            ]
+        return out
 
     def target_qpos(self, model: mujoco.MjModel, params: Spacecraft6Params, final: np.ndarray) -> np.ndarray:
         """The spacecraft moved rigidly by the final reference (rotation about the bus centre)."""

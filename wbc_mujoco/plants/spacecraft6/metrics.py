@@ -23,6 +23,13 @@ from wbc_mujoco.analysis.body_metrics import POINTS, SpacecraftRunMetrics, effor
 from wbc_mujoco.analysis.metrics import fmt, move, point_metrics, residual, tracking_error
 from wbc_mujoco.analysis.settling import band_of, run_settling, settling_time
 from wbc_mujoco.controllers.so3 import attitude_error_world, quat_exp
+from wbc_mujoco.plants.hardware_metrics import (
+    ThrusterMetrics,
+    WheelMetrics,
+    hardware_dict,
+    hardware_parts,
+    thruster_metrics,
+)
 from wbc_mujoco.plants.spacecraft6.targets import rigid_target
 from wbc_mujoco.sim.trajectory import Trajectory
 
@@ -71,24 +78,35 @@ class Attitude6Metrics:
 class Spacecraft6Metrics(SpacecraftRunMetrics):
     """Everything ``wbc-mujoco run`` reports of a six-DOF spacecraft run: the common part
     (``analysis/body_metrics.py``; points in 3-D, the force |f_c| and torque |M_c| of the
-    3-vectors) and its attitude on SO(3) (``Attitude6Metrics``)."""
+    3-vectors), its attitude on SO(3) (``Attitude6Metrics``) and what its thrusters did
+    (None without thrusters; then absent from the JSON)."""
 
     attitude: Attitude6Metrics
+    thrusters: ThrusterMetrics | None = None
+    wheel: WheelMetrics | None = None
+
+    def hardware(self) -> dict[str, dict[str, Any]]:
+        """The thrusters' metrics, where the run has them."""
+        return hardware_dict(self.thrusters, self.wheel)
+
+    def as_dict(self) -> dict[str, Any]:
+        return super().as_dict() | self.hardware()
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> Spacecraft6Metrics:
-        return cls(**cls.common_fields(d), attitude=Attitude6Metrics.from_dict(d["attitude"]))
+        return cls(**cls.common_fields(d), attitude=Attitude6Metrics.from_dict(d["attitude"]), **hardware_parts(d))
 
     def lines(self) -> list[str]:
         """The text table of ``wbc-mujoco run``."""
         a = self.attitude
         axis = "-" if a.final_error_axis is None else "(" + ", ".join(f"{c:+.3f}" for c in a.final_error_axis) + ")"
-        return self.table(
+        rows = self.table(
             f"  {'attitude':<10} {fmt(a.final_error_rad, 1e3, 3, 'mrad'):>12}"
             f" {fmt(a.settling_time_s, 1, 3, 's') if a.overshoot_pct is not None else '-':>12}"
             f" {fmt(a.overshoot_pct, 1, 2, '%'):>10} {fmt(a.residual_rad, 1e3, 4, 'mrad'):>12}"
             f"   about axis {axis}; peak angle to the reference {fmt(a.peak_deviation_rad, 1e3, 3, 'mrad')}"
         )
+        return [*rows, *(part.line() for part in (self.thrusters, self.wheel) if part is not None)]
 
 
 def attitude_metrics(traj: Trajectory) -> Attitude6Metrics:
@@ -138,4 +156,5 @@ def spacecraft6_metrics(traj: Trajectory) -> Spacecraft6Metrics:
         energy_final_j=float(traj.truth["energy_j"][-1]),
         tracking=tracking_error(t, bus, traj.reference[:, :3]),
         settling=run_settling(times, band_m=band_m, band_rad=band_of([slew]) if slews else None, time_s=t),
+        thrusters=thruster_metrics(traj),
     )

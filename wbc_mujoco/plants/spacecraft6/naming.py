@@ -15,8 +15,10 @@ The lattice of each panel is the paper's (Fig. 8) twice, one copy per layer:
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Final, Literal
 
+from wbc_mujoco.plants import names
 from wbc_mujoco.plants.names import SENSOR_SYSTEM_COM, loadcell_length, loadcell_rate, loadcell_vector, sensor_applied
 
 __all__ = [
@@ -30,6 +32,7 @@ __all__ = [
     "ROWS",
     "SENSOR_BUS_POS",
     "SENSOR_BUS_QUAT",
+    "SENSOR_GROUPS",
     "SENSOR_SYSTEM_COM",
     "SIDES",
     "WORLD_SITE",
@@ -45,6 +48,7 @@ __all__ = [
     "node_joint",
     "node_site",
     "other_layer",
+    "sensor_group",
     "sensor_applied",
     "spring_diagonal",
     "spring_horizontal",
@@ -73,7 +77,23 @@ WORLD_SITE: Final = "world_frame"  # refsite of the actuators: their gear is in 
 ACTUATORS: Final[tuple[str, ...]] = tuple(f"force_{a}" for a in AXES) + tuple(f"torque_{a}" for a in AXES)
 
 SENSOR_BUS_POS: Final = "bus_pos"
-SENSOR_BUS_QUAT: Final = "bus_quat"
+SENSOR_BUS_QUAT: Final = "bus_quat"  # the attitude as a star tracker gives it (wxyz; renormalised)
+
+# groups of sensors a [sensors.NAME] table may name at once
+SENSOR_GROUPS: Final = (
+    "bus_pos",
+    "bus_quat",
+    "applied",
+    "system_com",
+    "loadcell_length",
+    "loadcell_rate",
+    "loadcell_vector",
+)
+
+
+def sensor_group(group: str, root_springs: Sequence[str]) -> tuple[str, ...]:
+    """The sensor names of a group (``SENSOR_GROUPS``), given the model's root springs."""
+    return names.sensor_group(group, ACTUATORS, root_springs)
 
 
 def other_layer(layer: Layer) -> Layer:

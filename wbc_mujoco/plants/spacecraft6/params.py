@@ -36,6 +36,7 @@ from wbc_mujoco.config.checks import (
     check_spacing,
 )
 from wbc_mujoco.errors import ParameterError, Problems
+from wbc_mujoco.plants.hardware import ActuatorsParams, SensorsParams, jet_dimension_problems
 from wbc_mujoco.plants.planar.params import (
     TABLE1_BUS_MASS_KG,
     TABLE1_GAP_M,
@@ -212,11 +213,17 @@ class Spacecraft6Params:
         name: model name (the file ``models/{name}.xml``).
         bus: the rigid bus.
         panels: the panels, at most one per side (stored left first).
+        actuators: what moves the bus (``[actuators]``; default: ideal world-axis motors):
+            saturated motors, or twelve or more body-fixed thrusters (``forces = torque =
+            "thrusters"``). A reaction-wheel set is not modelled for this kind yet.
+        sensors: the sensors' imperfections (``[sensors]``; default: perfect sensors).
     """
 
     name: str = "table1_6dof"
     bus: Bus6Params = field(default_factory=Bus6Params)
     panels: tuple[Panel6Params, ...] = field(default_factory=_table1_panels)
+    actuators: ActuatorsParams = field(default_factory=ActuatorsParams)
+    sensors: SensorsParams = field(default_factory=SensorsParams)
 
     def __post_init__(self) -> None:
         p = Problems()
@@ -229,6 +236,21 @@ class Spacecraft6Params:
         sides = [a.side for a in self.panels]
         if len(set(sides)) != len(sides):
             p.add(ParameterError("panels", sides, "at most one panel per side"))
+        if not isinstance(self.actuators, ActuatorsParams):
+            p.add(ParameterError("actuators", self.actuators, "must be an ActuatorsParams"))
+        else:
+            if self.actuators.torque == "wheel":
+                p.add(
+                    ParameterError(
+                        "actuators.torque",
+                        "wheel",
+                        'a reaction-wheel set is not modelled for kind = "spacecraft6" yet: "motors" or "thrusters"',
+                    )
+                )
+            for err in jet_dimension_problems(self.actuators, spatial=True):
+                p.add(err)
+        if not isinstance(self.sensors, SensorsParams):
+            p.add(ParameterError("sensors", self.sensors, "must be a SensorsParams"))
         if not p:
             for i, panel in enumerate(self.panels):  # the root bay may be longer than the others
                 sub = Problems()

@@ -13,7 +13,8 @@ model constants, read once. MuJoCo is only touched through the model object's ac
 The observation (``sensing.Observation``, every vector in world axes):
     position              (B, 6) bus centre x, y, z [m], then the rotation vector of the
                           sensed attitude [rad] (angle in [0, pi]);
-    attitude              (B, 4) the sensed quaternion, wxyz;
+    attitude              (B, 4) the sensed quaternion, wxyz (renormalised where the
+                          ``[sensors.bus_quat]`` noise took it off the unit sphere);
     applied               (B, 6) force [N] and torque [N m] applied over the last period;
     interface             (B, 6) f0 [N] and M0 about the system mass centre [N m];
     interface_moment_bus  (B, 3) M0 about the bus centre [N m];
@@ -31,7 +32,9 @@ from wbc_mujoco.plants.mjcf import sensor_slice
 from wbc_mujoco.plants.spacecraft6 import naming as nm
 from wbc_mujoco.sensing.observation import Observation
 
-__all__ = ["Spacecraft6Sensors"]
+__all__ = ["QUAT_UNIT_TOLERANCE", "Spacecraft6Sensors"]
+
+QUAT_UNIT_TOLERANCE = 1e-12  # MuJoCo's framequat is unit to ~1e-16; a noisy one is renormalised
 
 
 def _root_springs(model: mujoco.MjModel) -> list[tuple[str, str]]:
@@ -104,6 +107,9 @@ class Spacecraft6Sensors(Reader):
         # the same whatever the batch size (a matmul's blocking depends on it)
         local = np.einsum("bk,kj->bj", forces.reshape(len(forces), -1), self._resultant)
         quaternion = sensordata[:, self._quat]
+        norm = np.linalg.norm(quaternion, axis=1, keepdims=True)
+        if (np.abs(norm - 1.0) > QUAT_UNIT_TOLERANCE).any():  # a star tracker's noisy reading
+            quaternion = quaternion / norm
         position = sensordata[:, self._pos]
         com = sensordata[:, self._com]
         force, moment = quat_rotate(quaternion[:, None, :], local.reshape(-1, 2, 3)).transpose(1, 0, 2)
