@@ -63,7 +63,7 @@ def test_each_kind_flies_with_its_own_hardware_and_every_controller(rows: tuple[
     for actuators in ("motors", "saturated", "thrusters", "wheel"):
         for sensors in ("perfect", "noisy", "attitude"):
             assert ("spacecraft", actuators, sensors, "force_wbc") in flown
-    for actuators in ("motors", "saturated", "thrusters"):  # six-DOF hardware and sensor models
+    for actuators in ("motors", "saturated", "thrusters", "wheel"):  # six-DOF hardware and sensor models
         for sensors in ("perfect", "noisy", "star_tracker"):
             assert ("spacecraft6", actuators, sensors, "force_wbc") in flown
 

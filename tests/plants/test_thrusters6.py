@@ -195,7 +195,6 @@ def test_default_set_sits_on_the_bus_box_and_model_has_the_jets():
 @pytest.mark.parametrize(
     ("actuators", "field", "allowed"),
     [
-        ({"forces": "thrusters", "torque": "wheel"}, "actuators.torque", "reaction-wheel set is not modelled"),
         ({"forces": "thrusters", "torque": "motors"}, "actuators.torque", '"thrusters" or "wheel"'),
         (
             {

@@ -17,7 +17,7 @@ bound needs: a rigid body moved by bang-bang force along a line can use at most 
 
 from __future__ import annotations
 
-from typing import Any, Final
+from typing import Any
 
 import numpy as np
 
@@ -25,10 +25,9 @@ from wbc_mujoco.actuators.composite import ForcesAndTorque
 from wbc_mujoco.actuators.saturation import SaturatedMotors
 from wbc_mujoco.actuators.thruster_drive import ThrusterDrive
 from wbc_mujoco.actuators.wheel import WheelActuator
+from wbc_mujoco.actuators.wheel_set import WheelSetActuator
 
 __all__ = ["capability"]
-
-_TORQUE: Final = 2  # the planar command's M_z column
 
 
 def _smaller(*values: float | None) -> float | None:
@@ -72,11 +71,16 @@ def capability(model: Any, direction: np.ndarray) -> float | None:
         return _saturated(model, d)
     if isinstance(model, ForcesAndTorque):
         force, torque = d.copy(), np.zeros_like(d)
-        force[_TORQUE], torque[_TORQUE] = 0.0, d[_TORQUE]
+        columns = list(model.torque.torque_columns)
+        force[columns], torque[columns] = 0.0, d[columns]
         return _smaller(
             capability(model.forces, force) if force.any() else None,
             capability(model.torque, torque) if torque.any() else None,
         )
     if isinstance(model, WheelActuator) and d[model.column]:
         return model.params.max_torque_nm / abs(float(d[model.column]))
+    if isinstance(model, WheelSetActuator) and np.any(d[list(model.torque_columns)]):
+        # bus frame = world frame for a capability; the torque pseudo-inverse's largest wheel share
+        tau = np.abs(model.pinv @ d[list(model.torque_columns)]).max()
+        return model.params.max_torque_nm / float(tau)
     return None

@@ -72,5 +72,5 @@ class ForcesAndTorque:
         if forces is None:
             return None
         out = np.array(forces, copy=True)
-        out[:, 2] += self.torque.bus_torque()
+        out[:, list(self.torque.torque_columns)] += self.torque.bus_torque()
         return out

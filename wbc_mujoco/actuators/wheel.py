@@ -31,38 +31,53 @@ from typing import TYPE_CHECKING, Final
 
 import numpy as np
 
-from wbc_mujoco.config.checks import check_positive
+from wbc_mujoco.config.checks import check_at_most, check_choice, check_positive
 from wbc_mujoco.errors import Problems, UsageError
 from wbc_mujoco.sensing.observation import Observation
 
 if TYPE_CHECKING:
     from wbc_mujoco.sim.plant import Plant
 
-__all__ = ["RPM_TO_RAD_PER_S", "WheelActuator", "WheelParams"]
+__all__ = ["LAYOUTS", "PYRAMID_CANT_DEG", "RPM_TO_RAD_PER_S", "WheelActuator", "WheelParams"]
 
 RPM_TO_RAD_PER_S: Final = 2 * math.pi / 60
 
 
+LAYOUTS: Final = ("pyramid", "orthogonal")  # a six-DOF bus's wheel sets (actuators/wheel_set.py)
+PYRAMID_CANT_DEG: Final = math.degrees(math.acos(1.0 / math.sqrt(3.0)))  # 54.7356: equal capacity on x, y, z
+
+
 @dataclass(frozen=True)
 class WheelParams:
-    """One reaction wheel about the bus z axis (the ``[actuators.wheel]`` table).
+    """A reaction wheel (the ``[actuators.wheel]`` table): one about the bus z axis of a
+    planar bus, or each wheel of a six-DOF bus's set.
 
     Attributes:
         inertia_kgm2: rotor inertia about its spin axis I_w.
         mass_kg: rotor mass; part of the bus mass m0 (the bus body keeps m0 - mass_kg).
         max_torque_nm: motor torque limit.
         max_speed_rad_per_s: speed limit relative to the bus.
+        layout: a six-DOF bus's set: ``pyramid`` (four wheels, the default) or
+            ``orthogonal`` (three, along the bus axes); None on a planar bus (one wheel).
+        cant_angle_deg: the pyramid's spin axes from the bus z axis [deg]; None: 54.74,
+            arccos(1 / sqrt 3), the equal-capacity pyramid.
     """
 
     inertia_kgm2: float = 1.364e-3
     mass_kg: float = 0.9
     max_torque_nm: float = 0.1
     max_speed_rad_per_s: float = 7000 * RPM_TO_RAD_PER_S
+    layout: str | None = None
+    cant_angle_deg: float | None = None
 
     def __post_init__(self) -> None:
         p = Problems()
         for name in ("inertia_kgm2", "mass_kg", "max_torque_nm", "max_speed_rad_per_s"):
             p.check(check_positive, name, getattr(self, name))
+        if self.layout is not None:
+            p.check(check_choice, "layout", self.layout, LAYOUTS)
+        if self.cant_angle_deg is not None and p.check(check_positive, "cant_angle_deg", self.cant_angle_deg):
+            p.check(check_at_most, "cant_angle_deg", self.cant_angle_deg, 85.0)
         p.raise_if_any()
 
     @property
@@ -86,6 +101,7 @@ class WheelActuator:
 
     def __init__(self, params: WheelParams, motor: str, joint: str, bus_joint: str, column: int = 2) -> None:
         self.params, self.motor, self.joint, self.bus_joint, self.column = params, motor, joint, bus_joint, column
+        self.torque_columns = (column,)  # the command entries bus_torque() gives
         self._ctrl: np.ndarray | None = None
 
     def bind(self, plant: Plant) -> None:
@@ -141,5 +157,5 @@ class WheelActuator:
         return None  # the reader takes the bus torque from the motor's actuatorfrc sensor
 
     def bus_torque(self) -> np.ndarray:
-        """(B,) the torque on the bus over the last period [N m] (minus the motor's)."""
-        return -self.torque
+        """(B, 1) the torque on the bus over the last period [N m] (minus the motor's)."""
+        return -self.torque[:, None]

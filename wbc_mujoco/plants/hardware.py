@@ -1,14 +1,15 @@
-"""The spacecraft-grade actuators and sensors of a planar spacecraft: the ``[actuators]``
-and ``[sensors]`` tables as frozen, validated dataclasses. Everything is off by default
+"""The spacecraft-grade actuators and sensors of a spacecraft (planar or six-DOF): the
+``[actuators]`` and ``[sensors]`` tables as frozen, validated dataclasses. Everything is off by default
 (the paper's ideal motors and perfect sensors), so every paper scenario stays as it is.
 
     [actuators]              forces = "motors" | "thrusters"; torque = "motors" | "thrusters" | "wheel"
     [actuators.saturation]   limits of the ideal motors (actuators/saturation.py)
     [actuators.thrusters]    the thruster set, its modulation, knowledge and thrust errors
     [[actuators.thrusters.set]]  an explicit set (default: eight at the bus corners)
-    [actuators.wheel]        a reaction wheel (actuators/wheel.py)
+    [actuators.wheel]        a reaction wheel (actuators/wheel.py); on a six-DOF bus each
+                             wheel of the set (actuators/wheel_set.py)
     [sensors]                noise_scale; [sensors.NAME] per sensor or sensor group
-                             (plants/planar/naming.py SENSOR_GROUPS), sensing/noise.py fields
+                             (each kind's naming.py SENSOR_GROUPS), sensing/noise.py fields
 """
 
 from __future__ import annotations

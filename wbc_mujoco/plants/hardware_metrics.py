@@ -46,12 +46,13 @@ class ThrusterMetrics:
 
 @dataclass(frozen=True)
 class WheelMetrics:
-    """What the reaction wheel did over the run.
+    """What the reaction wheel (or a six-DOF bus's set) did over the run.
 
     Attributes:
-        speed_peak_rad_s: largest |speed| relative to the bus [rad/s].
-        momentum_final_nms: the rotor's absolute spin momentum at the end [N m s].
-        saturated_s: time the motor could not give the torque asked (torque or speed limit) [s].
+        speed_peak_rad_s: largest |speed| relative to the bus [rad/s] (of any wheel).
+        momentum_final_nms: the rotor's absolute spin momentum at the end [N m s]; of a set,
+            the most loaded wheel's (the largest in magnitude, with its sign).
+        saturated_s: time the motors could not give the torque asked (torque or speed limit) [s].
     """
 
     speed_peak_rad_s: float
@@ -85,13 +86,19 @@ def thruster_metrics(traj: Trajectory) -> ThrusterMetrics | None:
     )
 
 
+def _most_loaded(momentum: np.ndarray) -> float:
+    """The one wheel's momentum, or a set's largest in magnitude (with its sign)."""
+    flat = momentum.reshape(-1)
+    return float(flat[int(np.argmax(np.abs(flat)))])
+
+
 def wheel_metrics(traj: Trajectory) -> WheelMetrics | None:
     """The wheel's metrics, or None for a run without a wheel."""
     if "wheel_speed_rad_s" not in traj.truth:
         return None
     return WheelMetrics(
         speed_peak_rad_s=float(np.abs(traj.truth["wheel_speed_rad_s"]).max()),
-        momentum_final_nms=float(traj.truth["wheel_momentum_nms"][-1]),
+        momentum_final_nms=_most_loaded(np.asarray(traj.truth["wheel_momentum_nms"][-1], dtype=float)),
         saturated_s=float(traj.truth["wheel_limited"][1:].sum() * traj.period_s),
     )
 

@@ -214,6 +214,15 @@ class SpacecraftParams:
             for err in problems:
                 p.add(err)
         elif (wheel := self.actuators.wheel) is not None and isinstance(self.bus, BusParams):
+            for name in ("layout", "cant_angle_deg"):
+                if getattr(wheel, name) is not None:
+                    p.add(
+                        ParameterError(
+                            f"actuators.wheel.{name}",
+                            getattr(wheel, name),
+                            "a planar bus has one wheel, about z: leave it out",
+                        )
+                    )
             if wheel.mass_kg >= self.bus.mass_kg:
                 p.add(
                     ParameterError(

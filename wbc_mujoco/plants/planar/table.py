@@ -99,7 +99,8 @@ def parameter_names(sc: SpacecraftParams) -> list[str]:
     names = [f"{TABLE}.bus.{f}" for f in fields(BusParams) if f != "size_m"]  # numbers only
     for app in sc.appendages:
         names += [f"{TABLE}.appendages.{app.side}.{f}" for f in fields(AppendageParams) if f != "side"]
-    return names + hardware_table.parameter_names(sc)
+    spatial_only = ("actuators.wheel.cant_angle_deg",)  # a six-DOF wheel set's
+    return names + [n for n in hardware_table.parameter_names(sc) if n not in spatial_only]
 
 
 def get_parameter(sc: SpacecraftParams, name: str) -> Any:

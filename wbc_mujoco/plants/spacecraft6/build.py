@@ -14,6 +14,13 @@ Thrusters (``[actuators] forces = torque = "thrusters"``): twelve box jets (or t
 set) as site actuators on the bus (``plants/mjcf.add_thrusters``), each with its thrust
 sensor; the six motors stay, at zero command, so the model's sensors are the same.
 
+Reaction wheels (``torque = "wheel"``): each rotor a body inside the bus at its centre on a
+hinge about its spin axis (``actuators/wheel_set.wheel_axes``; the rotor's frame has z along
+the axis, a thin disc's inertia I_w / 2, I_w / 2, I_w), driven by a gear-1 motor whose
+ctrlrange repeats the torque limit, with a tachometer (jointvel) and the motor's
+actuatorfrc. The bus body keeps m0 and the tensor I0 less the rotors' (the scenario's
+figures are the whole bus's, its wheels included).
+
 Sensors (all at the bus; nothing measures the panels beyond their root springs):
     bus_pos, bus_quat          framepos / framequat of the bus centre (world frame).
     applied_{actuator}         actuatorfrc of each motor.
@@ -28,9 +35,13 @@ from __future__ import annotations
 
 from typing import Final
 
+import mujoco
+import numpy as np
 from dm_control import mjcf
 
 from wbc_mujoco.actuators.thrusters import ThrusterSet, box_thrusters
+from wbc_mujoco.actuators.wheel import WheelParams
+from wbc_mujoco.actuators.wheel_set import rotors_inertia, wheel_axes
 from wbc_mujoco.plants.mjcf import (
     BUS_HALF_DEPTH_M,
     BUS_HALF_WIDTH_M,
@@ -51,7 +62,17 @@ from wbc_mujoco.plants.spacecraft6.lattice import (
 )
 from wbc_mujoco.plants.spacecraft6.params import Spacecraft6Params
 
-__all__ = ["ACTUATOR_GEARS", "RGBA6", "bus_half_size_m", "build_spacecraft6", "thruster_set6"]
+__all__ = [
+    "ACTUATOR_GEARS",
+    "RGBA6",
+    "bus_body_inertia",
+    "bus_half_size_m",
+    "build_spacecraft6",
+    "thruster_set6",
+]
+
+ROTOR_RADIUS_M: Final = 0.035  # drawing only: the inertia is explicit
+ROTOR_RGBA: Final = (0.8, 0.8, 0.2, 1.0)
 
 # Visual only: geoms take no part in dynamics (no contacts, explicit inertials).
 RGBA6: Final = {**RGBA, "node": RGBA["mass"], "wx": (0.60, 0.40, 0.80, 1.0), "wy": (0.60, 0.60, 0.60, 1.0)}
@@ -76,15 +97,52 @@ def thruster_set6(params: Spacecraft6Params) -> ThrusterSet | None:
     return box_thrusters(bus_half_size_m(params), table.max_thrust_n, table.response_time_s, table.isp_s)
 
 
+def bus_body_inertia(params: Spacecraft6Params) -> tuple[float, np.ndarray]:
+    """(mass, 3x3 tensor) of the bus body: m0 and I0 less the wheels' rotors, if any."""
+    wheel = params.actuators.wheel if params.actuators.torque == "wheel" else None
+    if wheel is None:
+        return params.bus.mass_kg, params.bus.inertia
+    return params.bus.mass_kg - len(wheel_axes(wheel)) * wheel.mass_kg, params.bus.inertia - rotors_inertia(wheel)
+
+
+def _add_wheels(root: mjcf.RootElement, bus: mjcf.Element, wheel: WheelParams) -> None:
+    for k, axis in enumerate(wheel_axes(wheel)):
+        quat = np.zeros(4)
+        mujoco.mju_quatZ2Vec(quat, axis)  # the rotor's z along its spin axis
+        rotor = bus.add("body", name=nm.wheel_rotor(k), pos=[0.0, 0.0, 0.0], quat=quat.tolist())
+        rotor.add("joint", name=nm.wheel_joint(k), type="hinge", axis=[0, 0, 1])
+        i_w = wheel.inertia_kgm2
+        rotor.add("inertial", pos=[0, 0, 0], mass=wheel.mass_kg, diaginertia=[i_w / 2, i_w / 2, i_w])
+        rotor.add(
+            "geom",
+            name=f"{nm.wheel_rotor(k)}_geom",
+            type="cylinder",
+            size=[ROTOR_RADIUS_M, 0.005],
+            contype=0,
+            conaffinity=0,
+            rgba=ROTOR_RGBA,
+        )
+        limit = wheel.max_torque_nm
+        root.actuator.add(
+            "motor",
+            name=nm.wheel_motor(k),
+            joint=nm.wheel_joint(k),
+            gear=[1.0],
+            ctrllimited="true",
+            ctrlrange=[-limit, limit],
+        )
+        root.sensor.add("jointvel", name=nm.wheel_speed_sensor(k), joint=nm.wheel_joint(k))
+        root.sensor.add("actuatorfrc", name=nm.wheel_torque_sensor(k), actuator=nm.wheel_motor(k))
+
+
 def _add_bus(root: mjcf.RootElement, params: Spacecraft6Params) -> mjcf.Element:
-    bus_params = params.bus
     bus = root.worldbody.add("body", name=nm.BUS_BODY, pos=[0, 0, 0])
     bus.add("freejoint", name=nm.BUS_JOINT)
-    i = bus_params.inertia
+    mass, i = bus_body_inertia(params)
     bus.add(
         "inertial",
         pos=[0, 0, 0],
-        mass=bus_params.mass_kg,
+        mass=mass,
         fullinertia=[i[0, 0], i[1, 1], i[2, 2], i[0, 1], i[0, 2], i[1, 2]],
     )
     size = list(bus_half_size_m(params))
@@ -151,6 +209,8 @@ def build_spacecraft6(params: Spacecraft6Params) -> mjcf.RootElement:
     thrusters = thruster_set6(params)
     if thrusters is not None:
         add_thrusters(root, bus, thrusters)
+    if params.actuators.torque == "wheel" and params.actuators.wheel is not None:
+        _add_wheels(root, bus, params.actuators.wheel)
 
     sensor = root.sensor
     sensor.add("framepos", name=nm.SENSOR_BUS_POS, objtype="site", objname=nm.BUS_CENTRE_SITE)

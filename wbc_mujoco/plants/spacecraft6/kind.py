@@ -6,13 +6,15 @@ sensing at the bus only (pose with the attitude quaternion, applied force and to
 cells on the root springs giving f0 and M0 as 3-vectors, each with the ``[sensors]``
 imperfections a scenario gives); ideal force/torque motors acting along and about world
 axes at the bus centre, saturated motors, or twelve or more body-fixed thrusters with their
-modulation (``[actuators]``, as in the plane). Its coordinates are x, y, z and the rotation
-vector rx, ry, rz of the attitude (world axes), which are also the reference's and the
-command's (force along, torque about, world x, y, z).
+modulation, and a reaction-wheel set for the torque (``[actuators]``, as in the plane). Its
+coordinates are x, y, z and the rotation vector rx, ry, rz of the attitude (world axes),
+which are also the reference's and the command's (force along, torque about, world x, y,
+z).
 """
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable
 from typing import Any, Final
 
@@ -21,9 +23,11 @@ import numpy as np
 from dm_control import mjcf
 
 from wbc_mujoco.actuators.base import ActuatorModel
+from wbc_mujoco.actuators.composite import ForcesAndTorque
 from wbc_mujoco.actuators.motors import IdealMotors
 from wbc_mujoco.actuators.saturation import SaturatedMotors
 from wbc_mujoco.actuators.thruster_drive import ThrusterDrive
+from wbc_mujoco.actuators.wheel_set import WheelSetActuator, wheel_axes
 from wbc_mujoco.config.simulation import SimulationParams
 from wbc_mujoco.controllers.linear import PoseLayout
 from wbc_mujoco.controllers.rigid_pd import RigidBody
@@ -110,29 +114,49 @@ class Spacecraft6(PlantKind):
 
     def actuator(self, params: Spacecraft6Params) -> ActuatorModel:
         """The scenario's actuators (``[actuators]``): the ideal motors by default, else
-        saturated motors or the body-fixed thrusters (``actuators/thruster_drive.py``)."""
+        saturated motors, the body-fixed thrusters (``actuators/thruster_drive.py``), and a
+        reaction-wheel set for the torque (``actuators/wheel_set.py``)."""
         a = params.actuators
         if a.ideal:
             return IdealMotors()
+        wheels = a.torque == "wheel"
         if a.forces == "motors":
-            assert a.saturation is not None
-            return SaturatedMotors(a.saturation, FORCE_COLUMNS, TORQUE_COLUMNS)
+            columns = FORCE_COLUMNS if wheels else None
+            motors: ActuatorModel = (
+                IdealMotors(columns)
+                if a.saturation is None
+                else SaturatedMotors(a.saturation, FORCE_COLUMNS, () if wheels else TORQUE_COLUMNS, columns)
+            )
+            return ForcesAndTorque(motors, self._wheels(params)) if wheels else motors
         t = a.thrusters
         assert t is not None
-        return ThrusterDrive(
+        thrusters = ThrusterDrive(
             thruster_set6(params),  # type: ignore[arg-type]
             t.modulator(),
             t.knowledge,
             t.thrust_error_bias,
             t.thrust_error_std,
+            moment=not wheels,
             priority=t.priority,
         )
+        return ForcesAndTorque(thrusters, self._wheels(params)) if wheels else thrusters
 
     def analysis_actuator(self, params: Spacecraft6Params) -> ActuatorModel:
         """The actuators as the linear analysis sees them at the target, where nothing
         saturates: unlimited motors for what the thrusters or limited motors give (PWM as
-        its period average, the nominal thrust)."""
-        return IdealMotors() if params.actuators.ideal else IdealMotors(FORCE_COLUMNS + TORQUE_COLUMNS)
+        its period average, the nominal thrust), and the wheels themselves."""
+        a = params.actuators
+        if a.torque == "wheel":
+            return ForcesAndTorque(IdealMotors(FORCE_COLUMNS), self._wheels(params))
+        return IdealMotors() if a.ideal else IdealMotors(FORCE_COLUMNS + TORQUE_COLUMNS)
+
+    @staticmethod
+    def _wheels(params: Spacecraft6Params) -> WheelSetActuator:
+        wheel = params.actuators.wheel
+        assert wheel is not None
+        n = len(wheel_axes(wheel))
+        motors = tuple(nm.wheel_motor(k) for k in range(n))
+        return WheelSetActuator(wheel, motors, tuple(nm.wheel_joint(k) for k in range(n)), nm.BUS_JOINT)
 
     def truth(
         self, model: mujoco.MjModel, plant: Any, params: Spacecraft6Params, masses: list[str] | None = None
@@ -153,6 +177,11 @@ class Spacecraft6(PlantKind):
                 {"name": t.name, "position_m": list(t.position_m), "direction": list(t.direction), "isp_s": t.isp_s}
                 for t in thrusters.thrusters
             ]
+        if params.actuators.torque == "wheel" and params.actuators.wheel is not None:
+            out["wheel"] = {
+                **dataclasses.asdict(params.actuators.wheel),
+                "axes": wheel_axes(params.actuators.wheel).tolist(),
+            }
         return out
 
     def target_qpos(self, model: mujoco.MjModel, params: Spacecraft6Params, final: np.ndarray) -> np.ndarray:

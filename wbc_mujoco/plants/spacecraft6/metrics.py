@@ -29,6 +29,7 @@ from wbc_mujoco.plants.hardware_metrics import (
     hardware_dict,
     hardware_parts,
     thruster_metrics,
+    wheel_metrics,
 )
 from wbc_mujoco.plants.spacecraft6.targets import rigid_target
 from wbc_mujoco.sim.trajectory import Trajectory
@@ -78,15 +79,15 @@ class Attitude6Metrics:
 class Spacecraft6Metrics(SpacecraftRunMetrics):
     """Everything ``wbc-mujoco run`` reports of a six-DOF spacecraft run: the common part
     (``analysis/body_metrics.py``; points in 3-D, the force |f_c| and torque |M_c| of the
-    3-vectors), its attitude on SO(3) (``Attitude6Metrics``) and what its thrusters did
-    (None without thrusters; then absent from the JSON)."""
+    3-vectors), its attitude on SO(3) (``Attitude6Metrics``) and what its thrusters and its
+    wheel set did (None without them; then absent from the JSON)."""
 
     attitude: Attitude6Metrics
     thrusters: ThrusterMetrics | None = None
     wheel: WheelMetrics | None = None
 
     def hardware(self) -> dict[str, dict[str, Any]]:
-        """The thrusters' metrics, where the run has them."""
+        """The thrusters' and the wheel set's metrics, those the run has."""
         return hardware_dict(self.thrusters, self.wheel)
 
     def as_dict(self) -> dict[str, Any]:
@@ -157,4 +158,5 @@ def spacecraft6_metrics(traj: Trajectory) -> Spacecraft6Metrics:
         tracking=tracking_error(t, bus, traj.reference[:, :3]),
         settling=run_settling(times, band_m=band_m, band_rad=band_of([slew]) if slews else None, time_s=t),
         thrusters=thruster_metrics(traj),
+        wheel=wheel_metrics(traj),
     )

@@ -49,6 +49,11 @@ __all__ = [
     "node_site",
     "other_layer",
     "sensor_group",
+    "wheel_joint",
+    "wheel_motor",
+    "wheel_rotor",
+    "wheel_speed_sensor",
+    "wheel_torque_sensor",
     "sensor_applied",
     "spring_diagonal",
     "spring_horizontal",
@@ -78,6 +83,30 @@ ACTUATORS: Final[tuple[str, ...]] = tuple(f"force_{a}" for a in AXES) + tuple(f"
 
 SENSOR_BUS_POS: Final = "bus_pos"
 SENSOR_BUS_QUAT: Final = "bus_quat"  # the attitude as a star tracker gives it (wxyz; renormalised)
+
+
+# --- reaction wheels (rotors on hinges inside the bus) --------------------------------------
+def wheel_rotor(index: int) -> str:
+    return f"wheel_{index}_rotor"
+
+
+def wheel_joint(index: int) -> str:
+    return f"wheel_{index}_spin"
+
+
+def wheel_motor(index: int) -> str:
+    return f"wheel_{index}_motor"
+
+
+def wheel_speed_sensor(index: int) -> str:
+    """jointvel of a rotor: its speed relative to the bus (the tachometer) [rad/s]."""
+    return f"wheel_{index}_speed"
+
+
+def wheel_torque_sensor(index: int) -> str:
+    """actuatorfrc of a wheel motor: the torque on its rotor [N m] (minus that on the bus)."""
+    return f"wheel_{index}_torque"
+
 
 # groups of sensors a [sensors.NAME] table may name at once
 SENSOR_GROUPS: Final = (

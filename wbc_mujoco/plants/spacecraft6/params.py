@@ -22,6 +22,7 @@ from typing import Final
 
 import numpy as np
 
+from wbc_mujoco.actuators.wheel import WheelParams
 from wbc_mujoco.config.checks import (
     MAX_EXTENT_M,
     MAX_SEGMENTS,
@@ -194,6 +195,27 @@ class Panel6Params:
         return 2 * self.segments
 
 
+def _check_wheels(bus: Bus6Params, wheel: WheelParams) -> None:
+    """The wheels are part of the bus: their masses below m0, and the bus body left a
+    physical inertia tensor once their rotors' are taken from I0."""
+    from wbc_mujoco.actuators.wheel_set import rotors_inertia, wheel_axes
+
+    axes = wheel_axes(wheel)
+    if len(axes) * wheel.mass_kg >= bus.mass_kg:
+        raise ParameterError(
+            "actuators.wheel.mass_kg",
+            wheel.mass_kg,
+            f"the {len(axes)} wheels must weigh less than the bus (they are part of it)",
+        )
+    left = np.linalg.eigvalsh(bus.inertia - rotors_inertia(wheel))
+    if left[0] <= 0.0 or left[0] + left[1] < left[2] * (1.0 - INERTIA_SYMMETRY_RTOL):
+        raise ParameterError(
+            "actuators.wheel.inertia_kgm2",
+            wheel.inertia_kgm2,
+            f"the {len(axes)} rotors' inertia must be well below the bus's inertia_kgm2 (they are part of it)",
+        )
+
+
 def _check_layer_share(p: Problems, panel: Panel6Params, name: str, paper: float, web: float, span_m: float) -> None:
     """Record a problem if two webs leave the layer springs of span_m no stiffness."""
     if panel.layer_stiffness_n_per_m(paper, web, span_m) <= 0.0:
@@ -214,8 +236,9 @@ class Spacecraft6Params:
         bus: the rigid bus.
         panels: the panels, at most one per side (stored left first).
         actuators: what moves the bus (``[actuators]``; default: ideal world-axis motors):
-            saturated motors, or twelve or more body-fixed thrusters (``forces = torque =
-            "thrusters"``). A reaction-wheel set is not modelled for this kind yet.
+            saturated motors, body-fixed thrusters (``forces = "thrusters"``; twelve box
+            jets by default) and a reaction-wheel set for the torque (``torque =
+            "wheel"``: a pyramid of four by default, ``actuators/wheel_set.py``).
         sensors: the sensors' imperfections (``[sensors]``; default: perfect sensors).
     """
 
@@ -239,14 +262,8 @@ class Spacecraft6Params:
         if not isinstance(self.actuators, ActuatorsParams):
             p.add(ParameterError("actuators", self.actuators, "must be an ActuatorsParams"))
         else:
-            if self.actuators.torque == "wheel":
-                p.add(
-                    ParameterError(
-                        "actuators.torque",
-                        "wheel",
-                        'a reaction-wheel set is not modelled for kind = "spacecraft6" yet: "motors" or "thrusters"',
-                    )
-                )
+            if (wheel := self.actuators.wheel) is not None and isinstance(self.bus, Bus6Params):
+                p.attempt(_check_wheels, self.bus, wheel)
             for err in jet_dimension_problems(self.actuators, spatial=True):
                 p.add(err)
         if not isinstance(self.sensors, SensorsParams):

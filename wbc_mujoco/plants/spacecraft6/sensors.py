@@ -10,6 +10,10 @@ both are rotated to world axes by the *sensed* bus quaternion, and the moment ab
 system mass centre is M0 + (p_bus - p_com) x f0. Calibration (k, b, L0) and the r_i are
 model constants, read once. MuJoCo is only touched through the model object's accessors.
 
+With reaction wheels, the applied torque is theirs: each motor's actuatorfrc tau_i acts on
+its rotor and -tau_i a_i on the bus (a_i its spin axis, bus frame, a model constant), so
+the bus torque is -R sum tau_i a_i in world axes, by the *sensed* attitude.
+
 The observation (``sensing.Observation``, every vector in world axes):
     position              (B, 6) bus centre x, y, z [m], then the rotation vector of the
                           sensed attitude [rad] (angle in [0, pi]);
@@ -51,6 +55,24 @@ def _root_springs(model: mujoco.MjModel) -> list[tuple[str, str]]:
     return out
 
 
+def _wheels(model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray]:
+    """(the wheel motors' actuatorfrc addresses, (n, 3) their spin axes in bus axes)."""
+    addresses, axes = [], []
+    k = 0
+    while True:
+        try:
+            sensor = model.sensor(nm.wheel_torque_sensor(k))
+        except KeyError:
+            break
+        joint = model.joint(nm.wheel_joint(k))
+        axis = np.zeros(3)
+        mujoco.mju_rotVecQuat(axis, model.jnt_axis[joint.id], model.body_quat[joint.bodyid[0]])
+        addresses.append(int(sensor.adr[0]))
+        axes.append(axis)
+        k += 1
+    return np.array(addresses, dtype=int), np.array(axes, dtype=float).reshape(-1, 3)
+
+
 class Spacecraft6Sensors(Reader):
     """Reads a 6-DOF spacecraft's sensors (see ``build.build_spacecraft6``).
 
@@ -67,6 +89,7 @@ class Spacecraft6Sensors(Reader):
         self._applied = np.array([sensor_slice(model, nm.sensor_applied(a)).start for a in nm.ACTUATORS])
         com = sensor_slice(model, nm.SENSOR_SYSTEM_COM)
         self._com = np.arange(com.start, com.stop)
+        self._wheel_torque, self.wheel_axes = _wheels(model)
         pairs = _root_springs(model)
         self.root_springs: tuple[str, ...] = tuple(s for s, _ in pairs)
         self._length = np.array([sensor_slice(model, nm.loadcell_length(s)).start for s, _ in pairs], dtype=int)
@@ -113,9 +136,14 @@ class Spacecraft6Sensors(Reader):
         position = sensordata[:, self._pos]
         com = sensordata[:, self._com]
         force, moment = quat_rotate(quaternion[:, None, :], local.reshape(-1, 2, 3)).transpose(1, 0, 2)
+        applied = sensordata[:, self._applied]
+        if self._wheel_torque.size:
+            on_bus = -np.einsum("bk,kj->bj", sensordata[:, self._wheel_torque], self.wheel_axes)  # bus frame
+            applied = applied.copy()
+            applied[:, 3:] += quat_rotate(quaternion, on_bus)
         return Observation(
             position=np.concatenate([position, quat_log(quaternion)], axis=1),
-            applied=sensordata[:, self._applied],
+            applied=applied,
             interface=np.concatenate([force, moment + cross(position - com, force)], axis=1),
             interface_moment_bus=moment,
             system_com=com,

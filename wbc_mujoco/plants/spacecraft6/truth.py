@@ -62,20 +62,41 @@ def spacecraft6_truth(
     bus_v = np.arange(bus_joint.dofadr[0], bus_joint.dofadr[0] + 6)
     node_ids = np.array([model.body(n).id for n in (node_names(params) if nodes is None else nodes)], dtype=int)
     tips = {k: np.array([model.body(n).id for n in v], dtype=int) for k, v in tip_nodes(params).items()}
-    bodies = np.arange(1, model.nbody)  # every moving body (all on free joints)
-    dof = model.jnt_dofadr[model.body_jntadr[bodies]]
+    moving = np.arange(1, model.nbody)
+    free = model.jnt_type[model.body_jntadr[moving]] == mujoco.mjtJoint.mjJNT_FREE
+    rotors = moving[~free]  # reaction wheels: hinges inside the bus (its frame's velocity, plus spin)
+    bodies = np.concatenate([moving[free], rotors])  # the free bodies, then the rotors
+    carrier = np.concatenate([moving[free], np.full(rotors.size, model.body(nm.BUS_BODY).id)])
+    dof = model.jnt_dofadr[model.body_jntadr[carrier]]
     lin = dof[:, None] + np.arange(3)
     ang = dof[:, None] + np.arange(3, 6)
+    spin_dof = model.jnt_dofadr[model.body_jntadr[rotors]]
+    spin_joint = model.body_jntadr[rotors]
     mass = model.body_mass[bodies]
     principal = model.body_inertia[bodies]  # (nb, 3) in each body's inertial frame
     xpos, xipos, xmat, ximat = bind("xpos"), bind("xipos"), bind("xmat"), bind("ximat")
     qpos, qvel, passive, energy = bind("qpos"), bind("qvel"), bind("qfrc_passive"), bind("energy")
+    xaxis = bind("xaxis") if rotors.size else None
+    spin_inertia = model.body_inertia[rotors, 2]  # about each rotor's own z, its spin axis
 
     def velocities() -> tuple[np.ndarray, np.ndarray]:
         v = qvel[:, lin]  # (B, nb, 3) world
-        rot = xmat[:, bodies].reshape(-1, len(bodies), 3, 3)
+        rot = xmat[:, carrier].reshape(-1, len(bodies), 3, 3)
         omega = np.einsum("bnij,bnj->bni", rot, qvel[:, ang])  # body axes -> world axes
+        if rotors.size:  # a rotor turns with the bus and spins about its axis
+            omega[:, -rotors.size :] += qvel[:, spin_dof][:, :, None] * xaxis[:, spin_joint]  # type: ignore[index]
         return v, omega
+
+    def structure_energy() -> np.ndarray:
+        """MuJoCo's energy less the rotors' spin relative to the bus (stored on purpose):
+        1/2 I_w ((a . w + phi')^2 - (a . w)^2) for each rotor."""
+        total = energy.sum(axis=1)
+        if not rotors.size:
+            return total
+        bus_omega = np.einsum("bij,bj->bi", xmat[:, carrier[-1]].reshape(-1, 3, 3), qvel[:, ang[-1]])  # world
+        along = np.einsum("bkj,bj->bk", xaxis[:, spin_joint], bus_omega)  # type: ignore[index]
+        rel = qvel[:, spin_dof]
+        return total - 0.5 * (spin_inertia * ((along + rel) ** 2 - along**2)).sum(axis=1)
 
     def linear_momentum() -> np.ndarray:
         return np.einsum("n,bni->bi", mass, velocities()[0])
@@ -95,7 +116,7 @@ def spacecraft6_truth(
         "node_xyz": lambda: xpos[:, node_ids],
         "node_axis": lambda: xmat[:, node_ids, 2::3],  # third column of each rotation: body z
         "bus_spring_force": lambda: passive[:, bus_v],
-        "energy_j": lambda: energy.sum(axis=1),
+        "energy_j": structure_energy,
     }
     if momenta:
         channels.update(linear_momentum=linear_momentum, angular_momentum=angular_momentum)
