@@ -76,6 +76,7 @@ nav:
       - Describing your appendages: appendages.md
       - Actuators and sensors: actuators_sensors.md
       - Six degrees of freedom: six_dof.md
+      - Disturbances: disturbances.md
   - Studies:
       - Baselines side by side: compare.md
       - The baselines' designs: baselines.md

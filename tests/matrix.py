@@ -75,6 +75,8 @@ SENSORS: Final = {
     "noisy": "[sensors.bus_pos]\nwhite_std = 1.0e-4\nbias = 5.0e-5\n[sensors.applied]\nwhite_std = 0.01\n",
     "attitude": "[sensors.bus_theta]\nwhite_std = 2.4e-5\ndelay_s = 0.01\n",  # a planar bus's angle
     "star_tracker": "[sensors.bus_quat]\nwhite_std = 2.4e-5\ndelay_s = 0.01\n",  # a six-DOF bus's quaternion
+    # not a sensor model, what acts from outside: a step force on a tip that nothing measures
+    "disturbed": '[[disturbances]]\ntype = "step"\nat = "tip_right"\nforce_n = [0.2, 0.0, 0.0]\nstart_s = 0.05\n',
 }
 # controller -> its [controller] table (each kind's design rules fill in the rest)
 CONTROLLERS: Final = {

@@ -8,6 +8,9 @@ settles      every point ends within the tolerance of its target and settles (2 
              the final rotation plus that ringing;
 bus_settles  the bus does; the rest comes to rest as a rigid body, rotated by the final
              attitude error: each tip is off its target by the chord 2 L sin(|dtheta|/2);
+rests        the analysis says stable, the energy left is below the file's bound, and after
+             each disturbance every point comes to rest (analysis/rejection.py), wherever
+             that is (tests/sim/test_disturbances.py checks where, from Eqs. 9-11);
 vibrates     nothing grows, but a residual vibration outlasts the run: its frequency is that
              of a mode of the analysis (1 %) and its energy decays at twice that mode's rate
              (20 %);
@@ -124,12 +127,15 @@ def _marks(path: Path) -> list[pytest.MarkDecorator]:
 def _compiled_form(scenario) -> bool:  # type: ignore[no-untyped-def]
     """The pieces the compiled loop implements (sim/compiled): a wave-based controller of the
     paper (force WBC; on the chain also the PID and ideal WBC) on the chain or the planar
-    spacecraft with the paper's ideal actuators and sensors and lattice panels. Anything else is refused by
-    name and runs in Python."""
+    spacecraft with the paper's ideal actuators and sensors and lattice panels, undisturbed.
+    Anything else is refused by name and runs in Python."""
     name = type(scenario.controller).__name__
     wave = name.endswith("ForceWbcSpec") or (scenario.kind == "chain" and name.endswith(WAVE_BASED))
     lattice_only = not getattr(scenario.plant, "structures", ())  # a mounted appendage's reader has no compiled form
-    return scenario.kind in ("chain", "spacecraft") and wave and _ideal_hardware(scenario) and lattice_only
+    undisturbed = not scenario.disturbances  # the disturbed plant has no compiled form
+    return (
+        scenario.kind in ("chain", "spacecraft") and wave and _ideal_hardware(scenario) and lattice_only and undisturbed
+    )
 
 
 @pytest.mark.parametrize("path", [pytest.param(p, id=p.stem, marks=_marks(p)) for p in FILES])
@@ -183,6 +189,13 @@ def test_scenario_outcome(path: Path) -> None:
 
     assert stability.stable, stability.max_growth_rate_per_s
     assert not traj.diverged, traj.divergence_reason
+    if outcome == "rests":  # at rest after each disturbance, wherever (its own test says where)
+        from wbc_mujoco.analysis.rejection import rejection
+
+        assert metrics["energy_final_j"] < scenario.expect.energy_left_max * energy.max()
+        for name, entry in rejection(scenario, traj).items():  # type: ignore[union-attr]
+            assert entry["rest_s"] is not None, name
+        return
     if outcome == "vibrates":
         assert energy[-1] > 1e-4 * energy.max()  # the residual vibration stays
         t = traj.time_s

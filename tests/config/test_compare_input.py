@@ -110,7 +110,15 @@ def test_the_committed_compare_files_parse() -> None:
     """Every file under scenarios/compare/: each controller a spec of its kind, a seeded
     Monte Carlo drawn from the plant's own parameters, the WBC named for the bound."""
     files = sorted((SCENARIOS / "compare").glob("*.toml"))
-    assert [f.stem for f in files] == ["chain", "fig09", "fig11", "fig14", "slew_3axis_3d", "slew_3axis_3d_thrusters"]
+    assert [f.stem for f in files] == [
+        "chain",
+        "fig09",
+        "fig09_capture",
+        "fig11",
+        "fig14",
+        "slew_3axis_3d",
+        "slew_3axis_3d_thrusters",
+    ]
     for f in files:
         spec = load_compare(f)
         assert spec.bound_from == "force_wbc" and spec.robustness is not None

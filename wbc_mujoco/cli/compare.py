@@ -65,7 +65,7 @@ def format_compare(
     columns = {*METRIC_KEYS, "stable", "stability"}  # the table's own; any other number of a row is its hardware's
     hardware = {name: {k: v for k, v in m.items() if k not in columns} for name, m in report["controllers"].items()}
     if any(hardware.values()):
-        lines.append("  hardware (from each run's metrics):")
+        lines.append("  hardware and disturbances (from each run's metrics):")
         for name, extra in hardware.items():
             shown = ", ".join(f"{k} {_num(v)}" for k, v in extra.items() if isinstance(v, (int, float)))
             lines.append(f"  {name:<14} {shown or '-'}")

@@ -23,7 +23,7 @@ __all__ = [
     "Threshold",
 ]
 
-OUTCOMES: Final = ("settles", "bus_settles", "vibrates", "unstable")
+OUTCOMES: Final = ("settles", "bus_settles", "rests", "vibrates", "unstable")
 DEFAULT_TARGET_TOLERANCE_M: Final = 5e-3
 DEFAULT_ENERGY_LEFT: Final = 1e-4
 REPORT_TABLES: Final = ("", "chain_sweeps", "moment_axis")
@@ -86,13 +86,17 @@ class Expectation:
     Attributes:
         outcome: ``settles``: every point ends within target_tolerance_m of its target
             and settles. ``bus_settles``: the bus does, and the structure comes to rest as
-            a rigid body, rotated by a final attitude error. ``vibrates``: no mode grows, but a
+            a rigid body, rotated by a final attitude error. ``rests``: no mode grows and
+            the spacecraft comes to rest after each disturbance (every point within 2 % of
+            its peak displacement of where it ends, the energy below energy_left_max of its
+            peak), wherever that is: an impulse nothing measures may leave it off its target
+            (the scenario's own test says where). ``vibrates``: no mode grows, but a
             residual vibration outlasts the run, at the frequency and decay rate of a lightly
             damped mode of the analysis.
             ``unstable``: the closed loop has a growing mode, and the simulation's energy
             grows at the analysed rate.
         target_tolerance_m: final-error bound for the points that must reach the target (m).
-        energy_left_max: for ``settles`` and ``bus_settles``, the mechanical energy left at
+        energy_left_max: for ``settles``, ``bus_settles`` and ``rests``, the mechanical energy left at
             the end, as a fraction of the run's peak. 1e-4 (a residual vibration below 1 %
             of the peak deflection) suits continuous actuators; on/off thrusters keep a
             limit cycle of their minimum impulse bit, and noisy sensors keep the structure

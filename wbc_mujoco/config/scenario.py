@@ -18,7 +18,7 @@ from wbc_mujoco.config.reference import parse_reference
 from wbc_mujoco.config.schema import construct, fields, read_toml, table, unknown_keys
 from wbc_mujoco.config.simulation import SimulationParams, check_horizon, parse_simulation
 from wbc_mujoco.controllers.base import Controller
-from wbc_mujoco.errors import ParameterError, Problems, ScenarioError
+from wbc_mujoco.errors import NotSupported, ParameterError, Problems, ScenarioError
 from wbc_mujoco.plants import DEFAULT_KIND, KINDS, plant_kind
 from wbc_mujoco.references import Reference
 
@@ -54,6 +54,7 @@ class Scenario:
         plant: the kind's parameters (``SpacecraftParams``, ``ChainParams``, ...).
         expect: what the scenario's test asserts.
         paper: the paper's claim for the report.
+        disturbances: the ``[[disturbances]]`` on the spacecraft (``sim/disturbances.py``).
         source: the file it came from, if any.
         given: the dotted names of every value the file gave (``given_keys``), for the
             sources of the configuration flown (``sinks/resolved.py``).
@@ -69,6 +70,7 @@ class Scenario:
     plant: Any
     expect: Expectation = field(default_factory=Expectation)
     paper: PaperClaim = field(default_factory=PaperClaim)
+    disturbances: tuple[Any, ...] = ()
     source: Path | None = None
     given: frozenset[str] = frozenset()
 
@@ -103,6 +105,7 @@ def top_level() -> list[str]:
         *extra,
         "controller",
         "reference",
+        "disturbances",
         "expect",
         "paper",
     ]
@@ -166,6 +169,9 @@ def parse_scenario(doc: dict[str, Any], scenario_id: str, source: Path | None = 
                 problems.add(err)
     if sim is not None and horizon is not None:
         problems.check(check_horizon, horizon, sim, reference)
+    disturbances: tuple[Any, ...] = ()
+    if "disturbances" in doc and kind is not None and plant is not None:
+        disturbances = problems.attempt(lambda: _disturbances(doc["disturbances"], kind, plant)) or ()
     problems.raise_if_any()
     assert kind is not None and plant is not None and reference is not None and sim is not None
     return Scenario(
@@ -179,9 +185,21 @@ def parse_scenario(doc: dict[str, Any], scenario_id: str, source: Path | None = 
         plant=plant,
         expect=expect,  # type: ignore[arg-type]
         paper=paper,  # type: ignore[arg-type]
+        disturbances=disturbances,
         source=source,
         given=given_keys(doc),
     )
+
+
+def _disturbances(raw: Any, kind: PlantKind, plant: Any) -> tuple[Any, ...]:
+    """The ``[[disturbances]]`` on this kind's bodies (a kind without them: one line)."""
+    from wbc_mujoco.sim.disturbances import parse_disturbances
+
+    try:
+        targets = kind.disturbance_targets(plant)
+    except NotSupported as err:
+        raise ParameterError("disturbances", "(tables)", f'not for kind = "{kind.name}": {err.reason}') from None
+    return parse_disturbances(raw, targets, kind.disturbance_planar)
 
 
 def given_keys(doc: dict[str, Any], prefix: str = "") -> frozenset[str]:

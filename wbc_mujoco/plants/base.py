@@ -267,6 +267,13 @@ class PlantKind(ABC):
         """The Rerun recording writer (``--rrd``): (traj, params, path, *, every, scenario)."""
         raise self.refuse("Rerun recording", "recordings are made for planar and six-DOF spacecraft")
 
+    def disturbance_targets(self, params: Any) -> dict[str, str]:
+        """The bodies a ``[[disturbances]]`` table may act on: name -> body (``bus``, the
+        tips, every appendage node); with ``disturbance_planar``, what the kind's plane allows."""
+        raise self.refuse("disturbances", "disturbances act on a spacecraft's bus or its appendage nodes")
+
+    disturbance_planar: bool = False
+
     def live_view(self) -> Callable[..., Any]:
         """The live Rerun view of a run (``--live``): (target, scenario) -> a stream."""
         raise self.refuse("live view", "live views are made for planar spacecraft")

@@ -138,6 +138,7 @@ def batch_session(
         reader=kind.batch_reader(model, fields),
         seeds=[s.simulation.seed for s in scenarios],
         oracle=oracle,
+        disturbances=base.disturbances,
     )
     return session, recorded
 
@@ -239,6 +240,7 @@ def _run_compiled(
             truth=kind.truth(m, plant, base.plant, recorded),
             seeds=[s.simulation.seed],
             oracle=is_oracle(own),
+            disturbances=base.disturbances,
         )
         driven, tap = tapped(own)
         jobs.append((session, driven))

@@ -52,6 +52,7 @@ def make_session(
     reader: Any = None,
     seeds: Sequence[int] | None = None,
     oracle: bool = False,
+    disturbances: tuple[Any, ...] = (),
 ) -> Session:
     """The session of a plant of this kind: its reader, the scenario's actuators and sensor
     model (the kind's hooks ``actuator`` and, if it has one, ``sensor_model``), its truth,
@@ -59,8 +60,17 @@ def make_session(
 
     ``oracle``: the observations also carry the plant's full state (``sim/oracle.py``), for
     a controller that declares ``oracle = True``; off for every other controller.
+    ``disturbances``: the scenario's ``[[disturbances]]``: the plant is wrapped to feel them
+    (``sim/disturbances.DisturbedPlant``), and the energy balance is not checked.
     """
     reader = reader if reader is not None else kind.reader(model)
+    seeds = [sim.seed] * plant.nsim if seeds is None else seeds
+    if disturbances:
+        from wbc_mujoco.sim.disturbances import DisturbedPlant
+
+        targets = kind.disturbance_targets(params)
+        bodies = [model.body(targets[d.at]).id for d in disturbances]
+        plant = DisturbedPlant(plant, disturbances, bodies, seeds)  # type: ignore[assignment]
     return Session(
         plant,
         oracle_reader(reader.read, plant) if oracle else reader.read,
@@ -73,8 +83,9 @@ def make_session(
         sensors=kind.sensor_model(model, params, sim.control_period_s),
         truth=truth if truth is not None else kind.truth(model, plant, params),
         delay_steps=sim.computation_delay_steps,
-        seeds=[sim.seed] * plant.nsim if seeds is None else seeds,
+        seeds=seeds,
         command_size=len(kind.axes),
+        energy_balance=not disturbances,
     )
 
 
@@ -89,6 +100,7 @@ def simulate(
     meta: dict[str, Any] | None = None,
     engine: str = "python",
     wrap: Wrap | None = None,
+    disturbances: tuple[Any, ...] = (),
 ) -> Trajectory:
     """Build the plant, run the closed loop from rest, return its trajectory.
 
@@ -99,7 +111,9 @@ def simulate(
     sim = sim or SimulationParams()
     model = kind.compile(params, sim)
     plant = SinglePlant(model)
-    session = make_session(kind, params, model, plant, horizon_s, sim, oracle=is_oracle(controller))
+    session = make_session(
+        kind, params, model, plant, horizon_s, sim, oracle=is_oracle(controller), disturbances=disturbances
+    )
     driven, tap = tapped(controller if wrap is None else wrap(controller, session))
     record = run_loop(session, driven, progress=progress, engine=engine)
     traj = record.sim(0, reference, run_meta(kind, sim, kind.meta(params), **(meta or {})))
@@ -135,5 +149,6 @@ def run_scenario(
         meta={"scenario": scenario.id},
         engine=engine,
         wrap=wrap,
+        disturbances=scenario.disturbances,
     )
     return traj if allow_divergence else traj.raise_if_diverged()

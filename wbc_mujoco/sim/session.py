@@ -84,6 +84,7 @@ class Session:
         delay_steps: int = 0,
         seeds: Sequence[int] | np.ndarray | None = None,
         command_size: int | None = None,
+        energy_balance: bool = True,
     ) -> None:
         if n_periods < 1:
             raise ParameterError("n_periods", n_periods, "must be at least one control period")
@@ -101,7 +102,8 @@ class Session:
         self.seeds = seeds_for(0 if seeds is None else seeds, plant.nsim, "seeds")
         energy = bool(plant.model.opt.enableflags & mujoco.mjtEnableBit.mjENBL_ENERGY)
         # the work sum holds the ctrl of each period's end over the whole period: exact only undelayed
-        self._energy = energy and actuator.exact_work and self.delay_steps == 0
+        # (and not where something outside the actuators works on the plant: a disturbance)
+        self._energy = energy_balance and energy and actuator.exact_work and self.delay_steps == 0
         actuator.bind(plant)
         self.channels = {**(truth or {}), **getattr(actuator, "channels", dict)()}
         self.k = 0

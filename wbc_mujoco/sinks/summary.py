@@ -7,6 +7,7 @@ from typing import Any
 import mujoco
 
 from wbc_mujoco.analysis.pointing import pointing_lines, run_pointing
+from wbc_mujoco.analysis.rejection import rejection, rejection_lines
 from wbc_mujoco.analysis.stability import StabilityResult
 from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.plants import plant_kind
@@ -72,7 +73,8 @@ def summarize(
     "max_growth_rate_per_s", "metrics", "stability", "modes", "least_damped_controlled",
     "structurally_damped", "controller", "pointing", "run"}`` (docs/json_summary.md,
     docs/settling_and_verdicts.md; ``pointing``: the ECSS indices after the manoeuvre,
-    ``analysis.pointing``, outside the regression baseline's record like ``modes``).
+    ``analysis.pointing``, outside the regression baseline's record like ``modes``;
+    ``disturbances``: each one's rejection, ``analysis.rejection``, None without them).
 
     ``verdict`` is the one word (stable, marginal, unstable); ``settled`` whether the run
     settled within its horizon (``analysis/settling.py``; null where it diverged);
@@ -109,6 +111,7 @@ def summarize(
         "structurally_damped": structurally_damped,
         "controller": controller_record(scenario),
         "pointing": run_pointing(scenario, traj, stability),
+        "disturbances": rejection(scenario, traj),
         "run": run,
     }
 
@@ -195,6 +198,7 @@ def format_table(summary: dict[str, Any]) -> str:
         rows = plant_kind(run["kind"]).metrics_from_dict(m).lines()
         lines += [_noted(r) for r in rows] if is_unstable(summary["stability"]) else rows
     lines += pointing_lines(summary.get("pointing"))
+    lines += rejection_lines(summary.get("disturbances"))
     if summary.get("controller"):
         lines.append(_controller_line(summary["controller"]))
     lines += format_stability(summary["stability"], summary.get("modes"), summary.get("least_damped_controlled"))

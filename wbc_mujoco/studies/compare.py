@@ -30,6 +30,8 @@ not at rest at the target before the reference is (a 20 s ramp cannot be finishe
 
 Quantiles: ``runs`` and ``p95_is_max``: with fewer than ``P95_MIN_RUNS`` (20) runs the
 inverted-CDF p95, the ceil(0.95 n)-th smallest, is the largest, and is marked so.
+* what each ``[[disturbances]]`` did (``analysis/rejection.py``): ``{name}_peak_m``,
+  ``{name}_offset_m``, ``{name}_recovery_s``, ...;
 * and what the run's hardware did, from its metrics whatever the kind
   (``Metrics.hardware()``, each group's fields prefixed by its name): ``thrusters_propellant_kg``,
   ``thrusters_firings``, ``wheel_momentum_final_nms``, ``wheel_saturated_s``, ...
@@ -57,6 +59,7 @@ import numpy as np
 
 from wbc_mujoco.actuators.capability import capability
 from wbc_mujoco.analysis.margins import scenario_margins, worst
+from wbc_mujoco.analysis.rejection import rejection
 from wbc_mujoco.analysis.stability import StabilityResult, analyse
 from wbc_mujoco.analysis.verdict import stability_word
 from wbc_mujoco.config.compare import Compare
@@ -155,6 +158,9 @@ def time_optimal_s(compare: Compare, row: dict[str, Any], torque: bool = True) -
     return max(bounds) if bounds else None
 
 
+REJECTION_KEYS: Final = ("peak_m", "peak_rad", "offset_m", "recovery_s", "residual_m")  # per disturbance, by name
+
+
 def run_nominal(compare: Compare, name: str, engine: str = "python") -> dict[str, Any]:
     """One controller on the nominal plant: its metrics, its analysis and its figure data.
     A module-level function of picklable arguments (any executor can run it); ``engine``:
@@ -170,13 +176,16 @@ def run_nominal(compare: Compare, name: str, engine: str = "python") -> dict[str
         scenario.simulation,
         meta={"scenario": scenario.id},
         engine=engine,
+        disturbances=scenario.disturbances,
     )
     stability = analyse(scenario, verdict=False, controller=controller)
     margins = scenario_margins(scenario, controller, modes=False)
+    rejected = rejection(scenario, traj) or {}
+    disturbed = {f"{d}_{key}": e[key] for d, e in rejected.items() for key in REJECTION_KEYS if e.get(key) is not None}
     return {
         "name": name,
         "margins": None if margins is None else worst(margins),
-        "metrics": compare_metrics(scenario.plant_kind, traj, stability, scenario.reference.end_s),
+        "metrics": compare_metrics(scenario.plant_kind, traj, stability, scenario.reference.end_s) | disturbed,
         "max_growth_rate_per_s": None if stability is None else stability.max_growth_rate_per_s,
         "diverged_at_s": traj.diverged_at_s,
         "figure": figure_data(traj, FIGURE_POINTS),
@@ -193,7 +202,17 @@ def run_robustness(compare: Compare, name: str, runs: Sequence[int], engine: str
         trajectories = run_batch(variants, controller=controller, engine=engine)
     else:
         trajectories = [
-            simulate(kind, v.plant, controller, v.reference, v.horizon_s, v.simulation, engine=engine) for v in variants
+            simulate(
+                kind,
+                v.plant,
+                controller,
+                v.reference,
+                v.horizon_s,
+                v.simulation,
+                engine=engine,
+                disturbances=v.disturbances,
+            )
+            for v in variants
         ]
     out = []
     for run, variant, traj in zip(runs, variants, trajectories, strict=True):

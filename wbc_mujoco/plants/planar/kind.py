@@ -192,6 +192,14 @@ class PlanarSpacecraft(PlantKind):
             out["energy_j"] = structure_energy
         return out
 
+    disturbance_planar: Final = True  # forces in x, y and a torque about z
+
+    def disturbance_targets(self, params: SpacecraftParams) -> dict[str, str]:
+        """``bus``, each tip (its outer column's top mass) and every point mass by name."""
+        masses = mass_names(params)
+        tips = {tip: masses[idx[0]] for tip, idx in tip_indices(params, masses).items()}
+        return {"bus": nm.BUS_BODY, **tips, **{m: m for m in masses}}
+
     def meta(self, params: SpacecraftParams, masses: list[str] | None = None) -> dict[str, Any]:
         names = mass_names(params) if masses is None else masses
         out = {"kind": self.name, "model": params.name, "mass_names": names, "tips": tip_indices(params, names)}

@@ -164,6 +164,11 @@ class Spacecraft6(PlantKind):
         """Ground truth: what MuJoCo knows and the bus does not (every node, or ``masses``)."""
         return spacecraft6_truth(model, params, plant.bind, masses)
 
+    def disturbance_targets(self, params: Spacecraft6Params) -> dict[str, str]:
+        """``bus``, each tip (its outer column's top node) and every node by name."""
+        tips = {tip: nodes[0] for tip, nodes in tip_nodes(params).items()}
+        return {"bus": nm.BUS_BODY, **tips, **{n: n for n in node_names(params)}}
+
     def meta(self, params: Spacecraft6Params, masses: list[str] | None = None) -> dict[str, Any]:
         out = {
             "kind": self.name,

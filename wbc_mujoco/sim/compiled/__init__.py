@@ -88,6 +88,13 @@ def scenario_refusal(scenario: Scenario) -> str | None:
     plant = SinglePlant(model)
     controller = scenario.make_controller()
     session = make_session(
-        kind, scenario.plant, model, plant, scenario.horizon_s, scenario.simulation, oracle=is_oracle(controller)
+        kind,
+        scenario.plant,
+        model,
+        plant,
+        scenario.horizon_s,
+        scenario.simulation,
+        oracle=is_oracle(controller),
+        disturbances=scenario.disturbances,
     )
     return refusal(session, tapped(controller)[0])

@@ -82,6 +82,8 @@ def _actuator(session: Session, n: int) -> Part:
 def plan(session: Session, controller: Controller) -> Plan:
     """The kernel's inputs for this session and controller, or ``Refusal`` with the reason."""
     plant = session.plant
+    if type(plant).__name__ == "DisturbedPlant":
+        raise Refusal("the disturbances ([[disturbances]]) have no compiled form")
     if type(plant) is not SinglePlant:
         raise Refusal(f"the plant is a {type(plant).__name__}; the compiled loop runs one SinglePlant each")
     if type(session.sensors) is not IdentitySensors:
