@@ -48,7 +48,7 @@ k0z_n_per_m = 2000.0
 
 def test_the_shipped_six_dof_compare_file_loads() -> None:
     spec = load_compare(SCENARIOS / "compare" / "slew_3axis_3d.toml")
-    assert spec.base.kind == "spacecraft6" and spec.names == ["force_wbc", "soft_k0", "stiff_k0"]
+    assert spec.base.kind == "spacecraft6" and spec.names == ["force_wbc", "soft_k0", "stiff_k0", "rigid_pd"]
 
 
 @pytest.mark.slow

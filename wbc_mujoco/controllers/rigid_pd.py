@@ -228,12 +228,15 @@ class RigidPd:
         z[:, :2] += _rotate(q[:, 2], self.com_offset)
         return z
 
-    def __call__(self, t: float, obs: Observation) -> np.ndarray:
+    def error(self, t: float, obs: Observation) -> np.ndarray:
+        """(B, n) the tracking error e = r - q (about the mass centre where one is set)."""
         r = self.reference(t)[None, :]
         if self.com_offset is None:
-            e = r - obs.position
-        else:
-            e = self._about_com(r) - self._about_com(obs.position)
+            return r - obs.position
+        return self._about_com(r) - self._about_com(obs.position)
+
+    def __call__(self, t: float, obs: Observation) -> np.ndarray:
+        e = self.error(t, obs)
         if self._e_prev is None or self._rate is None:
             self._rate = np.zeros_like(e)
         else:

@@ -1,6 +1,6 @@
-"""The ``[controller]`` types of a six-DOF spacecraft: a frozen spec that makes the six-loop
+"""The ``[controller]`` types of a six-DOF spacecraft: frozen specs that make the six-loop
 force-WBC controller from the spacecraft's parameters (the paper's design rules, Sec. 3.1,
-per axis).
+per axis), and the rigid PD baseline (``RigidPd6Spec``).
 
 The paper gives Z0 for x (kx), y (ky) and theta (kd). Out of the plane it gives none; the
 defaults take the springs of the in-plane counterparts: z like x (kx, the springs along the
@@ -29,11 +29,13 @@ from typing import Any, Final
 import mujoco
 import numpy as np
 
-from wbc_mujoco.config.checks import check_bool, check_choice, check_positive
+from wbc_mujoco.config.checks import check_bool, check_choice, check_non_negative, check_positive
 from wbc_mujoco.config.simulation import SimulationParams
 from wbc_mujoco.controllers.base import Controller
 from wbc_mujoco.controllers.force_wbc import DEFAULT_K0_N_PER_M, DEFAULT_KT_NM_PER_RAD, MOMENT_AXES
 from wbc_mujoco.controllers.force_wbc6 import ForceWbc6, ForceWbc6Gains
+from wbc_mujoco.controllers.rigid_pd import RigidPdGains
+from wbc_mujoco.controllers.rigid_pd6 import RigidPd6
 from wbc_mujoco.errors import Problems
 from wbc_mujoco.plants import fixed_free
 from wbc_mujoco.plants.mjcf import compile_model
@@ -51,7 +53,7 @@ from wbc_mujoco.plants.spacecraft6.params import Spacecraft6Params
 from wbc_mujoco.plants.specs import ControllerSpec, optional_positive
 from wbc_mujoco.references import Reference
 
-__all__ = ["CONTROLLERS", "LOOPS", "ForceWbc6Spec"]
+__all__ = ["CONTROLLERS", "LOOPS", "ForceWbc6Spec", "RigidPd6Spec"]
 
 LOOPS: Final = ("x", "y", "z", "rx", "ry", "rz")  # force along, then torque about, world x, y, z
 
@@ -223,4 +225,57 @@ class ForceWbc6Spec(ControllerSpec):
         return ForceWbc6.batched([s.gains(p) for s, p in zip(specs, plants, strict=True)], reference)
 
 
-CONTROLLERS: Final[dict[str, type]] = {"force_wbc": ForceWbc6Spec}
+@dataclass(frozen=True)
+class RigidPd6Spec(ControllerSpec):
+    """The rigid PD of a six-DOF spacecraft (``controllers/rigid_pd6.py``): Kp = m wn^2 and
+    Kd = 2 zeta wn m per world axis, m = (M, M, M, Ixx, Iyy, Izz) of the spacecraft frozen
+    rigid about its mass centre. The planar PD's filters and shapers are not offered here.
+
+    Attributes:
+        natural_frequency_rad_s: closed-loop wn of every loop.
+        damping_ratio: closed-loop zeta.
+        derivative_filter_s: tau of the derivative's low-pass (0: a plain backward difference).
+    """
+
+    natural_frequency_rad_s: float = 2.0
+    damping_ratio: float = 0.7
+    derivative_filter_s: float = 0.0
+
+    def __post_init__(self) -> None:
+        p = Problems()
+        p.check(check_positive, "natural_frequency_rad_s", self.natural_frequency_rad_s)
+        p.check(check_positive, "damping_ratio", self.damping_ratio)
+        p.check(check_non_negative, "derivative_filter_s", self.derivative_filter_s)
+        p.raise_if_any()
+
+    def pd_gains(self, plant: Spacecraft6Params) -> RigidPdGains:
+        mass, inertia = rigid_mass_properties(plant)
+        m = (mass, mass, mass, *inertia)
+        wn, zeta = self.natural_frequency_rad_s, self.damping_ratio
+        return RigidPdGains(
+            kp=tuple(mi * wn**2 for mi in m),
+            kd=tuple(2.0 * zeta * wn * mi for mi in m),
+            derivative_filter_s=self.derivative_filter_s,
+        )
+
+    def make(
+        self, plant: Spacecraft6Params, reference: Reference, simulation: SimulationParams | None = None
+    ) -> Controller:
+        return RigidPd6(self.pd_gains(plant), reference)
+
+    def describe(self, plant: Spacecraft6Params) -> dict[str, Any]:
+        g = self.pd_gains(plant)
+        return {
+            "kp": list(g.kp),
+            "kd": list(g.kd),
+            "units": "kp: N/m x3, N m/rad x3; kd: N s/m x3, N m s/rad x3 (x, y, z, rx, ry, rz)",
+            "natural_frequency_rad_s": self.natural_frequency_rad_s,
+            "damping_ratio": self.damping_ratio,
+        }
+
+    def tunable(self, plant: Spacecraft6Params) -> dict[str, float]:
+        """The gain ``wbc-mujoco tune`` scales: wn (Kp and Kd follow)."""
+        return {"natural_frequency_rad_s": float(self.natural_frequency_rad_s)}
+
+
+CONTROLLERS: Final[dict[str, type]] = {"force_wbc": ForceWbc6Spec, "rigid_pd": RigidPd6Spec}
