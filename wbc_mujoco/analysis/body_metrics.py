@@ -15,6 +15,7 @@ import numpy as np
 
 from wbc_mujoco.analysis.metrics import PointMetrics, Tracking, point_rows
 from wbc_mujoco.analysis.settling import Settling
+from wbc_mujoco.plants.hardware_metrics import ThrusterMetrics, WheelMetrics, hardware_dict, hardware_parts
 
 __all__ = ["POINTS", "SpacecraftRunMetrics", "effort"]
 
@@ -43,6 +44,8 @@ class SpacecraftRunMetrics:
         energy_final_j: mechanical energy at the end.
         tracking: |bus - r(t)| while the reference moves.
         settling: the run's settling against the manoeuvre's bands (``analysis/settling.py``).
+        thrusters: what the thrusters did (None without thrusters; then absent from the JSON).
+        wheel: what the reaction wheel or wheel set did (None without one; likewise).
     """
 
     points: dict[str, PointMetrics]
@@ -54,10 +57,12 @@ class SpacecraftRunMetrics:
     energy_final_j: float
     tracking: Tracking
     settling: Settling
+    thrusters: ThrusterMetrics | None = None
+    wheel: WheelMetrics | None = None
 
     def hardware(self) -> dict[str, dict[str, Any]]:
-        """What the run's hardware did, by group (none here; a kind's metrics add theirs)."""
-        return {}
+        """What the run's hardware did, by group: the thrusters' and the wheel's, those it has."""
+        return hardware_dict(self.thrusters, self.wheel)
 
     @property
     def furthest(self) -> list[str]:
@@ -82,7 +87,7 @@ class SpacecraftRunMetrics:
         )
         out["tracking"] = self.tracking.as_dict()
         out.update(self.settling.as_dict())
-        return out
+        return out | self.hardware()
 
     @staticmethod
     def common_fields(d: dict[str, Any]) -> dict[str, Any]:
@@ -96,11 +101,12 @@ class SpacecraftRunMetrics:
             "energy_final_j": d["energy_final_j"],
             "tracking": Tracking(**d["tracking"]),
             "settling": Settling.from_dict(d),
+            **hardware_parts(d),
         }
 
     def table(self, attitude_line: str) -> list[str]:
         """The text table of ``wbc-mujoco run``: the points, the kind's attitude line, the effort,
-        the tracking and the settling."""
+        the tracking, the settling and what the hardware did."""
         tr = self.tracking
         return [
             *point_rows(self.points),
@@ -110,4 +116,5 @@ class SpacecraftRunMetrics:
             f" final energy {self.energy_final_j:.3g} J",
             f"  tracking |bus - r| until {tr.until_s:g} s: RMS {tr.rms_m * 1e3:.1f} mm, max {tr.max_m * 1e3:.1f} mm",
             self.settling.line("bus and tips"),
+            *(part.line() for part in (self.thrusters, self.wheel) if part is not None),
         ]

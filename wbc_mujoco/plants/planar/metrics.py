@@ -15,14 +15,7 @@ import numpy as np
 from wbc_mujoco.analysis.body_metrics import POINTS, SpacecraftRunMetrics, effort
 from wbc_mujoco.analysis.metrics import fmt, move, point_metrics, residual, tracking_error
 from wbc_mujoco.analysis.settling import band_of, run_settling
-from wbc_mujoco.plants.hardware_metrics import (
-    ThrusterMetrics,
-    WheelMetrics,
-    hardware_dict,
-    hardware_parts,
-    thruster_metrics,
-    wheel_metrics,
-)
+from wbc_mujoco.plants.hardware_metrics import thruster_metrics, wheel_metrics
 from wbc_mujoco.plants.planar.targets import rigid_target, tip_positions
 from wbc_mujoco.sim.trajectory import Trajectory
 
@@ -52,32 +45,18 @@ class AttitudeMetrics:
 @dataclass(frozen=True)
 class SpacecraftMetrics(SpacecraftRunMetrics):
     """Everything ``wbc-mujoco run`` reports of a planar spacecraft run: the common part
-    (``analysis/body_metrics.py``; the force is |(f_cx, f_cy)|, the torque |M_c|) and
+    (``analysis/body_metrics.py``; the force is |(f_cx, f_cy)|, the torque |M_c|; the
+    thrusters and the wheel) and
 
     Attributes:
         attitude: theta against its final reference.
-        thrusters: what the thrusters did (None without thrusters; then absent from the JSON).
-        wheel: what the reaction wheel did (None without a wheel; likewise).
     """
 
     attitude: AttitudeMetrics
-    thrusters: ThrusterMetrics | None = None
-    wheel: WheelMetrics | None = None
-
-    def hardware(self) -> dict[str, dict[str, Any]]:
-        """The thrusters' and the wheel's metrics, those the run has."""
-        return hardware_dict(self.thrusters, self.wheel)
-
-    def as_dict(self) -> dict[str, Any]:
-        return super().as_dict() | self.hardware()
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> SpacecraftMetrics:
-        return cls(
-            **cls.common_fields(d),
-            attitude=AttitudeMetrics(**d["attitude"]),
-            **hardware_parts(d),
-        )
+        return cls(**cls.common_fields(d), attitude=AttitudeMetrics(**d["attitude"]))
 
     def lines(self) -> list[str]:
         """The text table of ``wbc-mujoco run``."""
@@ -88,7 +67,7 @@ class SpacecraftMetrics(SpacecraftRunMetrics):
             f" {fmt(a.overshoot_pct, 1, 2, '%'):>10} {fmt(a.residual_rad, 1e3, 4, 'mrad'):>12}"
             f"   peak |theta - ref| {fmt(a.peak_deviation_rad, 1e3, 3, 'mrad')}"
         )
-        return [*self.table(attitude), *(part.line() for part in (self.thrusters, self.wheel) if part is not None)]
+        return self.table(attitude)
 
 
 def slew_rad(traj: Trajectory) -> float:

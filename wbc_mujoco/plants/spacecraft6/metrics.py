@@ -23,14 +23,7 @@ from wbc_mujoco.analysis.body_metrics import POINTS, SpacecraftRunMetrics, effor
 from wbc_mujoco.analysis.metrics import fmt, move, point_metrics, residual, tracking_error
 from wbc_mujoco.analysis.settling import band_of, run_settling, settling_time
 from wbc_mujoco.controllers.so3 import attitude_error_world, quat_exp
-from wbc_mujoco.plants.hardware_metrics import (
-    ThrusterMetrics,
-    WheelMetrics,
-    hardware_dict,
-    hardware_parts,
-    thruster_metrics,
-    wheel_metrics,
-)
+from wbc_mujoco.plants.hardware_metrics import thruster_metrics, wheel_metrics
 from wbc_mujoco.plants.spacecraft6.targets import rigid_target
 from wbc_mujoco.sim.trajectory import Trajectory
 
@@ -83,31 +76,21 @@ class Spacecraft6Metrics(SpacecraftRunMetrics):
     wheel set did (None without them; then absent from the JSON)."""
 
     attitude: Attitude6Metrics
-    thrusters: ThrusterMetrics | None = None
-    wheel: WheelMetrics | None = None
-
-    def hardware(self) -> dict[str, dict[str, Any]]:
-        """The thrusters' and the wheel set's metrics, those the run has."""
-        return hardware_dict(self.thrusters, self.wheel)
-
-    def as_dict(self) -> dict[str, Any]:
-        return super().as_dict() | self.hardware()
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> Spacecraft6Metrics:
-        return cls(**cls.common_fields(d), attitude=Attitude6Metrics.from_dict(d["attitude"]), **hardware_parts(d))
+        return cls(**cls.common_fields(d), attitude=Attitude6Metrics.from_dict(d["attitude"]))
 
     def lines(self) -> list[str]:
         """The text table of ``wbc-mujoco run``."""
         a = self.attitude
         axis = "-" if a.final_error_axis is None else "(" + ", ".join(f"{c:+.3f}" for c in a.final_error_axis) + ")"
-        rows = self.table(
+        return self.table(
             f"  {'attitude':<10} {fmt(a.final_error_rad, 1e3, 3, 'mrad'):>12}"
             f" {fmt(a.settling_time_s, 1, 3, 's') if a.overshoot_pct is not None else '-':>12}"
             f" {fmt(a.overshoot_pct, 1, 2, '%'):>10} {fmt(a.residual_rad, 1e3, 4, 'mrad'):>12}"
             f"   about axis {axis}; peak angle to the reference {fmt(a.peak_deviation_rad, 1e3, 3, 'mrad')}"
         )
-        return [*rows, *(part.line() for part in (self.thrusters, self.wheel) if part is not None)]
 
 
 def attitude_metrics(traj: Trajectory) -> Attitude6Metrics:
