@@ -38,7 +38,7 @@ from wbc_mujoco.sensing.observation import Observation
 if TYPE_CHECKING:
     from wbc_mujoco.sim.plant import Plant
 
-__all__ = ["LAYOUTS", "PYRAMID_CANT_DEG", "RPM_TO_RAD_PER_S", "WheelActuator", "WheelParams"]
+__all__ = ["LAYOUTS", "PYRAMID_CANT_DEG", "RPM_TO_RAD_PER_S", "WheelActuator", "WheelParams", "speed_limited"]
 
 RPM_TO_RAD_PER_S: Final = 2 * math.pi / 60
 
@@ -84,6 +84,13 @@ class WheelParams:
     def max_momentum_nms(self) -> float:
         """Momentum relative to the bus at the speed limit [N m s]."""
         return self.inertia_kgm2 * self.max_speed_rad_per_s
+
+
+def speed_limited(tau: np.ndarray, speed_rad_per_s: np.ndarray, limit_rad_per_s: float) -> np.ndarray:
+    """The motor torques with those cut to zero that would spin a rotor at or beyond its speed
+    limit (relative to the bus) faster still; the other direction stays available."""
+    faster = ((speed_rad_per_s >= limit_rad_per_s) & (tau > 0)) | ((speed_rad_per_s <= -limit_rad_per_s) & (tau < 0))
+    return np.where(faster, 0.0, tau)
 
 
 class WheelActuator:
@@ -132,8 +139,7 @@ class WheelActuator:
         """(B,) motor torque on the rotor [N m] for wanted (B,) bus torques at these speeds."""
         limit_t, limit_w = self.params.max_torque_nm, self.params.max_speed_rad_per_s
         tau = np.clip(-np.asarray(bus_torque_nm, dtype=float), -limit_t, limit_t)
-        faster = ((speed_rad_per_s >= limit_w) & (tau > 0)) | ((speed_rad_per_s <= -limit_w) & (tau < 0))
-        return np.where(faster, 0.0, tau)
+        return speed_limited(tau, speed_rad_per_s, limit_w)
 
     def channels(self) -> dict[str, Callable[[], np.ndarray]]:
         """Ground truth: wheel speed and momentum now, and whether last period's torque was cut."""

@@ -38,7 +38,7 @@ from typing import TYPE_CHECKING, Final
 import numpy as np
 
 from wbc_mujoco.actuators.thrusters import spatial_rotation
-from wbc_mujoco.actuators.wheel import PYRAMID_CANT_DEG, WheelParams
+from wbc_mujoco.actuators.wheel import PYRAMID_CANT_DEG, WheelParams, speed_limited
 from wbc_mujoco.errors import ParameterError, UsageError
 from wbc_mujoco.sensing.observation import Observation
 
@@ -129,8 +129,7 @@ class WheelSetActuator:
         peak = np.abs(tau).max(axis=1, initial=0.0)
         limit_t, limit_w = self.params.max_torque_nm, self.params.max_speed_rad_per_s
         tau = tau * np.minimum(1.0, limit_t / np.where(peak > 0, peak, 1.0))[:, None]
-        faster = ((speed_rad_per_s >= limit_w) & (tau > 0)) | ((speed_rad_per_s <= -limit_w) & (tau < 0))
-        return np.where(faster, 0.0, tau)
+        return speed_limited(tau, speed_rad_per_s, limit_w)
 
     def channels(self) -> dict[str, Callable[[], np.ndarray]]:
         """Ground truth: each wheel's speed and momentum now, and whether last period's torque was cut."""
