@@ -224,11 +224,13 @@ def run_matrix(out: Path) -> tuple[Row, ...]:
     rows = []
     for kind in KINDS:
         for actuators in ACTUATORS:
+            # the drawings depend on the kind and its hardware, not on the sensor model or the
+            # controller (sinks/ reads neither): made once per kind and actuator set
+            drawn = ""
             for sensors in SENSORS:
-                drawn = ""  # the drawings depend on the kind and its hardware: made once per group
                 for controller in CONTROLLERS:
                     row = _row(Row(kind, actuators, sensors, controller), out, drawn)
-                    drawn = drawn or ("" if row.refused else controller)
+                    drawn = drawn or ("" if row.refused else f"{sensors} {controller}")
                     rows.append(row)
     return tuple(rows)
 
@@ -287,8 +289,8 @@ def render(rows: tuple[Row, ...]) -> str:
         "moved the way the reference asks; each sink's file is written and read back.",
         "`python (...)`: the compiled engine refused the run (its reason) and it ran, and passed,",
         "in Python. The recording and the figure draw what the kind and its hardware give, the",
-        "same for every controller: they are made for the first controller of each kind, actuator",
-        'set and sensor model (`"`: as the row above).',
+        "same for every sensor model and controller: they are made for the first flying row of",
+        'each kind and actuator set (`"`: as that row).',
         "",
         f"## Flown ({len(flying)} of {len(rows)})",
         "",

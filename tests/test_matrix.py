@@ -13,7 +13,9 @@ from conftest import ROOT
 
 from wbc_mujoco.plants import KINDS, plant_kind
 
-pytestmark = pytest.mark.slow  # every test reads the matrix's flights (a 14 s fixture)
+# every test reads the matrix's flights (one module fixture, ~30 s): one xdist group, so that
+# one worker flies them once (ungrouped, each worker that gets a test flies them all again)
+pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("matrix")]
 
 DOC = ROOT / "docs" / "combinations.md"
 

@@ -76,6 +76,7 @@ def chain_outcome(chain_compare: Compare):  # type: ignore[no-untyped-def]
 
 
 @pytest.mark.slow
+@pytest.mark.xdist_group("chain_compare")  # the module fixture, flown once on one worker
 def test_the_json_has_exactly_the_issues_layout(chain_outcome) -> None:  # type: ignore[no-untyped-def]
     report = json.loads(json.dumps(compare_json(chain_outcome)))
     assert set(report) == {
@@ -100,6 +101,7 @@ def test_the_json_has_exactly_the_issues_layout(chain_outcome) -> None:  # type:
 
 
 @pytest.mark.slow  # the chain compare fixture: 8 s
+@pytest.mark.xdist_group("chain_compare")  # the module fixture, flown once on one worker
 def test_the_bound_is_the_rigid_closed_form(chain_outcome) -> None:  # type: ignore[no-untyped-def]
     """2 sqrt(d M / F): d = 1 m, M = m0 + m1 + m2 = 52 kg, F the WBC run's own peak (1e-12)."""
     report = compare_json(chain_outcome)
@@ -110,6 +112,7 @@ def test_the_bound_is_the_rigid_closed_form(chain_outcome) -> None:  # type: ign
 
 
 @pytest.mark.slow  # the chain compare fixture: 8 s
+@pytest.mark.xdist_group("chain_compare")  # the module fixture, flown once on one worker
 def test_quantiles_are_the_empirical_ones(chain_outcome) -> None:  # type: ignore[no-untyped-def]
     """Inverted CDF: the p-th quantile of n sorted values is the ceil(p n / 100)-th."""
     report = compare_json(chain_outcome)
@@ -125,6 +128,7 @@ def test_quantiles_are_the_empirical_ones(chain_outcome) -> None:  # type: ignor
 
 
 @pytest.mark.slow
+@pytest.mark.xdist_group("chain_compare")  # the module fixture, flown once on one worker
 def test_nominal_rows_are_single_runs(chain_compare: Compare, chain_outcome) -> None:  # type: ignore[no-untyped-def]
     for name in chain_compare.names:
         scenario = chain_compare.scenario(name)
@@ -138,6 +142,7 @@ def test_nominal_rows_are_single_runs(chain_compare: Compare, chain_outcome) -> 
 
 
 @pytest.mark.slow  # the chain compare fixture: 8 s
+@pytest.mark.xdist_group("chain_compare")  # the module fixture, flown once on one worker
 def test_robustness_flies_the_nominal_design(chain_compare: Compare, chain_outcome) -> None:  # type: ignore[no-untyped-def]
     """Run 0 of the notched PD: the design made on the nominal chain, flown on the dispersed
     one; a design made on the dispersed chain itself (its notch moved with the mode) flies
