@@ -126,15 +126,20 @@ def _marks(path: Path) -> list[pytest.MarkDecorator]:
 
 def _compiled_form(scenario) -> bool:  # type: ignore[no-untyped-def]
     """The pieces the compiled loop implements (sim/compiled): a wave-based controller of the
-    paper (force WBC; on the chain also the PID and ideal WBC) on the chain or the planar
-    spacecraft with the paper's ideal actuators and sensors and lattice panels, undisturbed.
-    Anything else is refused by name and runs in Python."""
+    paper (force WBC, the six loops in six DOF; on the chain also the PID and ideal WBC) on
+    the chain, the planar or the six-DOF spacecraft with the paper's ideal actuators and
+    sensors and lattice panels, undisturbed. Anything else is refused by name and runs in Python."""
     name = type(scenario.controller).__name__
-    wave = name.endswith("ForceWbcSpec") or (scenario.kind == "chain" and name.endswith(WAVE_BASED))
+    force_wbc = name.endswith("ForceWbcSpec") or name == "ForceWbc6Spec"
+    wave = force_wbc or (scenario.kind == "chain" and name.endswith(WAVE_BASED))
     lattice_only = not getattr(scenario.plant, "structures", ())  # a mounted appendage's reader has no compiled form
     undisturbed = not scenario.disturbances  # the disturbed plant has no compiled form
     return (
-        scenario.kind in ("chain", "spacecraft") and wave and _ideal_hardware(scenario) and lattice_only and undisturbed
+        scenario.kind in ("chain", "spacecraft", "spacecraft6")
+        and wave
+        and _ideal_hardware(scenario)
+        and lattice_only
+        and undisturbed
     )
 
 

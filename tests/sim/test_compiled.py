@@ -24,6 +24,7 @@ from wbc_mujoco.config.scenario import Scenario, load_scenario
 from wbc_mujoco.controllers.base import ZeroController
 from wbc_mujoco.controllers.classic_wbc import IdealWbc, PidGains, PidWbc
 from wbc_mujoco.controllers.force_wbc import ForceWbc, ForceWbcGains
+from wbc_mujoco.controllers.force_wbc6 import ForceWbc6, ForceWbc6Gains
 from wbc_mujoco.errors import UsageError
 from wbc_mujoco.references import Constant, PiecewiseLinear, Ramp, Reference, path_through_waypoints
 from wbc_mujoco.sensing.models import IdentitySensors
@@ -38,24 +39,40 @@ from wbc_mujoco.sim.session import Session
 numba = pytest.importorskip("numba", reason="the compiled loop needs numba (the [compiled] extra)")
 
 from wbc_mujoco.sim.compiled.controllers import control, controller_part, reference_table  # noqa: E402
-from wbc_mujoco.sim.compiled.parts import ObsLayout  # noqa: E402
+from wbc_mujoco.sim.compiled.kernel import TRUTH_FIELDS  # noqa: E402
+from wbc_mujoco.sim.compiled.parts import ObsLayout, Refusal  # noqa: E402
 from wbc_mujoco.sim.compiled.readers import read, reader_part  # noqa: E402
+from wbc_mujoco.sim.compiled.truth import probe_truth  # noqa: E402
 
 EPS = np.finfo(float).eps
 CHAIN = "fig05_force_wbc_k0_50.toml"
 
 
 def _vector(obs: Observation) -> np.ndarray:
-    moment = [obs.interface_moment_bus[0]] if obs.interface_moment_bus is not None else [0.0]
-    return np.concatenate([obs.position[0], obs.applied[0], obs.interface[0], moment, obs.system_com[0]])
+    """The kernel's observation vector (``parts.ObsLayout``) of a one-simulation observation."""
+    moment = np.atleast_1d(obs.interface_moment_bus[0]) if obs.interface_moment_bus is not None else [0.0]
+    parts = [obs.position[0], obs.applied[0], obs.interface[0], moment, obs.system_com[0]]
+    return np.concatenate(parts + ([obs.attitude[0]] if obs.attitude is not None else []))
 
 
-@pytest.mark.parametrize("name", ["fig09_xy_translation.toml", CHAIN, "fig01_ideal_actuator.toml"])
+SIX_DOF = "fig09_3d.toml"
+SIX_DOF_WHEELS = "slew_3axis_3d_wheels.toml"  # its reader adds the wheels' torque on the bus
+
+
+READERS = ["fig09_xy_translation.toml", CHAIN, "fig01_ideal_actuator.toml", SIX_DOF, SIX_DOF_WHEELS]
+
+
+@pytest.mark.parametrize("name", READERS)
 def test_compiled_readers_read_what_the_kinds_readers_read(name: str) -> None:
-    """300 random states: position, applied and mass centre are copies (bitwise); the loads
-    are the same arithmetic except the planar 16-term resultant, which numpy sums through
-    BLAS in an order of its own: any order is within (n - 1) eps sum|terms| of any other
-    (we see bitwise equality)."""
+    """300 random states: position, applied and mass centre are copies (bitwise; in six DOF
+    the bus position and the attitude); the loads are the same arithmetic except the
+    resultant (16 terms in the plane, 6 x 3n in six DOF), which numpy sums through BLAS or
+    einsum's unrolled loops in an order of its own: any order is within (n - 1) eps
+    sum|terms| of any other (we see bitwise equality in the plane). Six DOF: the rotation
+    vector and the wheels' torque go through the same formulas, whose libm calls (atan2)
+    may differ by an ulp between numpy's and numba's: a few eps of the values; every other
+    sample's quaternion is taken off the unit sphere by 1e-6, as a noisy star tracker's is,
+    and both renormalise it."""
     scenario = load_scenario(f"scenarios/{name}")
     kind = scenario.plant_kind
     model = kind.compile(scenario.plant, scenario.simulation)
@@ -63,15 +80,27 @@ def test_compiled_readers_read_what_the_kinds_readers_read(name: str) -> None:
     part, layout = reader_part(reader)
     data = mujoco.MjData(model)
     rng = np.random.default_rng(3)
-    for _ in range(300):
+    six = layout.attitude is not None
+    for sample in range(300):
         data.qpos[:] = model.qpos0 + rng.normal(scale=0.05, size=model.nq)
         data.qvel[:] = rng.normal(size=model.nv)
         data.ctrl[:] = rng.normal(scale=50.0, size=model.nu)
         mujoco.mj_forward(model, data)
-        expected = _vector(reader.read(data.sensordata[None, :]))
+        sensordata = data.sensordata.copy()
+        if six and sample % 2:
+            sensordata[reader._quat] *= 1.0 + 1e-6
+        expected = _vector(reader.read(sensordata[None, :]))
         got = np.empty(layout.size)
-        read(part.code, data.sensordata, part.f, part.i, got)
-        exact = np.r_[layout.position, layout.applied, layout.com]
+        read(part.code, sensordata, part.f, part.i, got)
+        copies = [layout.position, layout.applied, layout.com]
+        if six:
+            copies = [slice(0, 3), slice(6, 9), layout.com]  # the rest is computed
+            if not len(reader.wheel_axes):
+                copies.append(slice(9, 12))
+            np.testing.assert_array_equal(got[layout.attitude], expected[layout.attitude])
+            computed = np.r_[3:6, 9:12]
+            assert np.all(np.abs(got[computed] - expected[computed]) <= 8 * EPS * (np.abs(expected[computed]) + 1.0))
+        exact = np.concatenate([np.arange(72)[c] for c in copies])
         np.testing.assert_array_equal(got[exact], expected[exact])
         loads = np.r_[layout.interface, layout.moment]
         bound = 15 * EPS * np.abs(expected[loads]).sum() * 16  # generous: |terms| <= 16 x |sum of them| here
@@ -79,22 +108,36 @@ def test_compiled_readers_read_what_the_kinds_readers_read(name: str) -> None:
 
 
 def _observations(n: int, moment: bool, count: int, seed: int) -> list[Observation]:
+    """Random observations of n axes (6: six DOF, with a random unit attitude)."""
     rng = np.random.default_rng(seed)
-    return [
-        Observation(
-            position=rng.normal(size=(1, n)),
-            applied=rng.normal(scale=30.0, size=(1, n)),
-            interface=rng.normal(scale=5.0, size=(1, n)),
-            interface_moment_bus=rng.normal(size=1) if moment else None,
-            system_com=rng.normal(size=(1, 2 if moment else 1)),
+    six = n == 6
+    out = []
+    for _ in range(count):
+        attitude = rng.normal(size=(1, 4))
+        out.append(
+            Observation(
+                position=rng.normal(size=(1, n)),
+                applied=rng.normal(scale=30.0, size=(1, n)),
+                interface=rng.normal(scale=5.0, size=(1, n)),
+                interface_moment_bus=(rng.normal(size=(1, 3)) if six else rng.normal(size=1)) if moment else None,
+                system_com=rng.normal(size=(1, 3 if six else 2 if moment else 1)),
+                attitude=attitude / np.linalg.norm(attitude) if six else None,
+            )
         )
-        for _ in range(count)
-    ]
+    return out
 
 
 PLANAR_REF = Reference((Ramp(0.6, 0.0, 1.0), Ramp(1.0, 0.0, 2.0), Constant(0.0)))
 CHAIN_REF = Reference((Ramp(1.0, 0.0, 2.0),))
 PLANAR_GAINS = ForceWbcGains(k0=(1000.0, 1000.0, 500.0), zc=(111.8, 111.8, 5.7), z0=(37.4, 40.0, 44.7))
+# six DOF: a translation and a slew about a skew axis through pi/2 and on (the chart's far side)
+SLEW = (Ramp(0.9, 0.0, 0.15), Ramp(1.4, 0.0, 0.15), Ramp(-0.6, 0.0, 0.15))
+SIX_REF = Reference((*PLANAR_REF.axes[:2], Ramp(-0.3, 0.0, 1.0), *SLEW))
+SIX_GAINS = ForceWbc6Gains(
+    k0=(1000.0, 1000.0, 900.0, 500.0, 450.0, 520.0),
+    zc=(111.8, 111.8, 100.0, 5.7, 5.1, 6.2),
+    z0=(37.4, 40.0, 38.0, 44.7, 41.0, 43.0),
+)
 
 
 @pytest.mark.parametrize(
@@ -107,23 +150,70 @@ PLANAR_GAINS = ForceWbcGains(k0=(1000.0, 1000.0, 500.0), zc=(111.8, 111.8, 5.7),
         (ForceWbc(ForceWbcGains(k0=(50.0,), zc=(25.0,), z0=(3.16,)), CHAIN_REF), 1),
         (IdealWbc(3.1623, CHAIN_REF), 1),
         (PidWbc(3.1623, PidGains.triple_pole(1.0, 10.0), CHAIN_REF), 1),
+        (ForceWbc6(SIX_GAINS, SIX_REF), 6),
+        (ForceWbc6(dataclasses.replace(SIX_GAINS, moment_axis="bus_centre"), SIX_REF), 6),
     ],
-    ids=["force_wbc", "bus_axis", "thrust_moment", "no_f0", "chain_force_wbc", "ideal_wbc", "pid_wbc"],
+    ids=["force_wbc", "bus_axis", "thrust_moment", "no_f0", "chain_force_wbc", "ideal_wbc", "pid_wbc", "six", "bus6"],
 )
 def test_compiled_controllers_command_what_the_controllers_command(controller: object, n: int) -> None:
-    """200 periods of random observations: every command (and wave) bitwise equal."""
+    """200 periods of random observations: every command (and wave) bitwise equal (six DOF:
+    random attitudes, so the attitude error goes through both branches of the log map's
+    hemisphere and the reference's exp map away from and through its series)."""
     period = 1e-3
-    layout = ObsLayout(n, 2 if n == 3 else 1, n == 3)
+    six = n == 6
+    layout = ObsLayout(n, 3 if six else 2 if n == 3 else 1, n > 1, nmoment=3 if six else 1, nattitude=4 if six else 0)
     part, state, reference, waves = controller_part(controller, layout)
     refs = reference_table(reference, 200, period)
     controller.reset()  # type: ignore[attr-defined]
     u, w = np.empty(n), np.empty(3 * n)
-    for k, obs in enumerate(_observations(n, n == 3, 200, seed=n)):
+    for k, obs in enumerate(_observations(n, n > 1, 200, seed=n)):
         expected = controller(k * period, obs)  # type: ignore[operator]
         control(part.code, k * period, _vector(obs), n, part.f, part.i, state, refs[k], u, w)
         np.testing.assert_array_equal(u, expected[0])
         if waves:
             np.testing.assert_array_equal(w.reshape(3, n), controller.waves()[0])  # type: ignore[attr-defined]
+
+
+@pytest.mark.parametrize("name", ["fig09_xy_translation.toml", CHAIN, SIX_DOF])
+def test_the_truth_probe_finds_each_channels_elements_and_weights(name: str) -> None:
+    """Each kind's truth channels as the kernel records them (weighted sums of MjData
+    elements, ``compiled/truth.py``) give the channel's own values, bitwise, at 50 random
+    states; the six-DOF tips are found as the mean of their two nodes (weights 1/2) and
+    the energy as the sum of MuJoCo's two terms (weights 1); the momenta (products of
+    positions, velocities and rotations) are refused by name, and the plant is left as it was."""
+    scenario = load_scenario(f"scenarios/{name}")
+    kind = scenario.plant_kind
+    model = kind.compile(scenario.plant, scenario.simulation)
+    plant = SinglePlant(model)
+    channels = kind.truth(model, plant, scenario.plant)
+    gather = probe_truth(plant.data, channels)
+    columns = {c[0]: (c[2], c[3]) for c in gather.channels}
+    fields = [getattr(plant.data, f).reshape(-1) for f in TRUTH_FIELDS]
+    rng = np.random.default_rng(5)
+    for _ in range(50):
+        plant.data.qpos[:] = model.qpos0 + rng.normal(scale=0.05, size=model.nq)
+        plant.data.qvel[:] = rng.normal(size=model.nv)
+        mujoco.mj_forward(model, plant.data)
+        row = np.zeros(gather.ncol)
+        for col in range(gather.ncol):  # the kernel's sum, term by term (kernel._record)
+            for t in range(gather.start[col], gather.start[col + 1]):
+                row[col] += gather.weight[t] * fields[gather.field[t]][gather.index[t]]
+        for channel, out in gather.split(row[None]).items():
+            np.testing.assert_array_equal(out[0], np.asarray(channels[channel]()), err_msg=channel)
+    a, b = columns["energy_j"]
+    assert b - a == 1 and list(gather.weight[gather.start[a] : gather.start[b]]) == [1.0, 1.0]
+    if "tip_right" in columns:
+        a, b = columns["tip_right"]
+        assert np.all(gather.weight[gather.start[a] : gather.start[b]] == 0.5)
+        assert np.all(np.diff(gather.start[a : b + 1]) == 2)  # two nodes per coordinate
+        from wbc_mujoco.plants.spacecraft6.truth import spacecraft6_truth
+
+        momenta = spacecraft6_truth(model, scenario.plant, plant.bind, momenta=True)
+        before = {f: getattr(plant.data, f).copy() for f in TRUTH_FIELDS}
+        with pytest.raises(Refusal, match="angular_momentum|linear_momentum"):
+            probe_truth(plant.data, momenta)
+        for field, value in before.items():
+            np.testing.assert_array_equal(getattr(plant.data, field), value)
 
 
 def test_reference_tables_are_the_signals_at_every_period() -> None:
@@ -200,7 +290,7 @@ def _session(scenario: Scenario, n_periods: int, **changes) -> Session:  # type:
         ({"sensors": NoisySensors()}, "NoisySensors"),
         ({"actuator": CappedMotors()}, "CappedMotors"),
         ({"controller": ZeroController()}, "ZeroController"),
-        ({"truth": lambda plant: {"twice_qpos": lambda: 2.0 * plant.qpos}}, "twice_qpos"),
+        ({"truth": lambda plant: {"squared_qpos": lambda: plant.qpos**2}}, "squared_qpos"),
         ({"read": lambda sensordata: None}, "reader"),
     ],
     ids=["sensor_model", "actuator_model", "controller", "truth_channel", "reader"],
@@ -213,7 +303,7 @@ def test_a_piece_without_a_compiled_form_runs_in_python_and_says_so(tmp_path, ch
         real = scenario.plant_kind.reader(scenario.plant_kind.compile(scenario.plant, scenario.simulation))
         change["read"] = lambda sensordata: real.read(sensordata)
     session = _session(scenario, 60, **change)
-    before = {f: getattr(session.plant.data, f).copy() for f in ("xpos", "qpos", "qvel", "qfrc_passive", "energy")}
+    before = {f: getattr(session.plant.data, f).copy() for f in TRUTH_FIELDS}
     note = compiled.refusal(session, controller)
     assert note is not None and named in note
     for field, value in before.items():  # the truth probe put the plant back as it was, bit for bit

@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from conftest import SCENARIOS, run_metrics, scenario_analysis, scenario_run
+from conftest import SCENARIOS, fastest_engine, run_metrics, scenario_analysis, scenario_run
 
 from wbc_mujoco.config.scenario import Scenario, load_scenario
 from wbc_mujoco.plants.planar.targets import tip_positions
@@ -108,7 +108,12 @@ def _pair(spatial: str, scale: float, horizon_s: float) -> tuple[Trajectory, Tra
     runs = []
     for name in (PAIRS[spatial], spatial):
         sc = _scaled(load_scenario(_paths(name)), scale, horizon_s)
-        runs.append(simulate(sc.plant_kind, sc.plant, sc.make_controller(), sc.reference, horizon_s, sc.simulation))
+        controller = sc.make_controller()
+        runs.append(
+            simulate(
+                sc.plant_kind, sc.plant, controller, sc.reference, horizon_s, sc.simulation, engine=fastest_engine()
+            )
+        )
     return runs[0], runs[1]
 
 

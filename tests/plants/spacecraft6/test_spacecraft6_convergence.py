@@ -8,7 +8,7 @@ from __future__ import annotations
 import dataclasses
 
 import pytest
-from conftest import SCENARIOS, run_metrics, scenario_run
+from conftest import SCENARIOS, fastest_engine, run_metrics, scenario_run
 
 from wbc_mujoco.config.scenario import load_scenario
 from wbc_mujoco.sim.run import run_scenario
@@ -35,7 +35,10 @@ def test_halving_the_step_changes_metrics_by_less_than_half_a_percent() -> None:
     path = SCENARIOS / "slew_3axis_3d.toml"
     base = load_scenario(path)
     half = dataclasses.replace(base, simulation=dataclasses.replace(base.simulation, timestep_s=5e-4))
-    coarse, fine = run_metrics(scenario_run(path)), base.plant_kind.metrics(run_scenario(half)).as_dict()
+    coarse, fine = (
+        run_metrics(scenario_run(path)),
+        base.plant_kind.metrics(run_scenario(half, engine=fastest_engine())).as_dict(),
+    )
     checked = 0
     for point in ("bus", "tip_left", "tip_right", "attitude"):
         for key, floor in FLOOR.items():

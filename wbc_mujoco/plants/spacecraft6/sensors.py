@@ -27,6 +27,8 @@ The observation (``sensing.Observation``, every vector in world axes):
 
 from __future__ import annotations
 
+from typing import Any
+
 import mujoco
 import numpy as np
 
@@ -149,3 +151,20 @@ class Spacecraft6Sensors(Reader):
             system_com=com,
             attitude=quaternion,
         )
+
+    def compiled(self) -> tuple[Any, Any]:
+        """The compiled form (``sim/compiled/readers._read_spacecraft6``): the reader's own
+        lookups and calibration, as it reads with them."""
+        from wbc_mujoco.sim.compiled.parts import SPACECRAFT6_READER, ObsLayout, Part, Refusal, single_calibration
+
+        if type(self) is not Spacecraft6Sensors:
+            raise Refusal(f"the reader {type(self).__name__} has no compiled form")
+        n, nw = len(self.root_springs), len(self._wheel_torque)
+        stiffness = single_calibration(self.stiffness, "stiffness")
+        damping = single_calibration(self.damping, "damping")
+        rest = single_calibration(self.rest_length, "rest length")
+        gather = [self._pos, self._quat, self._applied, self._com, self._length, self._rate]
+        gather += [self._vector.reshape(-1), self._wheel_torque]
+        f = [[QUAT_UNIT_TOLERANCE], stiffness, damping, rest, self._resultant.reshape(-1), self.wheel_axes.reshape(-1)]
+        i = np.concatenate([[n, nw], *(np.asarray(a, dtype=np.int64).reshape(-1) for a in gather)])
+        return Part.of(SPACECRAFT6_READER, np.concatenate(f), i), ObsLayout(6, 3, True, nmoment=3, nattitude=4)

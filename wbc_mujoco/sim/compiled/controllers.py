@@ -19,14 +19,18 @@ from numba import njit
 
 from wbc_mujoco.controllers.classic_wbc import IdealWbc, PidWbc
 from wbc_mujoco.controllers.force_wbc import ForceWbc
+from wbc_mujoco.controllers.force_wbc6 import N_LOOPS as N6
+from wbc_mujoco.controllers.force_wbc6 import ForceWbc6
 from wbc_mujoco.references import Constant, PiecewiseLinear, Ramp, Reference
 from wbc_mujoco.sim.compiled.parts import ObsLayout, Part, Refusal
+from wbc_mujoco.sim.compiled.so3 import quat_exp, quat_log, quat_mul_conj
 
-__all__ = ["FORCE_WBC", "IDEAL_WBC", "PID_WBC", "control", "controller_part", "reference_table"]
+__all__ = ["FORCE_WBC", "FORCE_WBC6", "IDEAL_WBC", "PID_WBC", "control", "controller_part", "reference_table"]
 
 FORCE_WBC: Final = 0
 IDEAL_WBC: Final = 1
 PID_WBC: Final = 2
+FORCE_WBC6: Final = 3
 
 
 def _ramp(signal: Ramp, t: np.ndarray) -> np.ndarray:
@@ -72,6 +76,13 @@ def controller_part(controller: object, layout: ObsLayout) -> tuple[Part, np.nda
             raise Refusal("the thrust-moment variant of ForceWbc needs the planar axes (x, y, theta)")
         state = np.zeros(3 * n + 2)  # int f_c, int f_0, f_0 previous, t previous, called
         return Part.of(FORCE_WBC, np.concatenate([k0, inv_zc, inv_z0]), switches), state, controller.reference, True
+    if type(controller) is ForceWbc6:
+        if n != N6 or layout.attitude is None or layout.nmoment != 3:
+            raise Refusal(f"ForceWbc6 needs a six-DOF observation with an attitude, not {n} axes")
+        # the constants exactly as ForceWbc6.__init__ holds them
+        f = np.concatenate([controller._k0, controller._inv_zc, controller._inv_z0])
+        state = np.zeros(3 * N6 + 2)  # int f_c, int f_0, f_0 previous, t previous, called
+        return Part.of(FORCE_WBC6, f, [int(controller._bus_axis)]), state, controller.reference, True
     if type(controller) in (IdealWbc, PidWbc):
         if n != 1:
             raise Refusal(f"{type(controller).__name__} is a 1-D chain controller, the observation has {n} axes")
@@ -118,6 +129,47 @@ def _force_wbc(t, obs, n, f, i, s, r, u, waves):  # type: ignore[no-untyped-def]
 
 
 @njit(nogil=True, cache=True)
+def _force_wbc6(t, obs, f, i, s, r, u, waves):  # type: ignore[no-untyped-def]
+    """``ForceWbc6.__call__``; obs is the six-DOF layout (moment about the bus centre at
+    18:21, the attitude quaternion at 24:28), s as in ``_force_wbc`` with n = 6."""
+    n = 6
+    dt = t - s[3 * n]
+    called = s[3 * n + 1] != 0.0
+    for q in range(n):
+        f0 = obs[2 * n + q]
+        if i[0] and q >= 3:
+            f0 = obs[18 + q - 3]  # M0 about the bus centre
+        if called:
+            s[q] += obs[n + q] * dt
+            s[n + q] += 0.5 * dt * (f0 + s[2 * n + q])
+        else:
+            s[q] = 0.0
+            s[n + q] = 0.0
+        s[2 * n + q] = f0
+    s[3 * n] = t
+    s[3 * n + 1] = 1.0
+    # the attitude in the chart of the reference: r + log(q q_ref*) (so3.attitude_error_world)
+    rw, rx, ry, rz = quat_exp(r[3], r[4], r[5])
+    ew, ex, ey, ez = quat_mul_conj(obs[24], obs[25], obs[26], obs[27], rw, rx, ry, rz)
+    e0, e1, e2 = quat_log(ew, ex, ey, ez)
+    for q in range(n):
+        if q < 3:
+            q0 = obs[q]
+        elif q == 3:
+            q0 = r[3] + e0
+        elif q == 4:
+            q0 = r[4] + e1
+        else:
+            q0 = r[5] + e2
+        b = 0.5 * (q0 - s[q] * f[n + q] + s[n + q] * f[2 * n + q])
+        c = 0.5 * r[q] + b
+        waves[q] = q0 - b
+        waves[n + q] = b
+        waves[2 * n + q] = c
+        u[q] = f[q] * (c - q0)
+
+
+@njit(nogil=True, cache=True)
 def _wave_outer(t, obs, z, r, s):  # type: ignore[no-untyped-def]
     """c = r/2 + b, b = (x0 - int f0 dt / Z) / 2; s: int_f0, f0_prev, t_prev, called."""
     f0 = obs[2]
@@ -155,6 +207,8 @@ def control(code, t, obs, n, f, i, s, r, u, waves):  # type: ignore[no-untyped-d
     """The command u (n,) of controller ``code`` at time t; its state s is updated."""
     if code == FORCE_WBC:
         _force_wbc(t, obs, n, f, i, s, r, u, waves)
+    elif code == FORCE_WBC6:
+        _force_wbc6(t, obs, f, i, s, r, u, waves)
     elif code == IDEAL_WBC:
         u[0] = _wave_outer(t, obs, f[0], r, s)
     else:

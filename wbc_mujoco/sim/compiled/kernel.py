@@ -33,9 +33,8 @@ KINEMATIC: Final = 1  # mocap body's x = command, held over the period (motion =
 # mocap body's x ramped from where it was to the command over the period, placed at each
 # physics step's mean position (motion = "ramp", actuators/kinematic.py: the same operations)
 KINEMATIC_RAMP: Final = 2
-# the MjData fields a truth column may be gathered from, by code; "energy_total" is the
-# sum of data.energy (potential + kinetic), as energy.sum(axis=1)
-TRUTH_FIELDS: Final = ("xpos", "qpos", "qvel", "qfrc_passive", "energy", "energy_total")
+# the MjData fields a truth column may sum elements of, by code (``truth.probe_truth``)
+TRUTH_FIELDS: Final = ("xpos", "qpos", "qvel", "qfrc_passive", "energy", "xmat")
 
 # cfg: the loop's integers
 CFG_N, CFG_STEPS, CFG_INTEGRATOR, CFG_ENERGY, CFG_BALANCE, CFG_WAVES = range(6)
@@ -43,27 +42,14 @@ CFG_SIZE: Final = 6
 
 
 @njit(nogil=True, cache=True)
-def _record(k, obs, obs_rec, xpos, qpos, qvel, qfrc, energy, tfield, tindex, truth_rec, balance, act_len, len_rec):  # type: ignore[no-untyped-def]
+def _record(k, obs, obs_rec, fields, tfield, tindex, tweight, tstart, truth_rec, balance, act_len, len_rec):  # type: ignore[no-untyped-def]
     for j in range(obs.size):
         obs_rec[k, j] = obs[j]
-    for j in range(tfield.size):
-        field = tfield[j]
-        idx = tindex[j]
-        if field == 0:
-            v = xpos[idx]
-        elif field == 1:
-            v = qpos[idx]
-        elif field == 2:
-            v = qvel[idx]
-        elif field == 3:
-            v = qfrc[idx]
-        elif field == 4:
-            v = energy[idx]
-        else:
-            v = 0.0
-            for e in range(energy.size):
-                v += energy[e]
-        truth_rec[k, j] = v
+    for col in range(tstart.size - 1):
+        v = 0.0
+        for t in range(tstart[col], tstart[col + 1]):
+            v += tweight[t] * fields[tfield[t]][tindex[t]]
+        truth_rec[k, col] = v
     if balance:
         for j in range(act_len.size):
             len_rec[k, j] = act_len[j]
@@ -83,8 +69,8 @@ def _healthy(obs, n, limit):  # type: ignore[no-untyped-def]
 @njit(nogil=True, cache=True)
 def run_segment(  # type: ignore[no-untyped-def]
     m, d, k, k_end, cfg, limit, period_s,
-    sd, ctrl, mocap, act_len, xpos, qpos, qvel, qfrc, energy,
-    rcode, rf, ri, ccode, cf, ci, cstate, refs, acode, ai, tfield, tindex,
+    sd, ctrl, mocap, act_len, fields,
+    rcode, rf, ri, ccode, cf, ci, cstate, refs, acode, ai, tfield, tindex, tweight, tstart,
     obs_rec, cmd_rec, wave_rec, truth_rec, len_rec, held_rec,
 ):  # fmt: skip
     """Run periods k .. k_end - 1; returns the sample it stopped at (k_end, or the first
@@ -96,7 +82,7 @@ def run_segment(  # type: ignore[no-untyped-def]
     u = np.empty(n)
     w = np.empty(3 * n)
     read(rcode, sd, rf, ri, obs)
-    _record(k, obs, obs_rec, xpos, qpos, qvel, qfrc, energy, tfield, tindex, truth_rec, balance, act_len, len_rec)
+    _record(k, obs, obs_rec, fields, tfield, tindex, tweight, tstart, truth_rec, balance, act_len, len_rec)
     while k < k_end:
         control(ccode, k * period_s, obs, n, cf, ci, cstate, refs[k], u, w)
         for q in range(n):
@@ -133,7 +119,7 @@ def run_segment(  # type: ignore[no-untyped-def]
         k += 1
         sense(m, d, energy_on)
         read(rcode, sd, rf, ri, obs)
-        _record(k, obs, obs_rec, xpos, qpos, qvel, qfrc, energy, tfield, tindex, truth_rec, balance, act_len, len_rec)
+        _record(k, obs, obs_rec, fields, tfield, tindex, tweight, tstart, truth_rec, balance, act_len, len_rec)
         if not _healthy(obs, n, limit):
             return k
     return k

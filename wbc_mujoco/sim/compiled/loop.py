@@ -115,6 +115,7 @@ def _observation(row: np.ndarray, layout: ObsLayout) -> Observation:
         interface=row[None, layout.interface],
         interface_moment_bus=row[None, layout.moment] if layout.moment_bus else None,
         system_com=row[None, layout.com],
+        attitude=None if layout.attitude is None else row[None, layout.attitude],
     )
 
 
@@ -132,15 +133,16 @@ def run_compiled(session: Session, controller: Controller, progress: Progress | 
     obs_rec = np.empty((n_periods + 1, lay.size))
     cmd_rec = np.empty((n_periods, n))
     wave_rec = np.empty((n_periods, 3 * n) if p.cfg[kn.CFG_WAVES] else (1, 3 * n))
-    truth_rec = np.empty((n_periods + 1, p.truth.field.size))
+    truth_rec = np.empty((n_periods + 1, p.truth.ncol))
     balance = health.balance is not None and health.held is not None
     p.cfg[kn.CFG_BALANCE] = int(balance)
     len_rec = health.balance.lengths[:, 0, :] if balance else np.zeros((1, 1))  # type: ignore[union-attr]
     held_rec = health.held[:, 0, :] if balance else np.zeros((1, 1))  # type: ignore[index]
-    live = (d.sensordata, d.ctrl, d.mocap_pos.reshape(-1), d.actuator_length)
-    live += (d.xpos.reshape(-1), d.qpos, d.qvel, d.qfrc_passive, d.energy)
+    fields = tuple(getattr(d, name).reshape(-1) for name in kn.TRUTH_FIELDS)  # views: the live values
+    live = (d.sensordata, d.ctrl, d.mocap_pos.reshape(-1), d.actuator_length, fields)
     parts: tuple[Any, ...] = (p.reader.code, p.reader.f, p.reader.i, p.control.code, p.control.f, p.control.i)
-    parts += (p.state, p.refs, p.actuator.code, p.actuator.i, p.truth.field, p.truth.index)
+    parts += (p.state, p.refs, p.actuator.code, p.actuator.i)
+    parts += (p.truth.field, p.truth.index, p.truth.weight, p.truth.start)
     records = (obs_rec, cmd_rec, wave_rec, truth_rec, len_rec, held_rec)
     m_ptr, d_ptr, limit = plant.model._address, d._address, float(session.divergence_limit)
     every = max(1, n_periods // PROGRESS_UPDATES)

@@ -8,10 +8,12 @@ process.
 
 The observation travels through the kernel as one float64 vector, laid out as
 
-    [position (n) | applied (n) | interface (n) | moment about the bus centre (1) | system com (ncom)]
+    [position (n) | applied (n) | interface (n) | moment about the bus centre (nmoment)
+     | system com (ncom) | attitude quaternion (nattitude)]
 
-``Layout`` gives the offsets; the moment slot is there for every kind, used where the
-kind's observation has one.
+``ObsLayout`` gives the offsets; the moment slot is there for every kind (one value in the
+plane, three in six DOF), used where the kind's observation has one; the attitude slot
+only where the kind senses a quaternion (six DOF).
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ __all__ = [
     "CHAIN_READER",
     "COMPILED_SOURCES",
     "PLANAR_READER",
+    "SPACECRAFT6_READER",
     "ObsLayout",
     "Part",
     "Refusal",
@@ -36,10 +39,11 @@ __all__ = [
 _HERE = Path(__file__).resolve().parent
 _STAMP = "wbc-compiled-sources.sha256"
 # the files that hold compiled functions (the kernel inlines them all)
-COMPILED_SOURCES = ("capi.py", "controllers.py", "kernel.py", "readers.py")
+COMPILED_SOURCES = ("capi.py", "controllers.py", "kernel.py", "readers.py", "so3.py")
 # the codes of the compiled readers (``readers.read``), given by each kind's reader (``compiled()``)
 PLANAR_READER = 0
 CHAIN_READER = 1
+SPACECRAFT6_READER = 2
 
 
 def clear_stale_cache(here: Path = _HERE, sources: tuple[str, ...] = COMPILED_SOURCES) -> bool:
@@ -101,11 +105,14 @@ class Part:
 
 @dataclass(frozen=True)
 class ObsLayout:
-    """Offsets of the observation vector for n axes and ncom mass-centre coordinates."""
+    """Offsets of the observation vector for n axes, ncom mass-centre coordinates, a moment
+    about the bus centre of nmoment values and an attitude quaternion of nattitude (0 or 4)."""
 
     n: int
     ncom: int
     moment_bus: bool
+    nmoment: int = 1
+    nattitude: int = 0
 
     @property
     def position(self) -> slice:
@@ -120,16 +127,24 @@ class ObsLayout:
         return slice(2 * self.n, 3 * self.n)
 
     @property
-    def moment(self) -> int:
-        return 3 * self.n
+    def moment(self) -> int | slice:
+        """The moment's index (one value, as the planar reader's (B,) moment) or slice."""
+        start = 3 * self.n
+        return start if self.nmoment == 1 else slice(start, start + self.nmoment)
 
     @property
     def com(self) -> slice:
-        return slice(3 * self.n + 1, 3 * self.n + 1 + self.ncom)
+        start = 3 * self.n + self.nmoment
+        return slice(start, start + self.ncom)
+
+    @property
+    def attitude(self) -> slice | None:
+        start = 3 * self.n + self.nmoment + self.ncom
+        return slice(start, start + self.nattitude) if self.nattitude else None
 
     @property
     def size(self) -> int:
-        return 3 * self.n + 1 + self.ncom
+        return 3 * self.n + self.nmoment + self.ncom + self.nattitude
 
 
 def single_calibration(values: np.ndarray, what: str) -> np.ndarray:

@@ -1,11 +1,12 @@
 """Compiled forms of the plant kinds' readers: ``sensordata`` -> the observation vector.
 
 Each is its Python reader's arithmetic, operation for operation and in the same order
-(so the same rounding), except one: the planar reader's resultant ``forces @ resultant``
-is summed here term by term in index order, where numpy's matmul hands it to BLAS, whose
-summation order depends on the CPU's kernel. The two differ in the last bit of f0 and M0
-now and then; the closed loop is stable, so that round-off stays round-off (the equality
-test of the two loops bounds it at 1e-9 of each recorded array's range).
+(so the same rounding), except one: the spacecraft readers' resultant (``forces @
+resultant``, an einsum in six DOF) is summed here term by term in index order, where numpy
+hands it to BLAS or its own unrolled loops, whose summation order depends on the CPU's
+kernel. The two differ in the last bit of f0 and M0 now and then; the closed loop is
+stable, so that round-off stays round-off (the equality test of the two loops bounds it at
+1e-9 of each recorded array's range).
 """
 
 from __future__ import annotations
@@ -16,9 +17,11 @@ from numba import njit
 from wbc_mujoco.plants.base import Reader
 from wbc_mujoco.sim.compiled.parts import CHAIN_READER as CHAIN
 from wbc_mujoco.sim.compiled.parts import PLANAR_READER as PLANAR
+from wbc_mujoco.sim.compiled.parts import SPACECRAFT6_READER as SPACECRAFT6
 from wbc_mujoco.sim.compiled.parts import ObsLayout, Part, Refusal
+from wbc_mujoco.sim.compiled.so3 import quat_log, rotate
 
-__all__ = ["CHAIN", "PLANAR", "read", "reader_part"]
+__all__ = ["CHAIN", "PLANAR", "SPACECRAFT6", "read", "reader_part"]
 
 
 def reader_part(reader: object) -> tuple[Part, ObsLayout]:
@@ -76,9 +79,62 @@ def _read_chain(sd: np.ndarray, f: np.ndarray, i: np.ndarray, obs: np.ndarray) -
 
 
 @njit(nogil=True, cache=True)
+def _read_spacecraft6(sd: np.ndarray, f: np.ndarray, i: np.ndarray, obs: np.ndarray) -> None:
+    """``Spacecraft6Sensors.read`` (its ``compiled`` gives the layout of i and f)."""
+    n, nw, unit_tolerance = i[0], i[1], f[0]
+    g = i[2:]  # pos 0:3, quat 3:7, applied 7:13, com 13:16, then length, rate, vector, wheels
+    stiffness, damping, rest = f[1 : 1 + n], f[1 + n : 1 + 2 * n], f[1 + 2 * n : 1 + 3 * n]
+    resultant = f[1 + 3 * n : 1 + 3 * n + 18 * n]  # (3n, 6) row-major
+    axes = f[1 + 21 * n :]  # (nw, 3) row-major
+    local = np.zeros(6)
+    for j in range(n):
+        length = sd[g[16 + j]]
+        tension = stiffness[j] * (length - rest[j]) + damping[j] * sd[g[16 + n + j]]
+        scale = -tension / length
+        for a in range(3):
+            force = sd[g[16 + 2 * n + 3 * j + a]] * scale
+            row = 6 * (3 * j + a)
+            for c in range(6):
+                local[c] += force * resultant[row + c]
+    w, x, y, z = sd[g[3]], sd[g[4]], sd[g[5]], sd[g[6]]
+    norm = np.sqrt(w * w + x * x + y * y + z * z)
+    if abs(norm - 1.0) > unit_tolerance:  # a star tracker's noisy reading
+        w, x, y, z = w / norm, x / norm, y / norm, z / norm
+    fx, fy, fz = rotate(w, x, y, z, local[0], local[1], local[2])
+    mx, my, mz = rotate(w, x, y, z, local[3], local[4], local[5])
+    for a in range(6):
+        obs[6 + a] = sd[g[7 + a]]  # applied force, torque
+    if nw:
+        bx, by, bz = 0.0, 0.0, 0.0
+        for k in range(nw):
+            tau = sd[g[16 + 5 * n + k]]
+            bx += tau * axes[3 * k]
+            by += tau * axes[3 * k + 1]
+            bz += tau * axes[3 * k + 2]
+        tx, ty, tz = rotate(w, x, y, z, -bx, -by, -bz)
+        obs[9] += tx
+        obs[10] += ty
+        obs[11] += tz
+    rx, ry, rz = quat_log(w, x, y, z)
+    px, py, pz = sd[g[0]], sd[g[1]], sd[g[2]]
+    cx, cy, cz = sd[g[13]], sd[g[14]], sd[g[15]]
+    ax, ay, az = px - cx, py - cy, pz - cz  # bus centre relative to the system mass centre
+    obs[0], obs[1], obs[2], obs[3], obs[4], obs[5] = px, py, pz, rx, ry, rz
+    obs[12], obs[13], obs[14] = fx, fy, fz
+    obs[15] = mx + (ay * fz - az * fy)
+    obs[16] = my + (az * fx - ax * fz)
+    obs[17] = mz + (ax * fy - ay * fx)
+    obs[18], obs[19], obs[20] = mx, my, mz
+    obs[21], obs[22], obs[23] = cx, cy, cz
+    obs[24], obs[25], obs[26], obs[27] = w, x, y, z
+
+
+@njit(nogil=True, cache=True)
 def read(code: int, sd: np.ndarray, f: np.ndarray, i: np.ndarray, obs: np.ndarray) -> None:
     """Fill the observation vector from sensordata with reader ``code``."""
     if code == PLANAR:
         _read_planar(sd, f, i, obs)
+    elif code == SPACECRAFT6:
+        _read_spacecraft6(sd, f, i, obs)
     else:
         _read_chain(sd, f, i, obs)

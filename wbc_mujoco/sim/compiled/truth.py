@@ -1,12 +1,25 @@
-"""The ground-truth channels of a session as gathers the kernel can record.
+"""The ground-truth channels of a session as sums of MjData elements the kernel can record.
 
 A kind's truth channels are closures over live views of the plant (``kind.truth``). The
-compiled loop records what they would return without calling them each period: it writes
-a distinct marker value into every element of the MjData fields a channel may read
-(``TRUTH_FIELDS``), calls each channel once, and reads back which element each output came
-from. A channel whose outputs are not all such markers (it computes something else, or
-reads another field) has no compiled form and the run stays in Python. The fields are
-restored bit for bit afterwards.
+compiled loop records what they would return without calling them each period: every
+output column is a weighted sum of elements of the MjData fields a channel may read
+(``TRUTH_FIELDS``), found once, before the run, by probing the channels themselves:
+
+* markers: a distinct value is written into every element of those fields and each
+  channel called once; an output that is one of the markers is that element (a gather,
+  weight 1, most channels);
+* the other channels are probed linearly: with every field zero the channel must give
+  zero, then each field that moves the output when all its elements are one is probed
+  element by element (a one there, zeros elsewhere) for its weights (the tip, the mean of
+  two nodes; the energy, a sum);
+* at the markers again, each column's weighted sum, taken in the kernel's order, must give
+  the channel's own output bit for bit; a channel that computes anything else (a product,
+  a square) fails that and has no compiled form: the run stays in Python.
+
+The sums are exact where the Python channel's are: 0.5 (a + b) = 0.5 a + 0.5 b in floating
+point (a scaling by a power of two commutes with rounding), and a sum of ones-weighted
+terms in index order is numpy's for the few terms a channel adds. The fields are restored
+bit for bit afterwards.
 """
 
 from __future__ import annotations
@@ -21,58 +34,119 @@ from wbc_mujoco.sim.compiled.parts import Refusal
 
 __all__ = ["TruthGather", "probe_truth"]
 
-_SOURCES = TRUTH_FIELDS[:-1]  # the real fields; the last code is the energy total
 _SPACING = 2.0**24  # marker of element j of field f: (f + 1) 2^24 + j + 1/4, exact in a double
+_MAX_TERMS = 64  # more terms than this in one column is not a gather-like channel
+Terms = list[tuple[int, int, float]]  # one column's (field code, element, weight)
 
 
 @dataclass(frozen=True)
 class TruthGather:
-    """Truth column j is field ``field[j]``'s element ``index[j]``; channels are column ranges.
+    """Truth column j is sum over terms t in [start[j], start[j + 1]) of weight[t] times
+    element ``index[t]`` of field ``field[t]``; channels are column ranges.
 
     Attributes:
-        field: (ncol,) codes into ``TRUTH_FIELDS``.
-        index: (ncol,) flat element indices.
+        field: (nterm,) codes into ``TRUTH_FIELDS``.
+        index: (nterm,) flat element indices.
+        weight: (nterm,) each term's factor.
+        start: (ncol + 1,) each column's first term.
         channels: (name, shape of one sample (1, ...), first column, end column) per channel.
     """
 
     field: np.ndarray
     index: np.ndarray
+    weight: np.ndarray
+    start: np.ndarray
     channels: tuple[tuple[str, tuple[int, ...], int, int], ...]
+
+    @property
+    def ncol(self) -> int:
+        return len(self.start) - 1
 
     def split(self, rows: np.ndarray) -> dict[str, np.ndarray]:
         """(samples, ncol) recorded columns -> name -> (samples, 1, ...), as ``run_loop`` records them."""
         return {name: rows[:, a:b].reshape(len(rows), *shape) for name, shape, a, b in self.channels}
 
 
+def _output(name: str, channel: object) -> np.ndarray:
+    out = np.asarray(channel())  # type: ignore[operator]
+    if out.dtype != np.float64 or out.ndim < 1 or out.shape[0] != 1:
+        raise Refusal(f"the truth channel {name!r} is not a (1, ...) float array of one simulation")
+    return out
+
+
+def _weighted(terms: Terms, values: list[np.ndarray]) -> float:
+    """A column's sum in the kernel's order (``kernel._record``)."""
+    v = 0.0
+    for f, j, w in terms:
+        v += w * float(values[f][j])
+    return v
+
+
+def _linear_terms(name: str, channel: object, fields: list[np.ndarray], size: int) -> list[Terms]:
+    """Each output's (field, element, weight) terms, by probing the channel at zero and at
+    unit elements (the fields' flat views ``fields`` are zero on entry and on return)."""
+    if np.any(_output(name, channel) != 0.0):
+        raise Refusal(f"the truth channel {name!r} is not a sum of {', '.join(TRUTH_FIELDS)} (it is not zero at zero)")
+    terms: list[Terms] = [[] for _ in range(size)]
+    for code, flat in enumerate(fields):
+        flat[:] = 1.0
+        moved = np.any(_output(name, channel) != 0.0)
+        flat[:] = 0.0
+        if not moved:
+            continue
+        for j in range(flat.size):
+            flat[j] = 1.0
+            out = _output(name, channel).reshape(-1)
+            flat[j] = 0.0
+            for col in np.flatnonzero(out):
+                terms[col].append((code, j, float(out[col])))
+    if any(len(t) > _MAX_TERMS for t in terms):
+        raise Refusal(f"the truth channel {name!r} sums more than {_MAX_TERMS} elements per value")
+    return terms
+
+
 def probe_truth(data: mujoco.MjData, channels: dict[str, object]) -> TruthGather:
-    """Which MjData element each truth channel reports (see the module docstring)."""
-    saved = {name: getattr(data, name).copy() for name in _SOURCES}
-    lookup: dict[float, tuple[int, int]] = {}
+    """The elements and weights each truth channel reports (see the module docstring)."""
+    saved = {name: getattr(data, name).copy() for name in TRUTH_FIELDS}
+    flats = [getattr(data, name).reshape(-1) for name in TRUTH_FIELDS]
+    markers = [(code + 1) * _SPACING + np.arange(flat.size) + 0.25 for code, flat in enumerate(flats)]
+    lookup = {float(v): (code, j) for code, m in enumerate(markers) for j, v in enumerate(m)}
+
+    def set_markers() -> None:
+        for flat, m in zip(flats, markers, strict=True):
+            flat[:] = m
+
     try:
-        for code, name in enumerate(_SOURCES):
-            arr = getattr(data, name)
-            markers = (code + 1) * _SPACING + np.arange(arr.size) + 0.25
-            arr.reshape(-1)[:] = markers
-            lookup.update({float(v): (code, j) for j, v in enumerate(markers)})
-        lookup[float(data.energy.sum())] = (len(TRUTH_FIELDS) - 1, 0)  # a sum of markers ends in .5
-        fields, indices, layout = [], [], []
+        set_markers()
+        outputs = {name: _output(name, channel) for name, channel in channels.items()}
+        columns: list[Terms] = []
+        layout = []
         for name, channel in channels.items():
-            out = np.asarray(channel())  # type: ignore[operator]
-            if out.dtype != np.float64 or out.ndim < 1 or out.shape[0] != 1:
-                raise Refusal(f"the truth channel {name!r} is not a (1, ...) float array of one simulation")
-            start = len(fields)
-            for v in out.reshape(-1):
-                hit = lookup.get(float(v))
-                if hit is None:
-                    raise Refusal(f"the truth channel {name!r} is not a gather of {', '.join(_SOURCES)}")
-                fields.append(hit[0])
-                indices.append(hit[1])
-            layout.append((name, out.shape, start, len(fields)))
+            out = outputs[name]
+            values = out.reshape(-1)
+            hits = [lookup.get(float(v)) for v in values]
+            if all(h is not None for h in hits):
+                cols = [[(h[0], h[1], 1.0)] for h in hits if h is not None]
+            else:
+                for flat in flats:
+                    flat[:] = 0.0
+                cols = _linear_terms(name, channel, flats, values.size)
+                set_markers()
+                again = [_weighted(t, markers) for t in cols]
+                if not np.array_equal(np.array(again), values):
+                    raise Refusal(f"the truth channel {name!r} is not a sum of {', '.join(TRUTH_FIELDS)}")
+            layout.append((name, out.shape, len(columns), len(columns) + len(cols)))
+            columns += cols
     finally:
         for name, value in saved.items():
             getattr(data, name)[...] = value
+    terms = [t for col in columns for t in col]
+    start = np.cumsum([0] + [len(col) for col in columns]).astype(np.int64)
+    pad = not terms  # numba wants non-empty arrays to type; a pad is never read
     return TruthGather(
-        np.array(fields, dtype=np.int64).reshape(-1) if fields else np.zeros(1, np.int64),
-        np.array(indices, dtype=np.int64).reshape(-1) if indices else np.zeros(1, np.int64),
+        np.array([0] if pad else [t[0] for t in terms], dtype=np.int64),
+        np.array([0] if pad else [t[1] for t in terms], dtype=np.int64),
+        np.array([0.0] if pad else [t[2] for t in terms], dtype=np.float64),
+        start,
         tuple(layout),
     )
