@@ -77,6 +77,12 @@ def _tip_chords(traj, dtheta: float) -> dict[str, float]:  # type: ignore[no-unt
     return {tip: 2 * lever * math.sin(abs(dtheta) / 2) for tip, lever in _tip_levers(traj).items()}
 
 
+def _ideal_actuators(scenario) -> bool:  # type: ignore[no-untyped-def]
+    """The paper's actuators (the ideal motors, or the chain's kinematic actuator)."""
+    actuators = getattr(scenario.plant, "actuators", None)
+    return actuators is None or actuators.ideal
+
+
 def _ideal_hardware(scenario) -> bool:  # type: ignore[no-untyped-def]
     """The paper's actuators and sensors, one control period per physics step."""
     actuators, sensors = getattr(scenario.plant, "actuators", None), getattr(scenario.plant, "sensors", None)
@@ -127,8 +133,9 @@ def _marks(path: Path) -> list[pytest.MarkDecorator]:
 def _compiled_form(scenario) -> bool:  # type: ignore[no-untyped-def]
     """The pieces the compiled loop implements (sim/compiled): a wave-based controller of the
     paper (force WBC, the six loops in six DOF; on the chain also the PID and ideal WBC) on
-    the chain, the planar or the six-DOF spacecraft with the paper's ideal actuators and
-    sensors and lattice panels, undisturbed. Anything else is refused by name and runs in Python."""
+    the chain, the planar or the six-DOF spacecraft with the paper's ideal actuators (any
+    control period, any computation delay), ideal or noisy/sampled/delayed sensors and
+    lattice panels, undisturbed. Anything else is refused by name and runs in Python."""
     name = type(scenario.controller).__name__
     force_wbc = name.endswith("ForceWbcSpec") or name == "ForceWbc6Spec"
     wave = force_wbc or (scenario.kind == "chain" and name.endswith(WAVE_BASED))
@@ -137,7 +144,7 @@ def _compiled_form(scenario) -> bool:  # type: ignore[no-untyped-def]
     return (
         scenario.kind in ("chain", "spacecraft", "spacecraft6")
         and wave
-        and _ideal_hardware(scenario)
+        and _ideal_actuators(scenario)
         and lattice_only
         and undisturbed
     )

@@ -235,6 +235,35 @@ def test_reference_tables_are_the_signals_at_every_period() -> None:
     np.testing.assert_array_equal(reference_table(reference, n, period), expected)
 
 
+def test_the_compiled_sensor_model_reads_what_the_noise_model_reads() -> None:
+    """600 calls (past two of the model's 256-call blocks of normals) of a noise model with
+    every imperfection on some channel — white noise, bias, a random walk, quantisation, a
+    range, sample-and-hold, transport delay — on random sensordata: the kernel's reading
+    (its normals drawn before the run from the same seed, ``compiled/sensors.py``) is the
+    model's, bitwise, call for call."""
+    from wbc_mujoco.sensing.noise import SensorNoiseModel, SensorNoiseParams
+    from wbc_mujoco.sim.compiled.kernel import _noise
+    from wbc_mujoco.sim.compiled.sensors import SensorPart
+
+    slices = {"a": slice(0, 3), "b": slice(3, 5), "c": slice(5, 7), "d": slice(7, 8)}
+    specs = {
+        "a": SensorNoiseParams(white_std=0.3, bias=0.05, bias_walk_std_per_sqrt_s=0.2),
+        "b": SensorNoiseParams(quantum=0.25, range_low=-1.0, range_high=1.5, bias=0.01),
+        "c": SensorNoiseParams(sample_interval_s=0.003, delay_s=0.005),
+        "d": SensorNoiseParams(white_std=0.1, quantum=0.05, sample_interval_s=0.002, delay_s=0.004),
+    }
+    model = SensorNoiseModel(slices, specs, 1e-3, seeds=np.array([11]))
+    model.reset()
+    calls = 600
+    args = SensorPart(model).start(calls, 10)
+    rng = np.random.default_rng(2)
+    for _ in range(calls):
+        sd = rng.normal(size=10)
+        expected = model(0.0, sd[None, :])[0]
+        _noise(sd, args[-1], *args[1:-1])  # the reading goes into the buffer, the last argument
+        np.testing.assert_array_equal(args[-1], expected)
+
+
 def _quick(tmp_path, **values) -> Scenario:  # type: ignore[no-untyped-def]
     return apply_parameters(load_scenario(quick_fig09(tmp_path)), values)
 
@@ -255,6 +284,21 @@ def test_a_diverging_run_stops_at_the_same_sample_for_the_same_reason(tmp_path, 
     assert python.diverged and 0 < python.diverged_at_s < horizon_s
     if quantity is not None:
         assert python.divergence_quantity == quantity
+    assert not run_differences(python, fast)
+
+
+@pytest.mark.parametrize("delay_steps", [3, 8, 11], ids=["within_a_period", "two_periods", "two_and_three_steps"])
+def test_a_computation_delay_runs_compiled_as_in_python(tmp_path, delay_steps: int) -> None:  # type: ignore[no-untyped-def]
+    """Four steps a period and a delay of 3 steps (the command arrives within its period),
+    of 8 (two whole periods: at a period's start) and of 11 (two periods and three steps):
+    the command's arrival splits the period as ``Session._consume`` does; the recorded runs
+    are equal (1e-9 of each array's range, the engines' bound; bitwise here)."""
+    values = {"simulation.control_period_steps": 4, "simulation.computation_delay_steps": delay_steps}
+    scenario = dataclasses.replace(_quick(tmp_path, **values), horizon_s=0.3)
+    python = run_scenario(scenario, allow_divergence=True)
+    fast = run_scenario(scenario, allow_divergence=True, engine="compiled")
+    assert fast.meta["engine"] == "compiled", fast.meta.get("engine_note")
+    assert not python.diverged
     assert not run_differences(python, fast)
 
 

@@ -26,7 +26,15 @@ from wbc_mujoco.sim.compiled.capi import advance, sense, step_many
 from wbc_mujoco.sim.compiled.controllers import control
 from wbc_mujoco.sim.compiled.readers import read
 
-__all__ = ["IDEAL_MOTORS", "KINEMATIC", "KINEMATIC_RAMP", "TRUTH_FIELDS", "run_segment"]
+__all__ = [
+    "IDEAL_MOTORS",
+    "KINEMATIC",
+    "KINEMATIC_RAMP",
+    "NO_SENSOR_MODEL",
+    "SENSOR_NOISE",
+    "TRUTH_FIELDS",
+    "run_segment",
+]
 
 IDEAL_MOTORS: Final = 0  # ctrl = command, held over the period
 KINEMATIC: Final = 1  # mocap body's x = command, held over the period (motion = "hold")
@@ -36,9 +44,12 @@ KINEMATIC_RAMP: Final = 2
 # the MjData fields a truth column may sum elements of, by code (``truth.probe_truth``)
 TRUTH_FIELDS: Final = ("xpos", "qpos", "qvel", "qfrc_passive", "energy", "xmat")
 
-# cfg: the loop's integers
-CFG_N, CFG_STEPS, CFG_INTEGRATOR, CFG_ENERGY, CFG_BALANCE, CFG_WAVES = range(6)
-CFG_SIZE: Final = 6
+# cfg: the loop's integers; the computation delay D = DELAY_N periods + DELAY_D steps
+CFG_N, CFG_STEPS, CFG_INTEGRATOR, CFG_ENERGY, CFG_BALANCE, CFG_WAVES, CFG_DELAY_N, CFG_DELAY_D = range(8)
+CFG_SIZE: Final = 8
+
+NO_SENSOR_MODEL: Final = 0  # the reader reads sensordata as MuJoCo left it
+SENSOR_NOISE: Final = 1  # sensing/noise.SensorNoiseModel between them
 
 
 @njit(nogil=True, cache=True)
@@ -67,21 +78,91 @@ def _healthy(obs, n, limit):  # type: ignore[no-untyped-def]
 
 
 @njit(nogil=True, cache=True)
+def _noise(sd, out, ni, nf, draws, walk, held, ring, count):  # type: ignore[no-untyped-def]
+    """One call of ``SensorNoiseModel`` (and its ``SampleHoldDelay``): out = sd with the
+    model's columns replaced, operation for operation as the numpy model does them.
+
+    ni: ncols, n_white, n_walk, n_quantised, timed, ranged, ring length, then the columns,
+    the white, walking and quantised channel indices, each channel's interval and delay;
+    nf: bias, white std, walk std, quantum, low, high (ncols each); draws: the normals of
+    every call, as the model's generator gives them; count[0]: the calls so far."""
+    nc, nw, nk, nq, timed, ranged, length = ni[0], ni[1], ni[2], ni[3], ni[4], ni[5], ni[6]
+    cols = ni[7 : 7 + nc]
+    white = ni[7 + nc : 7 + nc + nw]
+    walking = ni[7 + nc + nw : 7 + nc + nw + nk]
+    quantised = ni[7 + nc + nw + nk : 7 + nc + nw + nk + nq]
+    interval = ni[7 + nc + nw + nk + nq : 7 + 2 * nc + nw + nk + nq]
+    delay = ni[7 + 2 * nc + nw + nk + nq : 7 + 3 * nc + nw + nk + nq]
+    bias, white_std, walk_std = nf[0:nc], nf[nc : 2 * nc], nf[2 * nc : 3 * nc]
+    quantum, low, high = nf[3 * nc : 4 * nc], nf[4 * nc : 5 * nc], nf[5 * nc : 6 * nc]
+    calls = count[0]
+    for j in range(sd.size):
+        out[j] = sd[j]
+    value = np.empty(nc)
+    for c in range(nc):
+        value[c] = sd[cols[c]] + bias[c]
+    if nw or nk:
+        row = draws[calls]
+        if nk and calls > 0:  # walk_0 = 0: increments from the second call on
+            for a in range(nk):
+                walk[walking[a]] += walk_std[walking[a]] * row[nw + a]
+        for c in range(nc):
+            value[c] += walk[c]
+        for a in range(nw):
+            value[white[a]] += white_std[white[a]] * row[a]
+    for a in range(nq):
+        q = quantum[quantised[a]]
+        value[quantised[a]] = q * np.rint(value[quantised[a]] / q)
+    if ranged:
+        for c in range(nc):  # np.clip: maximum then minimum, a NaN stays NaN
+            v = value[c]
+            v = low[c] if v < low[c] else v
+            value[c] = high[c] if v > high[c] else v
+    count[0] = calls + 1
+    if not timed:
+        for c in range(nc):
+            out[cols[c]] = value[c]
+        return
+    if calls == 0:  # the first sample stands in for the past
+        for c in range(nc):
+            held[c] = value[c]
+        for slot in range(length):
+            for c in range(nc):
+                ring[slot * nc + c] = held[c]
+    else:
+        for c in range(nc):
+            if calls % interval[c] == 0:
+                held[c] = value[c]
+    for c in range(nc):
+        ring[(calls % length) * nc + c] = held[c]
+    for c in range(nc):
+        out[cols[c]] = ring[((calls - delay[c]) % length) * nc + c]
+
+
+@njit(nogil=True, cache=True)
 def run_segment(  # type: ignore[no-untyped-def]
     m, d, k, k_end, cfg, limit, period_s,
     sd, ctrl, mocap, act_len, fields,
     rcode, rf, ri, ccode, cf, ci, cstate, refs, acode, ai, tfield, tindex, tweight, tstart,
+    scode, si, sf, draws, swalk, sheld, sring, scount, reported,
     obs_rec, cmd_rec, wave_rec, truth_rec, len_rec, held_rec,
 ):  # fmt: skip
     """Run periods k .. k_end - 1; returns the sample it stopped at (k_end, or the first
-    sample that failed the per-period health test). Sample k is (re)recorded first."""
+    sample that failed the per-period health test). Sample k is (re)recorded first (a
+    sensor model is called once per sample: its reading of sample k is kept in ``reported``)."""
     n = cfg[CFG_N]
     steps, integrator, energy_on = cfg[CFG_STEPS], cfg[CFG_INTEGRATOR], cfg[CFG_ENERGY] != 0
     balance, waves_on = cfg[CFG_BALANCE] != 0, cfg[CFG_WAVES] != 0
+    delay_n, delay_d = cfg[CFG_DELAY_N], cfg[CFG_DELAY_D]
     obs = np.empty(obs_rec.shape[1])
     u = np.empty(n)
     w = np.empty(3 * n)
-    read(rcode, sd, rf, ri, obs)
+    reading = sd
+    if scode == SENSOR_NOISE:
+        if scount[0] == k:  # sample k not read yet
+            _noise(sd, reported, si, sf, draws, swalk, sheld, sring, scount)
+        reading = reported
+    read(rcode, reading, rf, ri, obs)
     _record(k, obs, obs_rec, fields, tfield, tindex, tweight, tstart, truth_rec, balance, act_len, len_rec)
     while k < k_end:
         control(ccode, k * period_s, obs, n, cf, ci, cstate, refs[k], u, w)
@@ -90,10 +171,23 @@ def run_segment(  # type: ignore[no-untyped-def]
         if waves_on:
             for q in range(3 * n):
                 wave_rec[k, q] = w[q]
-        if acode == IDEAL_MOTORS:
+        if acode == IDEAL_MOTORS and delay_n == 0 and delay_d == 0:
             for q in range(n):
                 ctrl[q] = u[q]
             advance(m, d, steps, integrator)
+        elif acode == IDEAL_MOTORS:
+            # as Session._consume: command k - delay_n arrives delay_d steps into the period
+            # (before the first arrival ctrl holds what it held at reset)
+            arriving = k - delay_n
+            if delay_d:
+                advance(m, d, delay_d, integrator)
+            if arriving >= 0:
+                for q in range(n):
+                    ctrl[q] = cmd_rec[arriving, q]
+            if delay_d:
+                step_many(m, d, steps - delay_d)
+            else:
+                advance(m, d, steps, integrator)
         else:
             # as SinglePlant.advance: the stages sensing computed are reused only while the
             # mocap body stands where it was sensed; a moved body needs the whole mj_step
@@ -118,7 +212,9 @@ def run_segment(  # type: ignore[no-untyped-def]
                 held_rec[k, j] = ctrl[j]
         k += 1
         sense(m, d, energy_on)
-        read(rcode, sd, rf, ri, obs)
+        if scode == SENSOR_NOISE:
+            _noise(sd, reported, si, sf, draws, swalk, sheld, sring, scount)
+        read(rcode, reading, rf, ri, obs)
         _record(k, obs, obs_rec, fields, tfield, tindex, tweight, tstart, truth_rec, balance, act_len, len_rec)
         if not _healthy(obs, n, limit):
             return k

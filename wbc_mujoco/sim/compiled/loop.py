@@ -14,8 +14,9 @@ the sample, so divergence is detected at the same sample, with the same reason, 
 Python. The kernel writes the samples the monitor keeps for the energy balance (actuator
 lengths, held ctrl) into the monitor's own arrays.
 
-The controller object is not advanced: its state lives in the kernel during the run (a
-``WaveTap`` gets the waves the kernel computed).
+The controller and sensor-model objects are not advanced: their state lives in the kernel
+during the run (a ``WaveTap`` gets the waves the kernel computed; the sensor model's normals
+are drawn before the run, by its own generator in its own blocks, ``compiled/sensors.py``).
 """
 
 from __future__ import annotations
@@ -29,12 +30,12 @@ import numpy as np
 from wbc_mujoco.actuators.kinematic import KinematicActuator
 from wbc_mujoco.actuators.motors import IdealMotors
 from wbc_mujoco.controllers.base import Controller
-from wbc_mujoco.sensing.models import IdentitySensors
 from wbc_mujoco.sensing.observation import Observation
 from wbc_mujoco.sim.compiled import kernel as kn
 from wbc_mujoco.sim.compiled.controllers import controller_part, reference_table
 from wbc_mujoco.sim.compiled.parts import ObsLayout, Part, Refusal
 from wbc_mujoco.sim.compiled.readers import reader_part
+from wbc_mujoco.sim.compiled.sensors import SensorPart, sensor_part
 from wbc_mujoco.sim.compiled.truth import TruthGather, probe_truth
 from wbc_mujoco.sim.health import WARNING_CHECK_PERIODS
 from wbc_mujoco.sim.loop import PROGRESS_UPDATES, LoopRecord, Progress
@@ -58,13 +59,14 @@ class Plan:
     refs: np.ndarray
     actuator: Part
     truth: TruthGather
+    sensors: SensorPart
     cfg: np.ndarray
 
 
 def _actuator(session: Session, n: int) -> Part:
     actuator = session.actuator
-    if session.delay_steps:
-        raise Refusal(f"a computation delay ({session.delay_steps} steps) has no compiled form")
+    if session.delay_steps and type(actuator) is not IdealMotors:
+        raise Refusal(f"a computation delay with the actuator model {type(actuator).__name__} has no compiled form")
     if type(actuator) is IdealMotors:
         if actuator.columns is not None:
             raise Refusal("IdealMotors driving some columns only has no compiled form")
@@ -86,8 +88,7 @@ def plan(session: Session, controller: Controller) -> Plan:
         raise Refusal("the disturbances ([[disturbances]]) have no compiled form")
     if type(plant) is not SinglePlant:
         raise Refusal(f"the plant is a {type(plant).__name__}; the compiled loop runs one SinglePlant each")
-    if type(session.sensors) is not IdentitySensors:
-        raise Refusal(f"the sensor model {type(session.sensors).__name__} has no compiled form")
+    sensors = sensor_part(session)
     reader = getattr(session.read, "__self__", None)
     if reader is None or getattr(session.read, "__func__", None) is not getattr(type(reader), "read", None):
         raise Refusal("the session's reader is not a kind's reader object's read method")
@@ -102,8 +103,9 @@ def plan(session: Session, controller: Controller) -> Plan:
     truth = probe_truth(plant.data, session.channels)
     integrator = int(plant.model.opt.integrator)
     energy = int(bool(plant.model.opt.enableflags & mujoco.mjtEnableBit.mjENBL_ENERGY))
-    cfg = np.array([layout.n, session.period_steps, integrator, energy, 0, int(waves)], np.int64)
-    return Plan(controller, tap, layout, reader_form, control, state, refs, actuator, truth, cfg)
+    delay = divmod(session.delay_steps, session.period_steps)
+    cfg = np.array([layout.n, session.period_steps, integrator, energy, 0, int(waves), *delay], np.int64)
+    return Plan(controller, tap, layout, reader_form, control, state, refs, actuator, truth, sensors, cfg)
 
 
 def _observation(row: np.ndarray, layout: ObsLayout) -> Observation:
@@ -143,6 +145,8 @@ def run_compiled(session: Session, controller: Controller, progress: Progress | 
     parts: tuple[Any, ...] = (p.reader.code, p.reader.f, p.reader.i, p.control.code, p.control.f, p.control.i)
     parts += (p.state, p.refs, p.actuator.code, p.actuator.i)
     parts += (p.truth.field, p.truth.index, p.truth.weight, p.truth.start)
+    noise = p.sensors.start(session.n_periods + 1, d.sensordata.size)  # after session.reset: its seeds
+    parts += noise
     records = (obs_rec, cmd_rec, wave_rec, truth_rec, len_rec, held_rec)
     m_ptr, d_ptr, limit = plant.model._address, d._address, float(session.divergence_limit)
     every = max(1, n_periods // PROGRESS_UPDATES)
