@@ -335,9 +335,10 @@ def _session(scenario: Scenario, n_periods: int, **changes) -> Session:  # type:
         ({"actuator": CappedMotors()}, "CappedMotors"),
         ({"controller": ZeroController()}, "ZeroController"),
         ({"truth": lambda plant: {"squared_qpos": lambda: plant.qpos**2}}, "squared_qpos"),
+        ({"truth": lambda plant: {"actuator_state": lambda: np.zeros((1, 2))}}, "actuator_state"),
         ({"read": lambda sensordata: None}, "reader"),
     ],
-    ids=["sensor_model", "actuator_model", "controller", "truth_channel", "reader"],
+    ids=["sensor_model", "actuator_model", "controller", "truth_channel", "not_mjdata", "reader"],
 )
 def test_a_piece_without_a_compiled_form_runs_in_python_and_says_so(tmp_path, change, named) -> None:  # type: ignore[no-untyped-def]
     scenario = _quick(tmp_path)

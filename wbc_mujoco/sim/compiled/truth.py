@@ -14,7 +14,8 @@ output column is a weighted sum of elements of the MjData fields a channel may r
   two nodes; the energy, a sum);
 * at the markers again, each column's weighted sum, taken in the kernel's order, must give
   the channel's own output bit for bit; a channel that computes anything else (a product,
-  a square) fails that and has no compiled form: the run stays in Python.
+  a square) fails that, and so does one that no MjData element moves (it reads some
+  other state, an actuator's): those have no compiled form and the run stays in Python.
 
 The sums are exact where the Python channel's are: 0.5 (a + b) = 0.5 a + 0.5 b in floating
 point (a scaling by a power of two commutes with rounding), and a sum of ones-weighted
@@ -100,6 +101,8 @@ def _linear_terms(name: str, channel: object, fields: list[np.ndarray], size: in
             flat[j] = 0.0
             for col in np.flatnonzero(out):
                 terms[col].append((code, j, float(out[col])))
+    if any(not t for t in terms):  # zero whatever MjData holds: it reads something else (an actuator's state)
+        raise Refusal(f"the truth channel {name!r} does not follow {', '.join(TRUTH_FIELDS)}")
     if any(len(t) > _MAX_TERMS for t in terms):
         raise Refusal(f"the truth channel {name!r} sums more than {_MAX_TERMS} elements per value")
     return terms
