@@ -77,10 +77,14 @@ def _tip_chords(traj, dtheta: float) -> dict[str, float]:  # type: ignore[no-unt
     return {tip: 2 * lever * math.sin(abs(dtheta) / 2) for tip, lever in _tip_levers(traj).items()}
 
 
-def _ideal_actuators(scenario) -> bool:  # type: ignore[no-untyped-def]
-    """The paper's actuators (the ideal motors, or the chain's kinematic actuator)."""
-    actuators = getattr(scenario.plant, "actuators", None)
-    return actuators is None or actuators.ideal
+def _compiled_actuators(scenario) -> bool:  # type: ignore[no-untyped-def]
+    """The paper's actuators (the ideal motors, or the chain's kinematic actuator), or the
+    ideal force motors beside a reaction wheel (a set in six DOF), undelayed."""
+    a = getattr(scenario.plant, "actuators", None)
+    if a is None or a.ideal:
+        return True
+    wheels = a.forces == "motors" and a.torque == "wheel" and a.saturation is None
+    return wheels and not scenario.simulation.computation_delay_steps
 
 
 def _ideal_hardware(scenario) -> bool:  # type: ignore[no-untyped-def]
@@ -134,7 +138,8 @@ def _compiled_form(scenario) -> bool:  # type: ignore[no-untyped-def]
     """The pieces the compiled loop implements (sim/compiled): a wave-based controller of the
     paper (force WBC, the six loops in six DOF; on the chain also the PID and ideal WBC) on
     the chain, the planar or the six-DOF spacecraft with the paper's ideal actuators (any
-    control period, any computation delay), ideal or noisy/sampled/delayed sensors and
+    control period, any computation delay) or a reaction wheel (a set) beside ideal force
+    motors, ideal or noisy/sampled/delayed sensors and
     lattice panels, undisturbed. Anything else is refused by name and runs in Python."""
     name = type(scenario.controller).__name__
     force_wbc = name.endswith("ForceWbcSpec") or name == "ForceWbc6Spec"
@@ -144,7 +149,7 @@ def _compiled_form(scenario) -> bool:  # type: ignore[no-untyped-def]
     return (
         scenario.kind in ("chain", "spacecraft", "spacecraft6")
         and wave
-        and _ideal_actuators(scenario)
+        and _compiled_actuators(scenario)
         and lattice_only
         and undisturbed
     )

@@ -412,3 +412,67 @@ def test_an_edit_of_any_compiled_source_clears_the_kernel_cache(tmp_path) -> Non
     assert not clear_stale_cache(tmp_path) and list(cache.glob("*.nbi"))
     (tmp_path / "readers.py").write_text("y = 2\n")  # another file than the kernel's
     assert clear_stale_cache(tmp_path) and not list(cache.glob("*.nbi"))
+
+
+@pytest.mark.parametrize("name", ["fig11_reaction_wheel.toml", SIX_DOF_WHEELS])
+def test_the_compiled_wheels_drive_what_the_wheel_models_drive(name: str) -> None:
+    """300 random commands at random wheel speeds (a third at or past the speed limit) and,
+    in six DOF, random sensed attitudes: the force motors' ctrl is the command (bitwise),
+    the wheel motors' ctrl and ``wheel_limited`` are the Python models' (the planar wheel
+    bitwise; the set's allocation through numpy's matmuls within a few eps of its torque
+    limit), with commands and speeds that make both outcomes, cut and not, common."""
+    from wbc_mujoco.sim.compiled.kernel import _drive_wheels
+    from wbc_mujoco.sim.compiled.loop import _actuator
+    from wbc_mujoco.sim.run import make_session
+
+    scenario = load_scenario(f"scenarios/{name}")
+    kind = scenario.plant_kind
+    model = kind.compile(scenario.plant, scenario.simulation)
+    plant = SinglePlant(model)
+    session = make_session(kind, scenario.plant, model, plant, 1.0, scenario.simulation)
+    wheels = session.actuator.torque  # type: ignore[attr-defined]
+    n = session.command_size
+    form = _actuator(session, n)
+    limit_t, limit_w = wheels.params.max_torque_nm, wheels.params.max_speed_rad_per_s
+    spin = np.atleast_1d(wheels._spin)
+    cols = np.atleast_1d(wheels._cols if n == 6 else wheels._col)
+    rng = np.random.default_rng(4)
+    cut = 0
+    for sample in range(300):
+        plant.data.qvel[spin] = rng.uniform(-1.2, 1.2, size=spin.size) * limit_w
+        command = rng.normal(scale=1.5 * limit_t, size=(1, n))
+        attitude = rng.normal(size=4)
+        obs = np.zeros(28)
+        obs[24:28] = attitude / np.linalg.norm(attitude)
+        zeros = np.zeros((1, n))
+        observation = Observation(zeros, zeros, zeros, None, np.zeros((1, 3)), attitude=obs[None, 24:28])
+        for _ in session.actuator.drive(command, observation if n == 6 else None, 1):
+            pass
+        expected, limited = plant.data.ctrl.copy(), float(wheels.limited[0])
+        plant.data.ctrl[:] = np.nan
+        _drive_wheels(command[0], obs, plant.data.ctrl, plant.data.qvel, form.part.i, form.part.f, form.state)
+        forces = list(session.actuator.forces.columns)  # type: ignore[attr-defined]
+        np.testing.assert_array_equal(plant.data.ctrl[forces], command[0, forces])
+        bound = 0.0 if n == 3 else 8 * EPS * limit_t
+        assert np.all(np.abs(plant.data.ctrl[cols] - expected[cols]) <= bound), sample
+        assert form.state[0] == limited, sample
+        cut += limited
+    assert 20 <= cut <= 280  # both outcomes, cut and not, seen often
+
+
+def test_a_kinds_energy_channel_the_wheels_form_does_not_know_is_refused() -> None:
+    """The wheels' form records the kind's ``energy_j`` itself (the structure's energy, the
+    rotor's spin taken out) only after checking it against the kind's channel: a channel
+    that is MuJoCo's whole energy instead is refused by name, and the run stays in Python."""
+    from wbc_mujoco.sim.run import make_session
+
+    scenario = load_scenario("scenarios/fig11_reaction_wheel.toml")
+    kind = scenario.plant_kind
+    model = kind.compile(scenario.plant, scenario.simulation)
+    plant = SinglePlant(model)
+    truth = dict(kind.truth(model, plant, scenario.plant))
+    energy = plant.bind("energy")
+    truth["energy_j"] = lambda: energy.sum(axis=1)
+    session = make_session(kind, scenario.plant, model, plant, 0.2, scenario.simulation, truth=truth)
+    note = compiled.refusal(session, scenario.make_controller())
+    assert note is not None and "energy_j" in note

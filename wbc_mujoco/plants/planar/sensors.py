@@ -139,4 +139,5 @@ class SpacecraftSensors(Reader):
         rest = single_calibration(self.rest_length, "rest length")
         resultant = np.asarray(self._resultant, dtype=np.float64)
         f = np.concatenate([stiffness, damping, rest, resultant.ravel()])
-        return Part.of(PLANAR_READER, f, np.concatenate([[self._n], gather])), ObsLayout(3, 2, True)
+        ints = np.concatenate([[self._n], gather, [int(self.wheel)]])
+        return Part.of(PLANAR_READER, f, ints), ObsLayout(3, 2, True)

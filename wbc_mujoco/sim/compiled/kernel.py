@@ -31,6 +31,7 @@ __all__ = [
     "KINEMATIC",
     "KINEMATIC_RAMP",
     "NO_SENSOR_MODEL",
+    "WHEELS",
     "SENSOR_NOISE",
     "TRUTH_FIELDS",
     "run_segment",
@@ -41,7 +42,12 @@ KINEMATIC: Final = 1  # mocap body's x = command, held over the period (motion =
 # mocap body's x ramped from where it was to the command over the period, placed at each
 # physics step's mean position (motion = "ramp", actuators/kinematic.py: the same operations)
 KINEMATIC_RAMP: Final = 2
-# the MjData fields a truth column may sum elements of, by code (``truth.probe_truth``)
+# forces on the ideal motors' columns, the torque by a reaction wheel (planar) or a wheel
+# set (six DOF): ``_drive_wheels``, actuators/composite.ForcesAndTorque of IdealMotors and
+# actuators/wheel.WheelActuator or actuators/wheel_set.WheelSetActuator
+WHEELS: Final = 3
+# the MjData fields a truth column may sum elements of, by code (``truth.probe_truth``; the
+# kernel's fields are these, then the compiled actuator's own state)
 TRUTH_FIELDS: Final = ("xpos", "qpos", "qvel", "qfrc_passive", "energy", "xmat")
 
 # cfg: the loop's integers; the computation delay D = DELAY_N periods + DELAY_D steps
@@ -75,6 +81,94 @@ def _healthy(obs, n, limit):  # type: ignore[no-untyped-def]
             return False
         total += obs[2 * n + q]
     return np.isfinite(total)
+
+
+@njit(nogil=True, cache=True)
+def _speed_limited(tau, speed, limit):  # type: ignore[no-untyped-def]
+    """``wheel.speed_limited``: no torque that spins a rotor at or past its limit faster."""
+    if (speed >= limit and tau > 0) or (speed <= -limit and tau < 0):
+        return 0.0
+    return tau
+
+
+@njit(nogil=True, cache=True)
+def _drive_wheels(u, obs, ctrl, qvel, ai, af, astate):  # type: ignore[no-untyped-def]
+    """The forces to their motors, the torque command to the wheels' motors, as
+    ``WheelActuator.drive`` (planar) and ``WheelSetActuator.drive`` (six DOF) compute it;
+    astate[0] is ``wheel_limited``.
+
+    ai: n_force, the force columns, n_wheels, six (0/1), the planar torque column, the bus's
+    turning dof (planar) or first angular dof (six DOF), each wheel's ctrl column and spin
+    dof; af: max torque, max speed, each rotor's spin inertia, then (six DOF) the spin axes
+    (n, 3) and A^+ (n, 3), bus frame, row-major. The six-DOF bus attitude is the sensed
+    one, the observation's quaternion (obs[24:28])."""
+    nf = ai[0]
+    for j in range(nf):
+        ctrl[ai[1 + j]] = u[ai[1 + j]]
+    nw, six, column = ai[1 + nf], ai[2 + nf], ai[3 + nf]
+    cols, spin = ai[5 + nf : 5 + nf + nw], ai[5 + nf + nw : 5 + nf + 2 * nw]
+    limit_t, limit_w = af[0], af[1]
+    if not six:
+        wanted = u[column]
+        tau = -wanted
+        tau = -limit_t if tau < -limit_t else tau  # np.clip: maximum, then minimum
+        tau = limit_t if tau > limit_t else tau
+        tau = _speed_limited(tau, qvel[spin[0]], limit_w)
+        astate[0] = 1.0 if tau != -wanted else 0.0
+        ctrl[cols[0]] = tau
+        return
+    axes, pinv = af[2 + nw : 2 + 4 * nw], af[2 + 4 * nw : 2 + 7 * nw]
+    w, x, y, z = obs[24], obs[25], obs[26], obs[27]
+    norm = np.sqrt(w * w + x * x + y * y + z * z)
+    w, x, y, z = w / norm, x / norm, y / norm, z / norm
+    r = np.empty((3, 3))  # thrusters.spatial_rotation: bus -> world
+    r[0, 0], r[0, 1], r[0, 2] = 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)
+    r[1, 0], r[1, 1], r[1, 2] = 2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)
+    r[2, 0], r[2, 1], r[2, 2] = 2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)
+    wanted_b = np.zeros(3)
+    for i in range(3):  # R^T M
+        for j in range(3):
+            wanted_b[i] += r[j, i] * u[3 + j]
+    tau = np.zeros(nw)
+    peak = 0.0
+    for i in range(nw):  # -A^+ M_b
+        for j in range(3):
+            tau[i] += -wanted_b[j] * pinv[3 * i + j]
+        peak = max(peak, abs(tau[i]))
+    scale = min(1.0, limit_t / (peak if peak > 0 else 1.0))
+    for i in range(nw):
+        tau[i] = _speed_limited(tau[i] * scale, qvel[spin[i]], limit_w)
+    worst, largest = 0.0, 0.0
+    for j in range(3):  # -A tau against the wanted torque
+        achieved = 0.0
+        for i in range(nw):
+            achieved += -tau[i] * axes[3 * i + j]
+        worst = max(worst, abs(achieved - wanted_b[j]))
+        largest = max(largest, abs(wanted_b[j]))
+    astate[0] = 1.0 if worst > 1e-12 * (1.0 + largest) else 0.0
+    for i in range(nw):
+        ctrl[cols[i]] = tau[i]
+
+
+@njit(nogil=True, cache=True)
+def _wheel_energy(energy, qvel, ai, af, astate):  # type: ignore[no-untyped-def]
+    """astate[1]: the structure's energy, ``energy_j`` of a kind with rotors: MuJoCo's
+    energy less each rotor's spin relative to the bus, 1/2 I_w ((a . w + phi')^2 - (a . w)^2)
+    (a . w: the bus's rate about the spin axis; planar: theta')."""
+    nf = ai[0]
+    nw, six, bus = ai[1 + nf], ai[2 + nf], ai[4 + nf]
+    spin = ai[5 + nf + nw : 5 + nf + 2 * nw]
+    inertia, axes = af[2 : 2 + nw], af[2 + nw : 2 + 4 * nw]
+    stored = 0.0
+    for i in range(nw):
+        if six:
+            along = 0.0
+            for j in range(3):
+                along += axes[3 * i + j] * qvel[bus + j]
+        else:
+            along = qvel[bus]
+        stored += inertia[i] * ((along + qvel[spin[i]]) ** 2 - along**2)
+    astate[1] = (energy[0] + energy[1]) - 0.5 * stored
 
 
 @njit(nogil=True, cache=True)
@@ -143,7 +237,7 @@ def _noise(sd, out, ni, nf, draws, walk, held, ring, count):  # type: ignore[no-
 def run_segment(  # type: ignore[no-untyped-def]
     m, d, k, k_end, cfg, limit, period_s,
     sd, ctrl, mocap, act_len, fields,
-    rcode, rf, ri, ccode, cf, ci, cstate, refs, acode, ai, tfield, tindex, tweight, tstart,
+    rcode, rf, ri, ccode, cf, ci, cstate, refs, acode, ai, af, astate, tfield, tindex, tweight, tstart,
     scode, si, sf, draws, swalk, sheld, sring, scount, reported,
     obs_rec, cmd_rec, wave_rec, truth_rec, len_rec, held_rec,
 ):  # fmt: skip
@@ -163,6 +257,8 @@ def run_segment(  # type: ignore[no-untyped-def]
             _noise(sd, reported, si, sf, draws, swalk, sheld, sring, scount)
         reading = reported
     read(rcode, reading, rf, ri, obs)
+    if acode == WHEELS:
+        _wheel_energy(fields[4], fields[2], ai, af, astate)
     _record(k, obs, obs_rec, fields, tfield, tindex, tweight, tstart, truth_rec, balance, act_len, len_rec)
     while k < k_end:
         control(ccode, k * period_s, obs, n, cf, ci, cstate, refs[k], u, w)
@@ -174,6 +270,9 @@ def run_segment(  # type: ignore[no-untyped-def]
         if acode == IDEAL_MOTORS and delay_n == 0 and delay_d == 0:
             for q in range(n):
                 ctrl[q] = u[q]
+            advance(m, d, steps, integrator)
+        elif acode == WHEELS:
+            _drive_wheels(u, obs, ctrl, fields[2], ai, af, astate)
             advance(m, d, steps, integrator)
         elif acode == IDEAL_MOTORS:
             # as Session._consume: command k - delay_n arrives delay_d steps into the period
@@ -215,6 +314,8 @@ def run_segment(  # type: ignore[no-untyped-def]
         if scode == SENSOR_NOISE:
             _noise(sd, reported, si, sf, draws, swalk, sheld, sring, scount)
         read(rcode, reading, rf, ri, obs)
+        if acode == WHEELS:
+            _wheel_energy(fields[4], fields[2], ai, af, astate)
         _record(k, obs, obs_rec, fields, tfield, tindex, tweight, tstart, truth_rec, balance, act_len, len_rec)
         if not _healthy(obs, n, limit):
             return k

@@ -27,8 +27,11 @@ from typing import Any
 import mujoco
 import numpy as np
 
+from wbc_mujoco.actuators.composite import ForcesAndTorque
 from wbc_mujoco.actuators.kinematic import KinematicActuator
 from wbc_mujoco.actuators.motors import IdealMotors
+from wbc_mujoco.actuators.wheel import WheelActuator
+from wbc_mujoco.actuators.wheel_set import WheelSetActuator
 from wbc_mujoco.controllers.base import Controller
 from wbc_mujoco.sensing.observation import Observation
 from wbc_mujoco.sim.compiled import kernel as kn
@@ -57,27 +60,105 @@ class Plan:
     control: Part
     state: np.ndarray
     refs: np.ndarray
-    actuator: Part
+    actuator: ActuatorForm
     truth: TruthGather
     sensors: SensorPart
     cfg: np.ndarray
 
 
-def _actuator(session: Session, n: int) -> Part:
+@dataclass(frozen=True)
+class ActuatorForm:
+    """A compiled actuator: its part, its own state vector and the truth channels it
+    records there itself (name -> elements)."""
+
+    part: Part
+    state: np.ndarray
+    provided: dict[str, tuple[int, ...]]
+
+
+def _wheels(session: Session, n: int) -> ActuatorForm:
+    """Forces on ideal motor columns beside a planar wheel or a six-DOF wheel set; it
+    records ``wheel_limited`` and the kind's ``energy_j`` (the structure's: MuJoCo's less the
+    rotors' spin relative to the bus, ``kernel._wheel_energy``), checked against the kind's
+    own channel at a state with every rate moving before it is trusted."""
+    actuator = session.actuator
+    forces, torque = actuator.forces, actuator.torque  # type: ignore[attr-defined]
+    if type(forces) is not IdealMotors or forces.columns is None:
+        raise Refusal(f"the force model {type(forces).__name__} beside a wheel has no compiled form")
+    force_cols = [int(c) for c in forces.columns]
+    model = session.plant.model
+    if type(torque) is WheelActuator:
+        if n != 3:
+            raise Refusal("the planar wheel takes a 3-axis command")
+        turn = int(model.joint(torque.bus_joint).dofadr[0])
+        rotor = int(model.jnt_bodyid[model.joint(torque.joint).id])
+        ints = [len(force_cols), *force_cols, 1, 0, torque.column, turn, torque._col, torque._spin]
+        axes = {int(model.joint(torque.joint).id): np.array([0.0, 0.0, 1.0])}
+        floats = [torque.params.max_torque_nm, torque.params.max_speed_rad_per_s, model.body_inertia[rotor, 2]]
+    elif type(torque) is WheelSetActuator:
+        if n != 6:
+            raise Refusal("the wheel set takes a 6-axis command")
+        nw = len(torque.axes)
+        omega = int(torque._bus_omega[0])
+        rotors = [int(model.jnt_bodyid[model.joint(j).id]) for j in torque.joints]
+        ints = [len(force_cols), *force_cols, nw, 1, 0, omega, *torque._cols, *torque._spin]
+        floats = [torque.params.max_torque_nm, torque.params.max_speed_rad_per_s, *model.body_inertia[rotors, 2]]
+        floats += [*torque.axes.reshape(-1), *torque.pinv.reshape(-1)]
+        axes = {int(model.joint(j).id): a for j, a in zip(torque.joints, torque.axes, strict=True)}
+    else:
+        raise Refusal(f"the torque model {type(torque).__name__} has no compiled form")
+    form = ActuatorForm(Part.of(kn.WHEELS, floats, ints), np.zeros(2), {"wheel_limited": (0,), "energy_j": (1,)})
+    _check_wheel_energy(session, form, axes)
+    return form
+
+
+def _check_wheel_energy(session: Session, form: ActuatorForm, spin_axes: dict[int, np.ndarray]) -> None:
+    """The compiled ``energy_j`` is the kind's channel's (to round-off) at a state where every
+    velocity and energy term is a seeded random value, the bodies at the identity attitude
+    and the rotors' joint axes their spin axes (``spin_axes``: joint id -> axis); the plant
+    is restored bit for bit."""
+    channel = session.channels.get("energy_j")
+    if channel is None:
+        raise Refusal("the kind has no energy_j channel for the wheels' compiled form")
+    d = session.plant.data  # type: ignore[attr-defined]
+    saved = [d.qvel.copy(), d.energy.copy(), d.xmat.copy(), d.xaxis.copy()]
+    try:
+        rng = np.random.default_rng(0)
+        d.qvel[:] = rng.normal(scale=10.0, size=d.qvel.size)
+        d.energy[:] = rng.normal(size=d.energy.size)
+        d.xmat[:] = np.eye(3).reshape(-1)
+        for joint, axis in spin_axes.items():
+            d.xaxis[joint] = axis
+        want = float(np.asarray(channel())[0])
+        kn._wheel_energy(d.energy, d.qvel, form.part.i, form.part.f, form.state)
+        got = float(form.state[1])
+    finally:
+        d.qvel[:], d.energy[:], d.xmat[:], d.xaxis[:] = saved
+        form.state[:] = 0.0
+    # round-off is ~1e-16 of these magnitudes (energies of order one, rates of ten rad/s);
+    # another formula is off by a rotor's spin energy, I_w w^2 ~ 1e-2 J here
+    if not abs(got - want) <= 1e-9 * (1.0 + abs(want)):
+        raise Refusal(f"the kind's energy_j ({want!r}) is not the wheels' structure energy ({got!r})")
+
+
+def _actuator(session: Session, n: int) -> ActuatorForm:
     actuator = session.actuator
     if session.delay_steps and type(actuator) is not IdealMotors:
         raise Refusal(f"a computation delay with the actuator model {type(actuator).__name__} has no compiled form")
+    none = np.zeros(1)
     if type(actuator) is IdealMotors:
         if actuator.columns is not None:
             raise Refusal("IdealMotors driving some columns only has no compiled form")
         if session.plant.ctrl.shape[1] != n:
             raise Refusal(f"IdealMotors drives {session.plant.ctrl.shape[1]} ctrl with a {n}-axis command")
-        return Part.of(kn.IDEAL_MOTORS, [], [])
+        return ActuatorForm(Part.of(kn.IDEAL_MOTORS, [], []), none, {})
     if type(actuator) is KinematicActuator:
         if n != 1:
             raise Refusal("the kinematic actuator takes a 1-axis command")
         code = kn.KINEMATIC if actuator.motion == "hold" else kn.KINEMATIC_RAMP
-        return Part.of(code, [], [actuator.mocap_index])
+        return ActuatorForm(Part.of(code, [], [actuator.mocap_index]), none, {})
+    if type(actuator) is ForcesAndTorque:
+        return _wheels(session, n)
     raise Refusal(f"the actuator model {type(actuator).__name__} has no compiled form")
 
 
@@ -100,7 +181,7 @@ def plan(session: Session, controller: Controller) -> Plan:
     if refs.shape[1] != layout.n:
         raise Refusal(f"the reference has {refs.shape[1]} axes, the controller {layout.n}")
     actuator = _actuator(session, layout.n)
-    truth = probe_truth(plant.data, session.channels)
+    truth = probe_truth(plant.data, session.channels, actuator.provided)
     integrator = int(plant.model.opt.integrator)
     energy = int(bool(plant.model.opt.enableflags & mujoco.mjtEnableBit.mjENBL_ENERGY))
     delay = divmod(session.delay_steps, session.period_steps)
@@ -140,10 +221,14 @@ def run_compiled(session: Session, controller: Controller, progress: Progress | 
     p.cfg[kn.CFG_BALANCE] = int(balance)
     len_rec = health.balance.lengths[:, 0, :] if balance else np.zeros((1, 1))  # type: ignore[union-attr]
     held_rec = health.held[:, 0, :] if balance else np.zeros((1, 1))  # type: ignore[index]
-    fields = tuple(getattr(d, name).reshape(-1) for name in kn.TRUTH_FIELDS)  # views: the live values
+    astate = p.actuator.state
+    astate[:] = 0.0  # as the actuator's reset
+    # views of the live values, then the compiled actuator's own state (truth.ACTUATOR_STATE)
+    fields = (*(getattr(d, name).reshape(-1) for name in kn.TRUTH_FIELDS), astate)
     live = (d.sensordata, d.ctrl, d.mocap_pos.reshape(-1), d.actuator_length, fields)
     parts: tuple[Any, ...] = (p.reader.code, p.reader.f, p.reader.i, p.control.code, p.control.f, p.control.i)
-    parts += (p.state, p.refs, p.actuator.code, p.actuator.i)
+    act = p.actuator.part
+    parts += (p.state, p.refs, act.code, act.i, act.f, astate)
     parts += (p.truth.field, p.truth.index, p.truth.weight, p.truth.start)
     noise = p.sensors.start(session.n_periods + 1, d.sensordata.size)  # after session.reset: its seeds
     parts += noise

@@ -60,6 +60,8 @@ def _read_planar(sd: np.ndarray, f: np.ndarray, i: np.ndarray, obs: np.ndarray) 
     for a in range(3):
         obs[a] = sd[g[a]]  # x, y, theta
         obs[3 + a] = sd[g[3 + a]]  # applied fx, fy, M
+    if g[8 + 4 * n]:  # a reaction wheel: its motor's torque is on the rotor, minus that on the bus
+        obs[5] = -obs[5]
     obs[6] = i0
     obs[7] = i1
     obs[8] = l2 + arm0 * i1 - arm1 * i0

@@ -13,19 +13,23 @@ output column is a weighted sum of elements of the MjData fields a channel may r
   element by element (a one there, zeros elsewhere) for its weights (the tip, the mean of
   two nodes; the energy, a sum);
 * at the markers again, each column's weighted sum, taken in the kernel's order, must give
-  the channel's own output bit for bit; a channel that computes anything else (a product,
-  a square) fails that, and so does one that no MjData element moves (it reads some
-  other state, an actuator's): those have no compiled form and the run stays in Python.
+  the channel's own output to round-off (``ROUNDING``); a channel that computes anything
+  else (a product, a square) is off by the markers' own size, and one that no MjData
+  element moves reads some other state: those have no compiled form and the run stays in
+  Python — unless the state is a compiled actuator's, which records its channels itself
+  (``provided``: the wheels' ``wheel_limited``).
 
-The sums are exact where the Python channel's are: 0.5 (a + b) = 0.5 a + 0.5 b in floating
-point (a scaling by a power of two commutes with rounding), and a sum of ones-weighted
-terms in index order is numpy's for the few terms a channel adds. The fields are restored
-bit for bit afterwards.
+The sums are bitwise the Python channel's where it adds few terms with weights of one or a
+power of two: 0.5 (a + b) = 0.5 a + 0.5 b in floating point (a scaling by a power of two
+commutes with rounding), and a sum of ones in index order is numpy's for a few terms (the
+tips, the energy); a factor shared by the terms (a wheel's momentum, I (a + b)) or a BLAS
+dot may round differently in the last bit. The fields are restored bit for bit afterwards.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Final
 
 import mujoco
 import numpy as np
@@ -33,8 +37,12 @@ import numpy as np
 from wbc_mujoco.sim.compiled.kernel import TRUTH_FIELDS
 from wbc_mujoco.sim.compiled.parts import Refusal
 
-__all__ = ["TruthGather", "probe_truth"]
+__all__ = ["ACTUATOR_STATE", "TruthGather", "probe_truth"]
 
+ACTUATOR_STATE: Final = len(TRUTH_FIELDS)  # the kernel's field of a compiled actuator's own state
+# a channel's own order of the same sum (I (a + b) against I a + I b, a BLAS dot) is within
+# (terms - 1) eps of the sum of |terms|; a product or a square is off by the markers' size
+ROUNDING: Final = 64 * float(np.finfo(float).eps)
 _SPACING = 2.0**24  # marker of element j of field f: (f + 1) 2^24 + j + 1/4, exact in a double
 _MAX_TERMS = 64  # more terms than this in one column is not a gather-like channel
 Terms = list[tuple[int, int, float]]  # one column's (field code, element, weight)
@@ -108,8 +116,18 @@ def _linear_terms(name: str, channel: object, fields: list[np.ndarray], size: in
     return terms
 
 
-def probe_truth(data: mujoco.MjData, channels: dict[str, object]) -> TruthGather:
-    """The elements and weights each truth channel reports (see the module docstring)."""
+def probe_truth(
+    data: mujoco.MjData, channels: dict[str, object], provided: dict[str, tuple[int, ...]] | None = None
+) -> TruthGather:
+    """The elements and weights each truth channel reports (see the module docstring).
+
+    Args:
+        data: the plant's MjData (restored afterwards).
+        channels: name -> channel.
+        provided: the channels a compiled actuator form records itself: name -> their
+            elements of its state vector (``ACTUATOR_STATE``, the kernel's last field).
+    """
+    provided = provided or {}
     saved = {name: getattr(data, name).copy() for name in TRUTH_FIELDS}
     flats = [getattr(data, name).reshape(-1) for name in TRUTH_FIELDS]
     markers = [(code + 1) * _SPACING + np.arange(flat.size) + 0.25 for code, flat in enumerate(flats)]
@@ -126,6 +144,14 @@ def probe_truth(data: mujoco.MjData, channels: dict[str, object]) -> TruthGather
         layout = []
         for name, channel in channels.items():
             out = outputs[name]
+            if name in provided:  # the actuator form's own state, element for element
+                if out.size != len(provided[name]):
+                    count = len(provided[name])
+                    raise Refusal(f"the truth channel {name!r} has {out.size} values, its compiled form {count}")
+                cols = [[(ACTUATOR_STATE, j, 1.0)] for j in provided[name]]
+                layout.append((name, out.shape, len(columns), len(columns) + len(cols)))
+                columns += cols
+                continue
             values = out.reshape(-1)
             hits = [lookup.get(float(v)) for v in values]
             if all(h is not None for h in hits):
@@ -135,8 +161,9 @@ def probe_truth(data: mujoco.MjData, channels: dict[str, object]) -> TruthGather
                     flat[:] = 0.0
                 cols = _linear_terms(name, channel, flats, values.size)
                 set_markers()
-                again = [_weighted(t, markers) for t in cols]
-                if not np.array_equal(np.array(again), values):
+                again = np.array([_weighted(t, markers) for t in cols])
+                size = np.array([sum(abs(w * markers[f][j]) for f, j, w in t) for t in cols])
+                if not np.all(np.abs(again - values) <= ROUNDING * size):
                     raise Refusal(f"the truth channel {name!r} is not a sum of {', '.join(TRUTH_FIELDS)}")
             layout.append((name, out.shape, len(columns), len(columns) + len(cols)))
             columns += cols
