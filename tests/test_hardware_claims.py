@@ -18,7 +18,7 @@ import dataclasses
 
 import numpy as np
 import pytest
-from conftest import FIG09, SCENARIOS
+from conftest import FIG09, SCENARIOS, fastest_engine
 
 from wbc_mujoco.actuators.saturation import saturate
 from wbc_mujoco.config.parameters import apply_parameters
@@ -42,13 +42,13 @@ def _saturated(controller: dict | None = None, report: str = "achieved", horizon
 
 @pytest.mark.slow
 def test_saturated_wbc_comes_to_rest_at_its_target_and_winds_up_on_the_request():
-    achieved = run_scenario(_saturated())
+    achieved = run_scenario(_saturated(), engine=fastest_engine())
     m = spacecraft_metrics(achieved)
     assert np.abs(achieved.command[:, :2]).max() > 5 * LIMIT_N  # it asked for far more than it got
     for name, point in m.points.items():
         assert point.final_error < TOLERANCE_M and point.settling_time_s is not None, name
     scenario = _saturated(report="commanded")
-    wound = run_scenario(scenario)
+    wound = run_scenario(scenario, engine=fastest_engine())
     gains = scenario.make_controller().gains  # type: ignore[attr-defined]
     period = wound.period_s
     # the impulse the limit withheld, which this controller believes it delivered

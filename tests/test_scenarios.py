@@ -78,13 +78,19 @@ def _tip_chords(traj, dtheta: float) -> dict[str, float]:  # type: ignore[no-unt
 
 
 def _compiled_actuators(scenario) -> bool:  # type: ignore[no-untyped-def]
-    """The paper's actuators (the ideal motors, or the chain's kinematic actuator), or the
-    ideal force motors beside a reaction wheel (a set in six DOF), undelayed."""
+    """The paper's actuators (the ideal motors, or the chain's kinematic actuator), saturated
+    motors, or the (saturated) force motors beside a reaction wheel (a set in six DOF); a
+    computation delay on the motors alone, the request reported only undelayed and wheel-less."""
     a = getattr(scenario.plant, "actuators", None)
     if a is None or a.ideal:
         return True
-    wheels = a.forces == "motors" and a.torque == "wheel" and a.saturation is None
-    return wheels and not scenario.simulation.computation_delay_steps
+    if a.forces != "motors":
+        return False
+    delayed = bool(scenario.simulation.computation_delay_steps)
+    commanded = a.saturation is not None and a.saturation.report == "commanded"
+    if a.torque == "wheel":
+        return not (commanded or delayed)
+    return not (commanded and delayed)
 
 
 def _ideal_hardware(scenario) -> bool:  # type: ignore[no-untyped-def]

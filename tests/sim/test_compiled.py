@@ -476,3 +476,37 @@ def test_a_kinds_energy_channel_the_wheels_form_does_not_know_is_refused() -> No
     session = make_session(kind, scenario.plant, model, plant, 0.2, scenario.simulation, truth=truth)
     note = compiled.refusal(session, scenario.make_controller())
     assert note is not None and "energy_j" in note
+
+
+@pytest.mark.parametrize(
+    ("saturation", "extra"),
+    [
+        ({"max_force_n": 4.0, "max_torque_nm": 0.5}, {}),
+        ({"max_force_n": 4.0, "force_mode": "norm", "report": "commanded"}, {}),
+        ({"max_force_n": 4.0, "max_torque_nm": 0.5}, {"computation_delay_steps": 3, "control_period_steps": 2}),
+        ({"max_force_n": 4.0}, {"wheel": {}}),
+    ],
+    ids=["axis_achieved", "norm_commanded", "delayed", "beside_a_wheel"],
+)
+def test_saturated_motors_run_compiled_as_in_python(tmp_path, saturation: dict, extra: dict) -> None:  # type: ignore[no-untyped-def]
+    """Limits small enough that the quick Fig. 9 manoeuvre saturates them, per axis and on
+    the force vector's norm, the applied reading the achieved force or the request (the
+    windup case), under a computation delay, and on the force motors beside a wheel: the
+    compiled runs are the Python runs (1e-9 of each array's range; bitwise here)."""
+    from wbc_mujoco.config.scenario import parse_scenario
+    from wbc_mujoco.config.schema import read_toml
+
+    doc = read_toml(quick_fig09(tmp_path), "scenario")
+    doc["horizon_s"] = 0.4
+    doc["actuators"] = {"saturation": saturation}
+    if "wheel" in extra:
+        doc["actuators"].update(forces="motors", torque="wheel", wheel={})
+    for key in ("computation_delay_steps", "control_period_steps"):
+        if key in extra:
+            doc.setdefault("simulation", {})[key] = extra[key]
+    scenario = parse_scenario(doc, "fig09_saturated")
+    python = run_scenario(scenario, allow_divergence=True)
+    fast = run_scenario(scenario, allow_divergence=True, engine="compiled")
+    assert fast.meta["engine"] == "compiled", fast.meta.get("engine_note")
+    assert np.abs(python.command[:, :2]).max() > 4.0  # the limit was reached
+    assert not run_differences(python, fast)

@@ -73,7 +73,8 @@ def saturate(
             out[:, force_axes] = np.clip(forces, -f_max, f_max)
         else:
             norm = np.linalg.norm(forces, axis=1, keepdims=True)
-            out[:, force_axes] = forces * np.minimum(1.0, f_max / np.maximum(norm, np.finfo(float).tiny))
+            with np.errstate(over="ignore"):  # a zero force: f_max / tiny is inf, and the factor 1
+                out[:, force_axes] = forces * np.minimum(1.0, f_max / np.maximum(norm, np.finfo(float).tiny))
     if t_max is not None and torque_axes.size:
         out[:, torque_axes] = np.clip(out[:, torque_axes], -t_max, t_max)
     return out

@@ -84,6 +84,40 @@ def _healthy(obs, n, limit):  # type: ignore[no-untyped-def]
 
 
 @njit(nogil=True, cache=True)
+def _saturate(u, out, sat, axes):  # type: ignore[no-untyped-def]
+    """``saturation.saturate`` of the command u into out (a copy of u where ``sat[0]`` is 0).
+
+    sat: on, max force (NaN: none), max torque (NaN: none), norm mode (0/1), report
+    commanded (0/1); axes: n_force, the force axes, n_torque, the torque axes."""
+    for q in range(u.size):
+        out[q] = u[q]
+    if sat[0] == 0.0:
+        return
+    nfa = axes[0]
+    nta = axes[1 + nfa]
+    f_max, t_max = sat[1], sat[2]
+    if not np.isnan(f_max) and nfa:
+        if sat[3] == 0.0:
+            for j in range(nfa):
+                v = out[axes[1 + j]]  # np.clip: maximum, then minimum
+                v = -f_max if v < -f_max else v
+                out[axes[1 + j]] = f_max if v > f_max else v
+        else:
+            total = 0.0
+            for j in range(nfa):
+                total += out[axes[1 + j]] * out[axes[1 + j]]
+            norm = np.sqrt(total)
+            scale = min(1.0, f_max / max(norm, np.finfo(np.float64).tiny))
+            for j in range(nfa):
+                out[axes[1 + j]] = out[axes[1 + j]] * scale
+    if not np.isnan(t_max) and nta:
+        for j in range(nta):
+            v = out[axes[2 + nfa + j]]
+            v = -t_max if v < -t_max else v
+            out[axes[2 + nfa + j]] = t_max if v > t_max else v
+
+
+@njit(nogil=True, cache=True)
 def _speed_limited(tau, speed, limit):  # type: ignore[no-untyped-def]
     """``wheel.speed_limited``: no torque that spins a rotor at or past its limit faster."""
     if (speed >= limit and tau > 0) or (speed <= -limit and tau < 0):
@@ -92,7 +126,7 @@ def _speed_limited(tau, speed, limit):  # type: ignore[no-untyped-def]
 
 
 @njit(nogil=True, cache=True)
-def _drive_wheels(u, obs, ctrl, qvel, ai, af, astate):  # type: ignore[no-untyped-def]
+def _drive_wheels(u, forces, obs, ctrl, qvel, ai, af, astate):  # type: ignore[no-untyped-def]
     """The forces to their motors, the torque command to the wheels' motors, as
     ``WheelActuator.drive`` (planar) and ``WheelSetActuator.drive`` (six DOF) compute it;
     astate[0] is ``wheel_limited``.
@@ -103,8 +137,8 @@ def _drive_wheels(u, obs, ctrl, qvel, ai, af, astate):  # type: ignore[no-untype
     (n, 3) and A^+ (n, 3), bus frame, row-major. The six-DOF bus attitude is the sensed
     one, the observation's quaternion (obs[24:28])."""
     nf = ai[0]
-    for j in range(nf):
-        ctrl[ai[1 + j]] = u[ai[1 + j]]
+    for j in range(nf):  # the force motors' (saturated) command
+        ctrl[ai[1 + j]] = forces[ai[1 + j]]
     nw, six, column = ai[1 + nf], ai[2 + nf], ai[3 + nf]
     cols, spin = ai[5 + nf : 5 + nf + nw], ai[5 + nf + nw : 5 + nf + 2 * nw]
     limit_t, limit_w = af[0], af[1]
@@ -237,7 +271,8 @@ def _noise(sd, out, ni, nf, draws, walk, held, ring, count):  # type: ignore[no-
 def run_segment(  # type: ignore[no-untyped-def]
     m, d, k, k_end, cfg, limit, period_s,
     sd, ctrl, mocap, act_len, fields,
-    rcode, rf, ri, ccode, cf, ci, cstate, refs, acode, ai, af, astate, tfield, tindex, tweight, tstart,
+    rcode, rf, ri, ccode, cf, ci, cstate, refs, acode, ai, af, astate, sat, sat_axes,
+    tfield, tindex, tweight, tstart,
     scode, si, sf, draws, swalk, sheld, sring, scount, reported,
     obs_rec, cmd_rec, wave_rec, truth_rec, len_rec, held_rec,
 ):  # fmt: skip
@@ -250,13 +285,18 @@ def run_segment(  # type: ignore[no-untyped-def]
     delay_n, delay_d = cfg[CFG_DELAY_N], cfg[CFG_DELAY_D]
     obs = np.empty(obs_rec.shape[1])
     u = np.empty(n)
+    achieved = np.empty(n)  # what the (saturated) motors give
     w = np.empty(3 * n)
+    commanded = sat[4] != 0.0  # the applied reading is the request (saturation's report)
     reading = sd
     if scode == SENSOR_NOISE:
         if scount[0] == k:  # sample k not read yet
             _noise(sd, reported, si, sf, draws, swalk, sheld, sring, scount)
         reading = reported
     read(rcode, reading, rf, ri, obs)
+    if commanded and k > 0:
+        for q in range(n):
+            obs[n + q] = cmd_rec[k - 1, q]
     if acode == WHEELS:
         _wheel_energy(fields[4], fields[2], ai, af, astate)
     _record(k, obs, obs_rec, fields, tfield, tindex, tweight, tstart, truth_rec, balance, act_len, len_rec)
@@ -268,11 +308,13 @@ def run_segment(  # type: ignore[no-untyped-def]
             for q in range(3 * n):
                 wave_rec[k, q] = w[q]
         if acode == IDEAL_MOTORS and delay_n == 0 and delay_d == 0:
+            _saturate(u, achieved, sat, sat_axes)
             for q in range(n):
-                ctrl[q] = u[q]
+                ctrl[q] = achieved[q]
             advance(m, d, steps, integrator)
         elif acode == WHEELS:
-            _drive_wheels(u, obs, ctrl, fields[2], ai, af, astate)
+            _saturate(u, achieved, sat, sat_axes)
+            _drive_wheels(u, achieved, obs, ctrl, fields[2], ai, af, astate)
             advance(m, d, steps, integrator)
         elif acode == IDEAL_MOTORS:
             # as Session._consume: command k - delay_n arrives delay_d steps into the period
@@ -281,8 +323,9 @@ def run_segment(  # type: ignore[no-untyped-def]
             if delay_d:
                 advance(m, d, delay_d, integrator)
             if arriving >= 0:
+                _saturate(cmd_rec[arriving], achieved, sat, sat_axes)
                 for q in range(n):
-                    ctrl[q] = cmd_rec[arriving, q]
+                    ctrl[q] = achieved[q]
             if delay_d:
                 step_many(m, d, steps - delay_d)
             else:
@@ -314,6 +357,9 @@ def run_segment(  # type: ignore[no-untyped-def]
         if scode == SENSOR_NOISE:
             _noise(sd, reported, si, sf, draws, swalk, sheld, sring, scount)
         read(rcode, reading, rf, ri, obs)
+        if commanded:
+            for q in range(n):
+                obs[n + q] = cmd_rec[k - 1, q]
         if acode == WHEELS:
             _wheel_energy(fields[4], fields[2], ai, af, astate)
         _record(k, obs, obs_rec, fields, tfield, tindex, tweight, tstart, truth_rec, balance, act_len, len_rec)

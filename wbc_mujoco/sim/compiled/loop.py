@@ -21,6 +21,7 @@ are drawn before the run, by its own generator in its own blocks, ``compiled/sen
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from typing import Any
 
@@ -30,6 +31,7 @@ import numpy as np
 from wbc_mujoco.actuators.composite import ForcesAndTorque
 from wbc_mujoco.actuators.kinematic import KinematicActuator
 from wbc_mujoco.actuators.motors import IdealMotors
+from wbc_mujoco.actuators.saturation import SaturatedMotors
 from wbc_mujoco.actuators.wheel import WheelActuator
 from wbc_mujoco.actuators.wheel_set import WheelSetActuator
 from wbc_mujoco.controllers.base import Controller
@@ -74,6 +76,26 @@ class ActuatorForm:
     part: Part
     state: np.ndarray
     provided: dict[str, tuple[int, ...]]
+    saturation: tuple[np.ndarray, np.ndarray] = (np.zeros(5), np.zeros(2, np.int64))  # off
+
+
+def _saturation(motors: SaturatedMotors) -> tuple[np.ndarray, np.ndarray]:
+    """``kernel._saturate``'s numbers for the motors' limits (module of actuators/saturation)."""
+    p = motors.params
+    f_max = np.nan if p.max_force_n is None else p.max_force_n
+    t_max = np.nan if p.max_torque_nm is None else p.max_torque_nm
+    sat = np.array([1.0, f_max, t_max, float(p.force_mode == "norm"), float(p.report == "commanded")])
+    fa, ta = motors.force_axes, motors.torque_axes
+    return sat, np.array([fa.size, *fa, ta.size, *ta], dtype=np.int64)
+
+
+def _motors(model: object, what: str) -> tuple[np.ndarray, np.ndarray] | None:
+    """The saturation of ideal or saturated motors (None: unlimited), or ``Refusal``."""
+    if type(model) is IdealMotors:
+        return None
+    if type(model) is SaturatedMotors:
+        return _saturation(model)
+    raise Refusal(f"the {what} {type(model).__name__} has no compiled form")
 
 
 def _wheels(session: Session, n: int) -> ActuatorForm:
@@ -83,8 +105,11 @@ def _wheels(session: Session, n: int) -> ActuatorForm:
     own channel at a state with every rate moving before it is trusted."""
     actuator = session.actuator
     forces, torque = actuator.forces, actuator.torque  # type: ignore[attr-defined]
-    if type(forces) is not IdealMotors or forces.columns is None:
-        raise Refusal(f"the force model {type(forces).__name__} beside a wheel has no compiled form")
+    saturation = _motors(forces, "force model beside a wheel")
+    if forces.columns is None:
+        raise Refusal("force motors on every column beside a wheel have no compiled form")
+    if saturation is not None and saturation[0][4]:
+        raise Refusal("saturated force motors reporting the request beside a wheel have no compiled form")
     force_cols = [int(c) for c in forces.columns]
     model = session.plant.model
     if type(torque) is WheelActuator:
@@ -107,7 +132,10 @@ def _wheels(session: Session, n: int) -> ActuatorForm:
         axes = {int(model.joint(j).id): a for j, a in zip(torque.joints, torque.axes, strict=True)}
     else:
         raise Refusal(f"the torque model {type(torque).__name__} has no compiled form")
-    form = ActuatorForm(Part.of(kn.WHEELS, floats, ints), np.zeros(2), {"wheel_limited": (0,), "energy_j": (1,)})
+    provided = {"wheel_limited": (0,), "energy_j": (1,)}
+    form = ActuatorForm(Part.of(kn.WHEELS, floats, ints), np.zeros(2), provided)
+    if saturation is not None:
+        form = dataclasses.replace(form, saturation=saturation)
     _check_wheel_energy(session, form, axes)
     return form
 
@@ -143,15 +171,23 @@ def _check_wheel_energy(session: Session, form: ActuatorForm, spin_axes: dict[in
 
 def _actuator(session: Session, n: int) -> ActuatorForm:
     actuator = session.actuator
-    if session.delay_steps and type(actuator) is not IdealMotors:
+    motors = type(actuator) in (IdealMotors, SaturatedMotors)
+    if session.delay_steps and not motors:
         raise Refusal(f"a computation delay with the actuator model {type(actuator).__name__} has no compiled form")
     none = np.zeros(1)
-    if type(actuator) is IdealMotors:
-        if actuator.columns is not None:
-            raise Refusal("IdealMotors driving some columns only has no compiled form")
+    if motors:
+        name = type(actuator).__name__
+        if actuator.columns is not None:  # type: ignore[union-attr]
+            raise Refusal(f"{name} driving some columns only has no compiled form")
         if session.plant.ctrl.shape[1] != n:
-            raise Refusal(f"IdealMotors drives {session.plant.ctrl.shape[1]} ctrl with a {n}-axis command")
-        return ActuatorForm(Part.of(kn.IDEAL_MOTORS, [], []), none, {})
+            raise Refusal(f"{name} drives {session.plant.ctrl.shape[1]} ctrl with a {n}-axis command")
+        saturation = _motors(actuator, "actuator model")
+        form = ActuatorForm(Part.of(kn.IDEAL_MOTORS, [], []), none, {})
+        if saturation is None:
+            return form
+        if saturation[0][4] and session.delay_steps:
+            raise Refusal("saturated motors reporting the request under a computation delay have no compiled form")
+        return dataclasses.replace(form, saturation=saturation)
     if type(actuator) is KinematicActuator:
         if n != 1:
             raise Refusal("the kinematic actuator takes a 1-axis command")
@@ -228,7 +264,7 @@ def run_compiled(session: Session, controller: Controller, progress: Progress | 
     live = (d.sensordata, d.ctrl, d.mocap_pos.reshape(-1), d.actuator_length, fields)
     parts: tuple[Any, ...] = (p.reader.code, p.reader.f, p.reader.i, p.control.code, p.control.f, p.control.i)
     act = p.actuator.part
-    parts += (p.state, p.refs, act.code, act.i, act.f, astate)
+    parts += (p.state, p.refs, act.code, act.i, act.f, astate, *p.actuator.saturation)
     parts += (p.truth.field, p.truth.index, p.truth.weight, p.truth.start)
     noise = p.sensors.start(session.n_periods + 1, d.sensordata.size)  # after session.reset: its seeds
     parts += noise
