@@ -146,18 +146,16 @@ def _compiled_form(scenario) -> bool:  # type: ignore[no-untyped-def]
     the chain, the planar or the six-DOF spacecraft with the paper's ideal actuators (any
     control period, any computation delay) or a reaction wheel (a set) beside ideal force
     motors, ideal or noisy/sampled/delayed sensors and
-    lattice panels, undisturbed. Anything else is refused by name and runs in Python."""
+    lattice panels, disturbed or not. Anything else is refused by name and runs in Python."""
     name = type(scenario.controller).__name__
     force_wbc = name.endswith("ForceWbcSpec") or name == "ForceWbc6Spec"
     wave = force_wbc or (scenario.kind == "chain" and name.endswith(WAVE_BASED))
     lattice_only = not getattr(scenario.plant, "structures", ())  # a mounted appendage's reader has no compiled form
-    undisturbed = not scenario.disturbances  # the disturbed plant has no compiled form
     return (
         scenario.kind in ("chain", "spacecraft", "spacecraft6")
         and wave
         and _compiled_actuators(scenario)
         and lattice_only
-        and undisturbed
     )
 
 

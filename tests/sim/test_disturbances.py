@@ -5,13 +5,14 @@ rest condition (Eqs. 9-11) leaves the bus off its target by J (1/Zc - 1/Z0)."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import tomllib
 
 import mujoco
 import numpy as np
 import pytest
-from conftest import SCENARIOS
+from conftest import SCENARIOS, quick_fig09
 
 from wbc_mujoco.config.scenario import load_scenario, parse_scenario
 from wbc_mujoco.errors import ParameterError
@@ -117,13 +118,38 @@ def test_a_chain_refuses_disturbances_in_one_line():
         parse_scenario(doc, "bad")
 
 
-def test_the_compiled_engine_refuses_a_disturbed_run_by_name():
-    from wbc_mujoco.sim.compiled import scenario_refusal, unavailable
+@pytest.mark.parametrize("kind", ["planar", "six_dof"])
+def test_a_disturbed_run_is_the_same_in_the_compiled_loop(tmp_path, kind):  # type: ignore[no-untyped-def]
+    """A random torque on the bus (redrawn every 10 ms, seeded), a chirp on a tip, an impulse
+    on the other and, in the plane, two steps a period and a one-step computation delay:
+    the compiled loop writes each physics step's xfrc_applied from a table the plant's own
+    ``_write`` made in its own order (so the random one draws the same numbers) and gives
+    the Python run (1e-9 of each array's range, the engines' bound; bitwise here)."""
+    from engines import run_differences
+
+    from wbc_mujoco.sim.compiled import unavailable
+    from wbc_mujoco.sim.run import run_scenario
 
     if unavailable() is not None:
         pytest.skip(unavailable())
-    reason = scenario_refusal(load_scenario(SCENARIOS / "fig09_capture_impulse.toml"))
-    assert reason == "the disturbances ([[disturbances]]) have no compiled form"
+    source = quick_fig09(tmp_path) if kind == "planar" else SCENARIOS / "fig09_3d.toml"
+    doc = tomllib.loads(source.read_text())
+    three = [0.0, 0.0, 0.0]
+    doc["disturbances"] = [
+        {"type": "random", "at": "bus", "torque_nm": [0.0, 0.0, 0.05], "force_n": three, "bandwidth_hz": 50.0},
+        {"type": "sinusoid", "at": "tip_left", "force_n": [0.2, 0.1, 0.0], "frequency_hz": 3.0,
+         "frequency_end_hz": 8.0, "start_s": 0.02, "duration_s": 0.2},
+        {"type": "impulse", "at": "tip_right", "force_n": [0.0, 1.0, 0.0], "start_s": 0.05, "duration_s": 0.01},
+    ]  # fmt: skip
+    if kind == "planar":
+        doc["simulation"].update(control_period_steps=2, computation_delay_steps=1)
+    scenario = parse_scenario(doc, "disturbed")
+    scenario = dataclasses.replace(scenario, horizon_s=0.3)
+    python = run_scenario(scenario, allow_divergence=True)
+    fast = run_scenario(scenario, allow_divergence=True, engine="compiled")
+    assert fast.meta["engine"] == "compiled", fast.meta.get("engine_note")
+    assert not python.diverged
+    assert not run_differences(python, fast)
 
 
 def test_targets_name_the_bus_the_tips_and_every_node():

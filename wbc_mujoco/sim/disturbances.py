@@ -24,8 +24,9 @@ The value is held over each physics step (the step's start), like an actuator's 
 ``DisturbedPlant`` wraps a plant: it writes ``xfrc_applied`` before each step (splitting an
 ``advance`` where a piecewise-constant disturbance starts or stops, step by step while a
 sinusoid or a random one is on), and clears it on reset. A disturbed run's energy balance
-is not checked (the disturbance's work is not an actuator's), and the compiled loop has no
-form of it (the run goes on in Python, saying so).
+is not checked (the disturbance's work is not an actuator's). The compiled loop writes
+the same values from a table of every physics step made by ``_write`` in ``advance``'s own
+chunks before the run (``sim/compiled/loop._disturbance_table``).
 """
 
 from __future__ import annotations

@@ -268,12 +268,43 @@ def _noise(sd, out, ni, nf, draws, walk, held, ring, count):  # type: ignore[no-
 
 
 @njit(nogil=True, cache=True)
+def _step_period(m, d, k, steps, integrator, mid, achieved, ctrl, bodies, table, xfrc):  # type: ignore[no-untyped-def]
+    """Integrate period k: the first step reusing the stages sensing computed, ctrl set to
+    ``achieved`` before step ``mid`` (a delayed command's arrival; -1: none), and with
+    disturbances (``bodies`` not empty: ``DisturbedPlant``) each step's xfrc_applied rows
+    of the disturbed bodies from ``table`` (steps x bodies x 6), written before the step."""
+    nb = bodies.size if table.size > 1 else 0
+    if nb == 0:
+        if mid < 0:
+            advance(m, d, steps, integrator)
+        else:
+            advance(m, d, mid, integrator)
+            for q in range(achieved.size):
+                ctrl[q] = achieved[q]
+            step_many(m, d, steps - mid)
+        return
+    for j in range(steps):
+        if j == mid:
+            for q in range(achieved.size):
+                ctrl[q] = achieved[q]
+        row = (k * steps + j) * nb * 6
+        for b in range(nb):
+            for c in range(6):
+                xfrc[bodies[b] * 6 + c] = table[row + b * 6 + c]
+        if j == 0:
+            advance(m, d, 1, integrator)
+        else:
+            step_many(m, d, 1)
+
+
+@njit(nogil=True, cache=True)
 def run_segment(  # type: ignore[no-untyped-def]
     m, d, k, k_end, cfg, limit, period_s,
     sd, ctrl, mocap, act_len, fields,
     rcode, rf, ri, ccode, cf, ci, cstate, refs, acode, ai, af, astate, sat, sat_axes,
     tfield, tindex, tweight, tstart,
     scode, si, sf, draws, swalk, sheld, sring, scount, reported,
+    dist_bodies, dist_table, xfrc,
     obs_rec, cmd_rec, wave_rec, truth_rec, len_rec, held_rec,
 ):  # fmt: skip
     """Run periods k .. k_end - 1; returns the sample it stopped at (k_end, or the first
@@ -307,29 +338,27 @@ def run_segment(  # type: ignore[no-untyped-def]
         if waves_on:
             for q in range(3 * n):
                 wave_rec[k, q] = w[q]
-        if acode == IDEAL_MOTORS and delay_n == 0 and delay_d == 0:
-            _saturate(u, achieved, sat, sat_axes)
-            for q in range(n):
-                ctrl[q] = achieved[q]
-            advance(m, d, steps, integrator)
-        elif acode == WHEELS:
-            _saturate(u, achieved, sat, sat_axes)
-            _drive_wheels(u, achieved, obs, ctrl, fields[2], ai, af, astate)
-            advance(m, d, steps, integrator)
-        elif acode == IDEAL_MOTORS:
-            # as Session._consume: command k - delay_n arrives delay_d steps into the period
-            # (before the first arrival ctrl holds what it held at reset)
-            arriving = k - delay_n
-            if delay_d:
-                advance(m, d, delay_d, integrator)
-            if arriving >= 0:
-                _saturate(cmd_rec[arriving], achieved, sat, sat_axes)
+        if acode == IDEAL_MOTORS or acode == WHEELS:
+            mid = -1  # the step of the period at which a delayed command arrives
+            if acode == WHEELS:
+                _saturate(u, achieved, sat, sat_axes)
+                _drive_wheels(u, achieved, obs, ctrl, fields[2], ai, af, astate)
+            elif delay_n == 0 and delay_d == 0:
+                _saturate(u, achieved, sat, sat_axes)
                 for q in range(n):
                     ctrl[q] = achieved[q]
-            if delay_d:
-                step_many(m, d, steps - delay_d)
             else:
-                advance(m, d, steps, integrator)
+                # as Session._consume: command k - delay_n arrives delay_d steps into the
+                # period (before the first arrival ctrl holds what it held at reset)
+                arriving = k - delay_n
+                if arriving >= 0:
+                    _saturate(cmd_rec[arriving], achieved, sat, sat_axes)
+                    if delay_d:
+                        mid = delay_d
+                    else:
+                        for q in range(n):
+                            ctrl[q] = achieved[q]
+            _step_period(m, d, k, steps, integrator, mid, achieved, ctrl, dist_bodies, dist_table, xfrc)
         else:
             # as SinglePlant.advance: the stages sensing computed are reused only while the
             # mocap body stands where it was sensed; a moved body needs the whole mj_step

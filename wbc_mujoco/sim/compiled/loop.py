@@ -22,8 +22,9 @@ are drawn before the run, by its own generator in its own blocks, ``compiled/sen
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Final
 
 import mujoco
 import numpy as np
@@ -42,6 +43,7 @@ from wbc_mujoco.sim.compiled.parts import ObsLayout, Part, Refusal
 from wbc_mujoco.sim.compiled.readers import reader_part
 from wbc_mujoco.sim.compiled.sensors import SensorPart, sensor_part
 from wbc_mujoco.sim.compiled.truth import TruthGather, probe_truth
+from wbc_mujoco.sim.disturbances import DisturbedPlant
 from wbc_mujoco.sim.health import WARNING_CHECK_PERIODS
 from wbc_mujoco.sim.loop import PROGRESS_UPDATES, LoopRecord, Progress
 from wbc_mujoco.sim.plant import SinglePlant
@@ -201,8 +203,9 @@ def _actuator(session: Session, n: int) -> ActuatorForm:
 def plan(session: Session, controller: Controller) -> Plan:
     """The kernel's inputs for this session and controller, or ``Refusal`` with the reason."""
     plant = session.plant
-    if type(plant).__name__ == "DisturbedPlant":
-        raise Refusal("the disturbances ([[disturbances]]) have no compiled form")
+    disturbed = type(plant) is DisturbedPlant
+    if disturbed:
+        plant = plant.inner  # type: ignore[union-attr]
     if type(plant) is not SinglePlant:
         raise Refusal(f"the plant is a {type(plant).__name__}; the compiled loop runs one SinglePlant each")
     sensors = sensor_part(session)
@@ -217,12 +220,41 @@ def plan(session: Session, controller: Controller) -> Plan:
     if refs.shape[1] != layout.n:
         raise Refusal(f"the reference has {refs.shape[1]} axes, the controller {layout.n}")
     actuator = _actuator(session, layout.n)
+    if disturbed and actuator.part.code not in (kn.IDEAL_MOTORS, kn.WHEELS):
+        raise Refusal(f"disturbances with the actuator model {type(session.actuator).__name__} have no compiled form")
+    table_bytes = session.n_periods * session.period_steps * 48 * (len(session.plant.bodies) if disturbed else 0)  # type: ignore[union-attr]
+    if table_bytes > MAX_TABLE_BYTES:
+        raise Refusal("the disturbances of so long a run are too many steps to tabulate before it")
     truth = probe_truth(plant.data, session.channels, actuator.provided)
     integrator = int(plant.model.opt.integrator)
     energy = int(bool(plant.model.opt.enableflags & mujoco.mjtEnableBit.mjENBL_ENERGY))
     delay = divmod(session.delay_steps, session.period_steps)
     cfg = np.array([layout.n, session.period_steps, integrator, energy, 0, int(waves), *delay], np.int64)
     return Plan(controller, tap, layout, reader_form, control, state, refs, actuator, truth, sensors, cfg)
+
+
+MAX_TABLE_BYTES: Final = 256 * 2**20  # a disturbed run's xfrc table is held at once
+
+
+def _disturbance_table(plant: DisturbedPlant | None, n_steps: int) -> tuple[np.ndarray, np.ndarray]:
+    """(the disturbed bodies, (n_steps x bodies x 6) their xfrc_applied at every physics step),
+    made by the plant's own ``_write`` as its ``advance`` calls it — at the same steps, in
+    the same order, so a random disturbance draws the same numbers — without stepping the
+    physics; the plant's disturbances are then reset (as the run's start left them)."""
+    if plant is None:
+        return np.zeros(0, np.int64), np.zeros(1)
+    bodies = np.unique(plant.bodies).astype(np.int64)
+    table = np.zeros((n_steps, bodies.size, 6))
+    xfrc = plant._xfrc
+    k = 0
+    while k < n_steps:  # DisturbedPlant.advance's chunks
+        plant._write(k)
+        until = plant._next_change(k)
+        take = 1 if plant._varying(k) else (n_steps - k if math.isinf(until) else min(n_steps - k, int(until) - k))
+        table[k : k + take] = xfrc[0, bodies]
+        k += take
+    plant.reset_disturbances()
+    return bodies, table.reshape(-1)
 
 
 def _observation(row: np.ndarray, layout: ObsLayout) -> Observation:
@@ -245,8 +277,10 @@ def run_compiled(session: Session, controller: Controller, progress: Progress | 
     session.reset()
     health = session.health
     assert health is not None
-    plant: SinglePlant = session.plant  # type: ignore[assignment]
+    disturbed = session.plant if type(session.plant) is DisturbedPlant else None
+    plant: SinglePlant = disturbed.inner if disturbed is not None else session.plant  # type: ignore[assignment]
     d, lay, n_periods = plant.data, p.layout, session.n_periods
+    bodies, table = _disturbance_table(disturbed, n_periods * session.period_steps)
     n = lay.n
     # every row that is returned is written by the kernel (rows past a divergence are cut)
     obs_rec = np.empty((n_periods + 1, lay.size))
@@ -267,7 +301,7 @@ def run_compiled(session: Session, controller: Controller, progress: Progress | 
     parts += (p.state, p.refs, act.code, act.i, act.f, astate, *p.actuator.saturation)
     parts += (p.truth.field, p.truth.index, p.truth.weight, p.truth.start)
     noise = p.sensors.start(session.n_periods + 1, d.sensordata.size)  # after session.reset: its seeds
-    parts += noise
+    parts += (*noise, bodies, table, d.xfrc_applied.reshape(-1))
     records = (obs_rec, cmd_rec, wave_rec, truth_rec, len_rec, held_rec)
     m_ptr, d_ptr, limit = plant.model._address, d._address, float(session.divergence_limit)
     every = max(1, n_periods // PROGRESS_UPDATES)
