@@ -47,6 +47,7 @@ __all__ = [
     "Suggestion",
     "decay",
     "growth_rate",
+    "keeps_margin",
     "loop_gains",
     "tunable_controllers",
     "margin",
@@ -269,7 +270,7 @@ def suggest(
     reached = False
     for _ in range(CHECKS):
         checked = tuple(margin(scenario, gains, m.gain, full=False, tick=tick, shared=shared) for m in margins)
-        short = {c.gain: c for c in checked if not _kept(c)}
+        short = {c.gain: c for c in checked if not keeps_margin(c)}
         if not short:
             reached = True
             break
@@ -281,7 +282,8 @@ def suggest(
     return Suggestion(gains, factors, rate, checked, reached)
 
 
-def _kept(m: LoopMargin) -> bool:
+def keeps_margin(m: LoopMargin) -> bool:
+    """The loop is stable at its gain and keeps MARGIN from instability on both sides."""
     return (
         m.stable_at_one
         and (m.upper is None or m.upper[0] >= MARGIN)
