@@ -19,6 +19,8 @@ MC = (
     '"spacecraft.appendages.left.kx_n_per_m" = { distribution = "uniform", relative = 0.3 }\n'
 )
 
+CONTEST = "[contest]\nmax_force_n = 40.0\n"
+
 # (case id, file text, what the message must contain)
 CASES: list[tuple[str, str, str]] = [
     ("no base", WBC, "base = None: must name the base scenario file"),
@@ -59,6 +61,34 @@ CASES: list[tuple[str, str, str]] = [
         "relative = 1.5: must be < 1 for a uniform spread",
     ),
     ("title not a string", BASE + "title = 3\n" + WBC, "title = 3: must be a string"),
+    ("contest not a table", BASE + "contest = 3\n" + WBC, "contest = 3: must be a table of max_force_n"),
+    ("contest unknown field", BASE + WBC + CONTEST + "max_force = 3\n", "contest.max_force = 3: unknown field"),
+    (
+        "contest force not positive",
+        BASE + WBC + CONTEST.replace("40.0", "-1.0"),
+        "contest.max_force_n = -1.0: must be a finite number > 0",
+    ),
+    (
+        "contest force mode",
+        BASE + WBC + CONTEST + 'force_mode = "diagonal"\n',
+        "contest.force_mode = 'diagonal': must be one of axis, norm",
+    ),
+    ("contest without limits on ideal motors", BASE + WBC + "[contest]\n", "contest.max_force_n = None: must be given"),
+    (
+        "contest on a controller with no loop gains",
+        BASE + WBC + '[controllers.lqr]\ntype = "lqr_oracle"\n' + CONTEST,
+        "controllers.lqr.type = 'lqr_oracle': a contest tunes each controller's loop gains: one of force_wbc, rigid_pd",
+    ),
+    (
+        "contest on the chain",
+        f'base = "{SCENARIOS / "fig05_force_wbc_k0_50.toml"}"\n' + WBC + CONTEST,
+        "contest = '(table)': kind = \"chain\" has no actuator limits to share",
+    ),
+    (
+        "contest over thrusters",
+        f'base = "{SCENARIOS / "fig09_thrusters.toml"}"\n' + WBC + CONTEST,
+        "contest.max_force_n = 40.0: the base flies thrusters",
+    ),
 ]
 
 
@@ -114,6 +144,7 @@ def test_the_committed_compare_files_parse() -> None:
         "chain",
         "fig09",
         "fig09_capture",
+        "fig09_contest",
         "fig11",
         "fig14",
         "slew_3axis_3d",
@@ -138,3 +169,19 @@ def test_a_valid_file_parses_into_its_parts(tmp_path: Path) -> None:
     kx = run.plant.appendage("left").kx_n_per_m
     assert kx != 7000.0 and abs(kx / 7000.0 - 1) <= 0.3  # drawn within +-30 %
     assert run.controller == dict(spec.controllers)["pd"]  # the same (nominal) spec on every plant
+
+
+def test_a_contest_parses_into_limits_on_the_base(tmp_path: Path) -> None:
+    """The contest's limits replace the base's motors (ideal there), for every controller,
+    and the base's own thrusters are a contest's limits when it gives none."""
+    from wbc_mujoco.studies.contest import limited
+
+    spec = load_compare(_write(tmp_path, BASE + WBC + '[controllers.pd]\ntype = "rigid_pd"\n' + CONTEST))
+    assert spec.contest is not None and spec.base.plant.actuators.saturation is None  # the untuned table's
+    at = limited(spec)
+    for name in spec.names:
+        sat = at.scenario(name).plant.actuators.saturation
+        assert sat is not None and sat.max_force_n == 40.0 and sat.max_torque_nm is None and sat.force_mode == "axis"
+    jets = load_compare(_write(tmp_path, f'base = "{SCENARIOS / "fig09_thrusters.toml"}"\n' + WBC + "[contest]\n"))
+    assert jets.contest is not None and jets.contest.as_dict(jets.base)["source"] == "base thrusters"
+    assert limited(jets).base == jets.base

@@ -13,12 +13,22 @@
     seed = 20261215
     [robustness.parameters]
     "spacecraft.appendages.left.kx_n_per_m" = { distribution = "uniform", relative = 0.3 }
+    [contest]                                # optional: every controller at the same limits, each
+    max_force_n = 40.0                       # one's loop gains chosen by the same search
+    max_torque_nm = 10.0                     # (studies/contest.py); the limits of the ideal
+    force_mode = "axis"                      # motors, as [actuators.saturation]'s fields
 
 Every controller is designed once, on the base scenario's (nominal) plant, and then flown
 on every dispersed plant: the robustness says what model error does to each design. The
 dispersions are the plant's own dotted parameters (``spacecraft.*``, ``chain.*``), drawn as
 a sweep's Monte Carlo is (``config/sweep.draw_montecarlo``). Every problem is one line,
 ``FILE: FIELD = VALUE: allowed``, all of them at once.
+
+A ``[contest]`` needs a spacecraft base (a kind with actuators) and controllers whose loop
+gains ``wbc-mujoco tune`` can scale (``spec.tunable``); its limits replace the base's
+``[actuators.saturation]``. With none given the base's own limited actuators are the common
+ones: its saturated motors, or its thrusters (whose limits are then the only ones: a
+contest gives none over them). A reaction wheel's torque is the wheel's: no torque limit.
 """
 
 from __future__ import annotations
@@ -29,6 +39,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Final
 
+from wbc_mujoco.actuators.saturation import SaturationParams
 from wbc_mujoco.config.checks import check_positive
 from wbc_mujoco.config.parameters import apply_parameters
 from wbc_mujoco.config.scenario import Scenario, load_scenario, parse_controller
@@ -36,10 +47,12 @@ from wbc_mujoco.config.schema import read_toml, unknown_keys
 from wbc_mujoco.config.simulation import check_horizon
 from wbc_mujoco.config.sweep import draw_montecarlo
 from wbc_mujoco.errors import ParameterError, Problems, ScenarioError
+from wbc_mujoco.plants.specs import ControllerSpec
 
-__all__ = ["Compare", "Robustness", "load_compare", "parse_compare"]
+__all__ = ["Compare", "Contest", "Robustness", "load_compare", "parse_compare"]
 
-TOP_LEVEL: Final = ["title", "base", "horizon_s", "bound_from", "controllers", "robustness"]
+TOP_LEVEL: Final = ["title", "base", "horizon_s", "bound_from", "controllers", "robustness", "contest"]
+CONTEST_FIELDS: Final = ["max_force_n", "max_torque_nm", "force_mode"]
 MAX_CONTROLLERS: Final = 32
 _NAME: Final = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 BOUND_TYPE: Final = "force_wbc"
@@ -56,6 +69,39 @@ class Robustness:
 
 
 @dataclass(frozen=True)
+class Contest:
+    """Every controller at the same actuator limits, its loop gains chosen by one search.
+
+    Attributes:
+        saturation: the limits of the ideal motors every controller flies with; None: the
+            base's own limited actuators (its saturated motors or its thrusters).
+    """
+
+    saturation: SaturationParams | None
+
+    def limited(self, base: Scenario) -> Scenario:
+        """The base scenario with the contest's limits in place of its own."""
+        if self.saturation is None:
+            return base
+        actuators = dataclasses.replace(base.plant.actuators, saturation=self.saturation)
+        return dataclasses.replace(base, plant=dataclasses.replace(base.plant, actuators=actuators))
+
+    def as_dict(self, base: Scenario) -> dict[str, Any]:
+        """The limits flown: ``{"source", "max_force_n", "max_torque_nm", "force_mode",
+        "thrusters_max_thrust_n"}`` (source ``contest``, ``base saturation`` or ``base thrusters``)."""
+        a = self.limited(base).plant.actuators
+        sat, jets = a.saturation, a.thrusters if a.uses_thrusters else None
+        source = "contest" if self.saturation is not None else ("base thrusters" if jets else "base saturation")
+        return {
+            "source": source,
+            "max_force_n": None if sat is None else sat.max_force_n,
+            "max_torque_nm": None if sat is None else sat.max_torque_nm,
+            "force_mode": None if sat is None else sat.force_mode,
+            "thrusters_max_thrust_n": None if jets is None else jets.max_thrust_n,
+        }
+
+
+@dataclass(frozen=True)
 class Compare:
     """A validated compare file.
 
@@ -66,8 +112,9 @@ class Compare:
         controllers: (name, spec) in file order.
         types: each controller's ``type``.
         bound_from: the controller whose peak |f| the time-optimal bound uses, or None.
-        robustness: the Monte Carlo, or None.
+        robustness: the Monte Carlo, or None (with a contest: of the tuned designs).
         source: the file.
+        contest: the common limits and the one gain search, or None.
     """
 
     id: str
@@ -78,6 +125,7 @@ class Compare:
     bound_from: str | None
     robustness: Robustness | None
     source: Path | None = None
+    contest: Contest | None = None
 
     @property
     def names(self) -> list[str]:
@@ -130,6 +178,47 @@ def _robustness(doc: Any, base: Scenario) -> Robustness:
     return Robustness(runs=len(values), seed=seed, names=names, values=tuple(values))
 
 
+def _contest(doc: Any, base: Scenario, controllers: list[tuple[str, str, Any]], problems: Problems) -> Contest | None:
+    """The [contest] table (module docstring), every problem added to ``problems``."""
+    if not isinstance(doc, dict):
+        problems.add(ParameterError("contest", doc, f"must be a table of {', '.join(CONTEST_FIELDS)}"))
+        return None
+    before = len(problems.found)
+    for err in unknown_keys(doc, CONTEST_FIELDS, "contest"):
+        problems.add(err)
+    actuators = getattr(base.plant, "actuators", None)
+    if actuators is None:
+        allowed = f'kind = "{base.kind}" has no actuator limits to share: a contest needs a base with [actuators]'
+        problems.add(ParameterError("contest", "(table)", allowed + ' (kind = "spacecraft" or "spacecraft6")'))
+        return None
+    if base.plant_kind.sensors_timed(base.plant):
+        problems.add(
+            ParameterError("contest", "(table)", "the base's sensors are timed: the margins need a linear form")
+        )
+    tunable = [n for n, spec in base.plant_kind.controllers.items() if spec.tunable is not ControllerSpec.tunable]
+    for name, kind, spec in controllers:
+        if not spec.tunable(base.plant):
+            allowed = f"a contest tunes each controller's loop gains: one of {', '.join(tunable)}"
+            problems.add(ParameterError(f"controllers.{name}.type", kind, allowed))
+    given = {k: doc[k] for k in CONTEST_FIELDS if k in doc}
+    saturation = None
+    if actuators.uses_thrusters:
+        for key, value in given.items():
+            allowed = "the base flies thrusters: their thrust is every controller's limit already; give none"
+            problems.add(ParameterError(f"contest.{key}", value, allowed))
+    elif "max_torque_nm" in given and actuators.torque == "wheel":
+        allowed = "the base's torque is its reaction wheel's, with the wheel's own limits; give none"
+        problems.add(ParameterError("contest.max_torque_nm", given["max_torque_nm"], allowed))
+    elif "max_force_n" not in given and "max_torque_nm" not in given:
+        if actuators.saturation is None:
+            allowed = "must be given (a force > 0, N): the base's motors are unlimited"
+            problems.add(ParameterError("contest.max_force_n", None, allowed))
+    else:
+        report = "achieved" if actuators.saturation is None else actuators.saturation.report
+        saturation = problems.attempt(SaturationParams, **given, report=report, prefix="contest")
+    return Contest(saturation) if len(problems.found) == before else None
+
+
 def parse_compare(doc: dict[str, Any], compare_id: str, source: Path) -> Compare:
     """A compare file from its parsed TOML; a ParameterError carrying every problem."""
     problems = Problems()
@@ -157,10 +246,13 @@ def parse_compare(doc: dict[str, Any], compare_id: str, source: Path) -> Compare
             problems.check(check_horizon, base.horizon_s, base.simulation, base.reference)
     controllers: list[tuple[str, str, Any]] = []
     robustness = None
+    contest = None
     if base is not None:
         controllers = _controllers(doc.get("controllers"), base, problems)
         if "robustness" in doc:
             robustness = problems.attempt(_robustness, doc["robustness"], base)
+        if "contest" in doc:
+            contest = _contest(doc["contest"], base, controllers, problems)
     bound_from = doc.get("bound_from")
     names = [n for n, _, _ in controllers]
     if bound_from is None:
@@ -178,6 +270,7 @@ def parse_compare(doc: dict[str, Any], compare_id: str, source: Path) -> Compare
         bound_from=bound_from,
         robustness=robustness,
         source=source,
+        contest=contest,
     )
 
 
