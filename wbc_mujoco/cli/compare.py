@@ -1,5 +1,7 @@
 """``wbc-mujoco compare FILE``: every controller of a compare file side by side, its table
-on stdout, the issue's JSON layout with ``--json`` and the overlay figure with ``--plot``."""
+on stdout, the issue's JSON layout with ``--json`` and the overlay figure with ``--plot``.
+With a ``[contest]`` (``studies/contest.py``) the contest's table follows the untuned one,
+the JSON gains its ``contest`` and the figure draws the contest's designs."""
 
 from __future__ import annotations
 
