@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import FIG09
+from conftest import FIG09, SCENARIOS
 
 from wbc_mujoco.analysis import tune as tn
 from wbc_mujoco.analysis.margins import scenario_margins
@@ -25,7 +25,7 @@ from wbc_mujoco.cli import EXIT_OK, main
 from wbc_mujoco.config.compare import Compare, load_compare
 from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.sim.run import simulate
-from wbc_mujoco.studies.contest import STEPS, ContestOutcome, contest_json, limited, run_contest
+from wbc_mujoco.studies.contest import STEPS, ContestOutcome, contest_json, design_controller, limited, run_contest
 
 LIMIT_N = 4.0
 SMALL = {
@@ -220,3 +220,25 @@ def test_the_command_writes_the_contest_beside_the_untuned_table(
         got, want = report["contest"]["designs"][name], study["contest"]["designs"][name]
         assert got["gains"] == want["gains"] and got["chosen"] == want["chosen"]
         assert report["contest"]["controllers"][name] == study["contest"]["controllers"][name]
+
+
+@pytest.mark.slow  # the margins of one design on thrusters, no flight: 3 s
+def test_a_design_short_of_margin_2_is_flown_as_given_and_marked_infeasible(tmp_path: Path) -> None:
+    """On the base's own thrusters (a contest of no limits of its own), where the force WBC's
+    loops short of a gain margin of 2 by the frequency-domain analysis made here, no
+    candidate is feasible, none is flown, and the file's design is kept, marked so."""
+    path = tmp_path / "thrusters.toml"
+    base = SCENARIOS / "fig09_thrusters.toml"
+    path.write_text(f'base = "{base}"\nhorizon_s = 8.0\n[controllers.wbc]\ntype = "force_wbc"\n[contest]\n')
+    spec = load_compare(path)
+    at = limited(spec)
+    assert at.base == spec.base and at.base.plant.actuators.uses_thrusters
+    frequency = scenario_margins(at.scenario("wbc"), modes=False)
+    assert frequency
+    short = [n for n, m in frequency.items() if m.gain_factor is not None and m.gain_factor < 2.0]
+    assert short, "this test needs a design short of margin 2; this plant's is no longer"
+    design = design_controller(at, "wbc")
+    assert not design["feasible"] and design["chosen"] == "untuned"
+    assert design["gains"] == design["untuned_gains"]
+    assert design["candidates"][0]["feasible"] is False
+    assert not any(c["flown"] for c in design["candidates"])
