@@ -57,6 +57,10 @@ def _files(directory: Path) -> Path:
     return directory / "contest.toml"
 
 
+# the module fixture flies the contest once: its tests on one xdist worker
+pytestmark = pytest.mark.xdist_group("contest")
+
+
 @pytest.fixture(scope="module")
 def compare(tmp_path_factory: pytest.TempPathFactory) -> Compare:
     return load_compare(_files(tmp_path_factory.mktemp("contest")))
