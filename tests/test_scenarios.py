@@ -140,23 +140,31 @@ def _marks(path: Path) -> list[pytest.MarkDecorator]:
     return group + ([pytest.mark.slow] if load_scenario(path).kind in ("spacecraft", "spacecraft6") else [])
 
 
+# the controller specs with a compiled form (sim/compiled/controllers.py): the force WBC of
+# every kind, the classic WBC (ideal on the chain, PID on the chain and the plane) and the
+# rigid PD of the chain and the plane with its filters and shaped references
+COMPILED_CONTROLLERS = (
+    "ChainForceWbcSpec",
+    "PlanarForceWbcSpec",
+    "ForceWbc6Spec",
+    "IdealWbcSpec",
+    "PidWbcSpec",
+    "PlanarPidWbcSpec",
+    "ChainRigidPdSpec",
+    "PlanarRigidPdSpec",
+)
+
+
 def _compiled_form(scenario) -> bool:  # type: ignore[no-untyped-def]
-    """The pieces the compiled loop implements (sim/compiled): a wave-based controller of the
-    paper (force WBC, the six loops in six DOF; on the chain also the PID and ideal WBC) on
-    the chain, the planar or the six-DOF spacecraft with the paper's ideal actuators (any
-    control period, any computation delay) or a reaction wheel (a set) beside ideal force
-    motors, ideal or noisy/sampled/delayed sensors and
-    lattice panels, disturbed or not. Anything else is refused by name and runs in Python."""
-    name = type(scenario.controller).__name__
-    force_wbc = name.endswith("ForceWbcSpec") or name == "ForceWbc6Spec"
-    wave = force_wbc or (scenario.kind == "chain" and name.endswith(WAVE_BASED))
+    """The pieces the compiled loop implements (sim/compiled): the controllers above (not the
+    ORACLE LQR, not the six-DOF PD) on the chain, the planar or the six-DOF spacecraft with
+    the paper's ideal actuators (any control period, any computation delay), saturated
+    motors or a reaction wheel (a set) beside the force motors, ideal or
+    noisy/sampled/delayed sensors and lattice panels, disturbed or not. Anything else is
+    refused by name and runs in Python."""
+    known = type(scenario.controller).__name__ in COMPILED_CONTROLLERS
     lattice_only = not getattr(scenario.plant, "structures", ())  # a mounted appendage's reader has no compiled form
-    return (
-        scenario.kind in ("chain", "spacecraft", "spacecraft6")
-        and wave
-        and _compiled_actuators(scenario)
-        and lattice_only
-    )
+    return known and _compiled_actuators(scenario) and lattice_only
 
 
 @pytest.mark.parametrize("path", [pytest.param(p, id=p.stem, marks=_marks(p)) for p in FILES])

@@ -23,8 +23,11 @@ from wbc_mujoco.config.parameters import apply_parameters
 from wbc_mujoco.config.scenario import Scenario, load_scenario
 from wbc_mujoco.controllers.base import ZeroController
 from wbc_mujoco.controllers.classic_wbc import IdealWbc, PidGains, PidWbc
+from wbc_mujoco.controllers.filters import FilterBank, Filtered, low_pass, notch, tustin
 from wbc_mujoco.controllers.force_wbc import ForceWbc, ForceWbcGains
 from wbc_mujoco.controllers.force_wbc6 import ForceWbc6, ForceWbc6Gains
+from wbc_mujoco.controllers.rigid_pd import RigidPd, RigidPdGains
+from wbc_mujoco.controllers.shaping import shape_reference, zvd
 from wbc_mujoco.errors import UsageError
 from wbc_mujoco.references import Constant, PiecewiseLinear, Ramp, Reference, path_through_waypoints
 from wbc_mujoco.sensing.models import IdentitySensors
@@ -214,6 +217,70 @@ def test_the_truth_probe_finds_each_channels_elements_and_weights(name: str) -> 
             probe_truth(plant.data, momenta)
         for field, value in before.items():
             np.testing.assert_array_equal(getattr(plant.data, field), value)
+
+
+def _filter_bank(period: float) -> FilterBank:
+    """A notch on x (10 Hz), a low-pass then a notch on y, nothing on theta."""
+    w1, w2 = 2 * np.pi * 10.0, 2 * np.pi * 3.0
+    return FilterBank(
+        [
+            [tustin(notch(w1, 0.3), period, w1)],
+            [tustin(low_pass(w2), period, w2), tustin(notch(w1, 0.2), period, w1)],
+            [],
+        ]
+    )
+
+
+PD_GAINS = RigidPdGains(kp=(200.0, 150.0, 12.0), kd=(160.0, 120.0, 9.0))
+PD_LIMITED = RigidPdGains(
+    kp=(200.0, 150.0, 12.0), kd=(160.0, 120.0, 9.0), derivative_filter_s=0.01, max_command=(40.0, 30.0, 2.0)
+)
+
+
+@pytest.mark.parametrize(
+    ("make", "n", "exact"),
+    [
+        (lambda: RigidPd(RigidPdGains(kp=(50.0,), kd=(20.0,)), CHAIN_REF), 1, True),
+        (lambda: RigidPd(PD_GAINS, PLANAR_REF), 3, True),
+        (lambda: RigidPd(PD_LIMITED, PLANAR_REF, com_offset_m=(0.12, -0.05)), 3, False),
+        (lambda: Filtered(RigidPd(PD_GAINS, PLANAR_REF), command=_filter_bank(1e-3)), 3, False),
+        (lambda: Filtered(RigidPd(PD_GAINS, PLANAR_REF), measurement=_filter_bank(1e-3)), 3, False),
+        (lambda: PidWbc((3.0, 3.2, 0.4), PidGains.triple_pole(50.0, 10.0), PLANAR_REF), 3, True),
+        (lambda: RigidPd(PD_GAINS, shape_reference(PLANAR_REF, zvd(4.0, 0.02))), 3, True),
+    ],
+    ids=[
+        "chain_pd",
+        "planar_pd",
+        "pd_about_com_limited",
+        "pd_command_filter",
+        "pd_measurement_filter",
+        "pid_wbc3",
+        "pd_shaped",
+    ],
+)
+def test_compiled_baselines_command_what_the_baselines_command(make, n: int, exact: bool) -> None:  # type: ignore[no-untyped-def]
+    """300 periods of random observations: the rigid PD (with its derivative filter, limits
+    and the mass-centre offset), the PD behind notch and low-pass banks on its command or
+    its measurement, the classic WBC with a PID per planar axis and a PD on a ZVD-shaped
+    reference: the commands are the Python controller's — bitwise where the arithmetic is
+    the same scalars; within 1e-12 of the command's size where numpy takes its cosines
+    vectorised or its filter banks' matrix products through BLAS (in its own order), a
+    few eps per term of a stable recursion."""
+    controller = make()
+    period = 1e-3
+    layout = ObsLayout(n, 2 if n == 3 else 1, n == 3)
+    part, state, reference, _ = controller_part(controller, layout)
+    refs = reference_table(reference, 300, period)
+    controller.reset()
+    u, w = np.empty(n), np.empty(3 * n)
+    for k, obs in enumerate(_observations(n, n > 1, 300, seed=7 + n)):
+        obs = dataclasses.replace(obs, position=0.01 * obs.position)  # within the limits' reach
+        expected = controller(k * period, obs)
+        control(part.code, k * period, _vector(obs), n, part.f, part.i, state, refs[k], u, w)
+        if exact:
+            np.testing.assert_array_equal(u, expected[0])
+        else:
+            np.testing.assert_allclose(u, expected[0], rtol=0.0, atol=1e-12 * (1.0 + np.abs(expected).max()))
 
 
 def test_reference_tables_are_the_signals_at_every_period() -> None:

@@ -18,19 +18,33 @@ import numpy as np
 from numba import njit
 
 from wbc_mujoco.controllers.classic_wbc import IdealWbc, PidWbc
+from wbc_mujoco.controllers.filters import FilterBank, Filtered
 from wbc_mujoco.controllers.force_wbc import ForceWbc
 from wbc_mujoco.controllers.force_wbc6 import N_LOOPS as N6
 from wbc_mujoco.controllers.force_wbc6 import ForceWbc6
+from wbc_mujoco.controllers.rigid_pd import RigidPd
 from wbc_mujoco.references import Constant, PiecewiseLinear, Ramp, Reference
 from wbc_mujoco.sim.compiled.parts import ObsLayout, Part, Refusal
 from wbc_mujoco.sim.compiled.so3 import quat_exp, quat_log, quat_mul_conj
 
-__all__ = ["FORCE_WBC", "FORCE_WBC6", "IDEAL_WBC", "PID_WBC", "control", "controller_part", "reference_table"]
+__all__ = [
+    "FILTERED",
+    "FORCE_WBC",
+    "FORCE_WBC6",
+    "IDEAL_WBC",
+    "PID_WBC",
+    "RIGID_PD",
+    "control",
+    "controller_part",
+    "reference_table",
+]
 
 FORCE_WBC: Final = 0
 IDEAL_WBC: Final = 1
 PID_WBC: Final = 2
 FORCE_WBC6: Final = 3
+RIGID_PD: Final = 4
+FILTERED: Final = 5  # filter banks on the positions and/or the command around an inner form
 
 
 def _ramp(signal: Ramp, t: np.ndarray) -> np.ndarray:
@@ -48,16 +62,44 @@ def reference_table(reference: Reference, n_periods: int, period_s: float) -> np
     """(n_periods, n_axes) r(k T), exactly as ``reference(k * T)`` gives it each period."""
     t = np.arange(n_periods) * period_s  # float(k) * T, as the loop's k * period_s
     columns = []
-    for axis, signal in enumerate(reference.axes):
+    for signal in reference.axes:
         if type(signal) is Ramp:
             columns.append(_ramp(signal, t))
         elif type(signal) is Constant:
             columns.append(np.full(t.shape, float(signal.value)))
         elif type(signal) is PiecewiseLinear:  # np.interp runs the same C loop for one x or many
             columns.append(np.interp(t, signal.times_s, signal.values))
-        else:
-            raise Refusal(f"reference axis {axis}: the signal {type(signal).__name__} has no compiled form")
-    return np.ascontiguousarray(np.column_stack(columns), dtype=np.float64)
+        else:  # any other signal (a shaped one): its own scalar path, as Reference.__call__ calls it
+            columns.append(np.array([float(signal(float(tk))) for tk in t]))
+    return np.ascontiguousarray(np.column_stack(columns), dtype=np.float64).reshape(n_periods, len(reference.axes))
+
+
+def _bank(bank: FilterBank | None, n: int) -> list[float]:
+    """A filter bank as ``_run_bank`` takes it: ns, then A, B, C, D and S = (I - A)^-1 B
+    (the steady state its first call starts from), row-major; ns = -1: no bank."""
+    if bank is None:
+        return [-1.0]
+    f = bank.linear_form()
+    ns = f.A.shape[0]
+    if f.B.shape != (ns, n):
+        raise Refusal(f"a filter bank of {f.B.shape[1]} axes on a {n}-axis loop")
+    steady = np.linalg.solve(np.eye(ns) - f.A, f.B) if ns else np.zeros((0, n))
+    return [float(ns), *f.A.ravel(), *f.B.ravel(), *f.C.ravel(), *f.D.ravel(), *steady.ravel()]
+
+
+def _filtered(controller: Filtered, layout: ObsLayout) -> tuple[Part, np.ndarray, Reference, bool]:
+    """Filtered(inner): f = [inner f size, inner state size, inner code, the two banks' sizes,
+    the measurement bank, the command bank, inner f], i = inner i; the state is the inner's,
+    then each bank's (initialised flag, xi)."""
+    inner, state, reference, waves = controller_part(controller.inner, layout)
+    if inner.code == FILTERED:
+        raise Refusal("a filtered controller inside another has no compiled form")
+    n = layout.n
+    measurement, command = _bank(controller.measurement, n), _bank(controller.command, n)
+    head = [float(inner.f.size), float(state.size), float(inner.code), float(len(measurement)), float(len(command))]
+    f = np.concatenate([head, measurement, command, inner.f])
+    banks = sum(1 + int(b[0]) for b in (measurement, command) if b[0] >= 0)  # a flag and xi each
+    return Part.of(FILTERED, f, inner.i), np.concatenate([state, np.zeros(banks)]), reference, waves
 
 
 def controller_part(controller: object, layout: ObsLayout) -> tuple[Part, np.ndarray, Reference, bool]:
@@ -83,14 +125,29 @@ def controller_part(controller: object, layout: ObsLayout) -> tuple[Part, np.nda
         f = np.concatenate([controller._k0, controller._inv_zc, controller._inv_z0])
         state = np.zeros(3 * N6 + 2)  # int f_c, int f_0, f_0 previous, t previous, called
         return Part.of(FORCE_WBC6, f, [int(controller._bus_axis)]), state, controller.reference, True
-    if type(controller) in (IdealWbc, PidWbc):
+    if type(controller) is IdealWbc:
         if n != 1:
-            raise Refusal(f"{type(controller).__name__} is a 1-D chain controller, the observation has {n} axes")
+            raise Refusal(f"IdealWbc is a 1-D chain controller, the observation has {n} axes")
         z = float(np.asarray(controller.impedance_ns_per_m, dtype=float).reshape(-1)[0])
-        if type(controller) is IdealWbc:
-            return Part.of(IDEAL_WBC, [z], []), np.zeros(4), controller.reference, False
-        gains = [float(g[0]) for g in controller.pid_gains]
-        return Part.of(PID_WBC, [z, *gains], []), np.zeros(8), controller.reference, False
+        return Part.of(IDEAL_WBC, [z], []), np.zeros(4), controller.reference, False
+    if type(controller) is PidWbc:
+        z = np.asarray(controller.impedance_ns_per_m, dtype=float).reshape(-1)
+        if z.size != n:
+            raise Refusal(f"PidWbc has {z.size} axes, the observation {n}")
+        gains = [np.asarray(g, dtype=float).reshape(-1) for g in controller.pid_gains]
+        return Part.of(PID_WBC, np.concatenate([z, *gains]), []), np.zeros(8 * n), controller.reference, False
+    if type(controller) is RigidPd:
+        g = controller.gains
+        if len(g.kp) != n:
+            raise Refusal(f"RigidPd has {len(g.kp)} axes, the observation {n}")
+        offset = controller.com_offset
+        limit = controller._limit
+        f = [*controller._kp, *controller._kd, controller._tau]
+        f += [*(offset if offset is not None else (0.0, 0.0)), *(limit if limit is not None else np.zeros(n))]
+        i = [int(offset is not None), int(limit is not None)]
+        return Part.of(RIGID_PD, f, i), np.zeros(2 * n + 2), controller.reference, False
+    if type(controller) is Filtered:
+        return _filtered(controller, layout)
     raise Refusal(f"the controller {type(controller).__name__} has no compiled form")
 
 
@@ -185,31 +242,278 @@ def _wave_outer(t, obs, z, r, s):  # type: ignore[no-untyped-def]
 
 
 @njit(nogil=True, cache=True)
-def _pid_wbc(t, obs, f, s, r, u):  # type: ignore[no-untyped-def]
-    # s: outer loop [0, 4), int_e 4, e_prev 5, t_prev 6, called 7
-    c = _wave_outer(t, obs, f[0], r, s)
-    e = c - obs[0]
-    if s[7] != 0.0:
-        dt = t - s[6]
-        s[4] += e * dt
-        de = (e - s[5]) / dt
-    else:
-        s[4] = 0.0
-        de = 0.0
-    s[5] = e
-    s[6] = t
-    s[7] = 1.0
-    u[0] = f[1] * e + f[2] * s[4] + f[3] * de
+def _pid_wbc(t, obs, n, f, s, r, u):  # type: ignore[no-untyped-def]
+    """``PidWbc.__call__`` per axis q: f = z, kp, ki, kd (n each); s[8q:8q+8]: the outer
+    loop's int f0, f0 previous, t previous, called, then int e, e previous, t previous, called."""
+    for q in range(n):
+        z = f[q]
+        sq = s[8 * q : 8 * q + 8]
+        f0 = obs[2 * n + q]
+        if sq[3] != 0.0:
+            sq[0] += 0.5 * (t - sq[2]) * (f0 + sq[1])
+        else:
+            sq[0] = 0.0
+        sq[1] = f0
+        sq[2] = t
+        sq[3] = 1.0
+        b = 0.5 * (obs[q] - sq[0] / z)
+        c = 0.5 * r[q] + b
+        e = c - obs[q]
+        if sq[7] != 0.0:
+            dt = t - sq[6]
+            sq[4] += e * dt
+            de = (e - sq[5]) / dt
+        else:
+            sq[4] = 0.0
+            de = 0.0
+        sq[5] = e
+        sq[6] = t
+        sq[7] = 1.0
+        u[q] = f[n + q] * e + f[2 * n + q] * sq[4] + f[3 * n + q] * de
 
 
 @njit(nogil=True, cache=True)
-def control(code, t, obs, n, f, i, s, r, u, waves):  # type: ignore[no-untyped-def]
-    """The command u (n,) of controller ``code`` at time t; its state s is updated."""
+def _rigid_pd(t, obs, n, f, i, s, r, u):  # type: ignore[no-untyped-def]
+    """``RigidPd.__call__``: f = kp (n), kd (n), tau, the mass centre's offset (2), the limits
+    (n); i = offset on, limit on; s = e previous (n), rate (n), t previous, called."""
+    tau = f[2 * n]
+    cx, cy = f[2 * n + 1], f[2 * n + 2]
+    e = np.empty(n)
+    if i[0]:  # about the mass centre: z = (p + R(theta) c, theta), the reference's likewise
+        zr0 = r[0] + (np.cos(r[2]) * cx - np.sin(r[2]) * cy)
+        zr1 = r[1] + (np.sin(r[2]) * cx + np.cos(r[2]) * cy)
+        cos, sin = np.cos(obs[2]), np.sin(obs[2])
+        zq0 = obs[0] + (cos * cx - sin * cy)
+        zq1 = obs[1] + (sin * cx + cos * cy)
+        e[0], e[1], e[2] = zr0 - zq0, zr1 - zq1, r[2] - obs[2]
+    else:
+        for q in range(n):
+            e[q] = r[q] - obs[q]
+    called = s[2 * n + 1] != 0.0
+    dt = t - s[2 * n]
+    for q in range(n):
+        if called:
+            s[n + q] = (tau * s[n + q] + (e[q] - s[q])) / (tau + dt)
+        else:
+            s[n + q] = 0.0
+        s[q] = e[q]
+    s[2 * n] = t
+    s[2 * n + 1] = 1.0
+    for q in range(n):
+        u[q] = f[q] * e[q] + f[n + q] * s[n + q]
+    if i[0]:  # tau_bus = tau_c + a x F
+        cos, sin = np.cos(obs[2]), np.sin(obs[2])
+        a0, a1 = cos * cx - sin * cy, sin * cx + cos * cy
+        u[2] += a0 * u[1] - a1 * u[0]
+    if i[1]:
+        for q in range(n):
+            lim = f[2 * n + 3 + q]
+            v = -lim if u[q] < -lim else u[q]  # np.clip: maximum, then minimum
+            u[q] = lim if v > lim else v
+
+
+@njit(nogil=True, cache=True)
+def _run_bank(bank, xi, start, x, y):  # type: ignore[no-untyped-def]
+    """One call of ``FilterBank`` on x (n): xi <- A xi + B x, y = C xi + D x; the first call
+    (xi[0] == 0: the flag) starts from the steady state S x. bank = ns, A, B, C, D, S."""
+    ns = int(bank[0])
+    n = x.size
+    a = bank[1 : 1 + ns * ns]
+    b = bank[1 + ns * ns : 1 + ns * ns + ns * n]
+    c = bank[1 + ns * ns + ns * n : 1 + ns * ns + 2 * ns * n]
+    d = bank[1 + ns * ns + 2 * ns * n : 1 + ns * ns + 2 * ns * n + n * n]
+    steady = bank[1 + ns * ns + 2 * ns * n + n * n : 1 + 2 * ns * ns + 3 * ns * n + n * n]
+    state = xi[start + 1 : start + 1 + ns]
+    if xi[start] == 0.0:
+        for j in range(ns):
+            v = 0.0
+            for q in range(n):
+                v += steady[j * n + q] * x[q]
+            state[j] = v
+        xi[start] = 1.0
+    new = np.empty(ns)
+    for j in range(ns):
+        v = 0.0
+        for k in range(ns):
+            v += state[k] * a[j * ns + k]
+        for q in range(n):
+            v += x[q] * b[j * n + q]
+        new[j] = v
+    for j in range(ns):
+        state[j] = new[j]
+    for q in range(n):
+        v = 0.0
+        for k in range(ns):
+            v += state[k] * c[q * ns + k]
+        for p in range(n):
+            v += x[p] * d[q * n + p]
+        y[q] = v
+
+
+@njit(nogil=True, cache=True)
+def _wave_outer(t, obs, z, r, s):  # type: ignore[no-untyped-def]
+    """c = r/2 + b, b = (x0 - int f0 dt / Z) / 2; s: int_f0, f0_prev, t_prev, called."""
+    f0 = obs[2]
+    if s[3] != 0.0:
+        s[0] += 0.5 * (t - s[2]) * (f0 + s[1])
+    else:
+        s[0] = 0.0
+    s[1] = f0
+    s[2] = t
+    s[3] = 1.0
+    b = 0.5 * (obs[0] - s[0] / z)
+    return 0.5 * r[0] + b
+
+
+@njit(nogil=True, cache=True)
+def _pid_wbc(t, obs, n, f, s, r, u):  # type: ignore[no-untyped-def]
+    """``PidWbc.__call__`` per axis q: f = z, kp, ki, kd (n each); s[8q:8q+8]: the outer
+    loop's int f0, f0 previous, t previous, called, then int e, e previous, t previous, called."""
+    for q in range(n):
+        z = f[q]
+        sq = s[8 * q : 8 * q + 8]
+        f0 = obs[2 * n + q]
+        if sq[3] != 0.0:
+            sq[0] += 0.5 * (t - sq[2]) * (f0 + sq[1])
+        else:
+            sq[0] = 0.0
+        sq[1] = f0
+        sq[2] = t
+        sq[3] = 1.0
+        b = 0.5 * (obs[q] - sq[0] / z)
+        c = 0.5 * r[q] + b
+        e = c - obs[q]
+        if sq[7] != 0.0:
+            dt = t - sq[6]
+            sq[4] += e * dt
+            de = (e - sq[5]) / dt
+        else:
+            sq[4] = 0.0
+            de = 0.0
+        sq[5] = e
+        sq[6] = t
+        sq[7] = 1.0
+        u[q] = f[n + q] * e + f[2 * n + q] * sq[4] + f[3 * n + q] * de
+
+
+@njit(nogil=True, cache=True)
+def _rigid_pd(t, obs, n, f, i, s, r, u):  # type: ignore[no-untyped-def]
+    """``RigidPd.__call__``: f = kp (n), kd (n), tau, the mass centre's offset (2), the limits
+    (n); i = offset on, limit on; s = e previous (n), rate (n), t previous, called."""
+    tau = f[2 * n]
+    cx, cy = f[2 * n + 1], f[2 * n + 2]
+    e = np.empty(n)
+    if i[0]:  # about the mass centre: z = (p + R(theta) c, theta), the reference's likewise
+        zr0 = r[0] + (np.cos(r[2]) * cx - np.sin(r[2]) * cy)
+        zr1 = r[1] + (np.sin(r[2]) * cx + np.cos(r[2]) * cy)
+        cos, sin = np.cos(obs[2]), np.sin(obs[2])
+        zq0 = obs[0] + (cos * cx - sin * cy)
+        zq1 = obs[1] + (sin * cx + cos * cy)
+        e[0], e[1], e[2] = zr0 - zq0, zr1 - zq1, r[2] - obs[2]
+    else:
+        for q in range(n):
+            e[q] = r[q] - obs[q]
+    called = s[2 * n + 1] != 0.0
+    dt = t - s[2 * n]
+    for q in range(n):
+        if called:
+            s[n + q] = (tau * s[n + q] + (e[q] - s[q])) / (tau + dt)
+        else:
+            s[n + q] = 0.0
+        s[q] = e[q]
+    s[2 * n] = t
+    s[2 * n + 1] = 1.0
+    for q in range(n):
+        u[q] = f[q] * e[q] + f[n + q] * s[n + q]
+    if i[0]:  # tau_bus = tau_c + a x F
+        cos, sin = np.cos(obs[2]), np.sin(obs[2])
+        a0, a1 = cos * cx - sin * cy, sin * cx + cos * cy
+        u[2] += a0 * u[1] - a1 * u[0]
+    if i[1]:
+        for q in range(n):
+            lim = f[2 * n + 3 + q]
+            v = -lim if u[q] < -lim else u[q]  # np.clip: maximum, then minimum
+            u[q] = lim if v > lim else v
+
+
+@njit(nogil=True, cache=True)
+def _run_bank(bank, xi, start, x, y):  # type: ignore[no-untyped-def]
+    """One call of ``FilterBank`` on x (n): xi <- A xi + B x, y = C xi + D x; the first call
+    (xi[0] == 0: the flag) starts from the steady state S x. bank = ns, A, B, C, D, S."""
+    ns = int(bank[0])
+    n = x.size
+    a = bank[1 : 1 + ns * ns]
+    b = bank[1 + ns * ns : 1 + ns * ns + ns * n]
+    c = bank[1 + ns * ns + ns * n : 1 + ns * ns + 2 * ns * n]
+    d = bank[1 + ns * ns + 2 * ns * n : 1 + ns * ns + 2 * ns * n + n * n]
+    steady = bank[1 + ns * ns + 2 * ns * n + n * n : 1 + 2 * ns * ns + 3 * ns * n + n * n]
+    state = xi[start + 1 : start + 1 + ns]
+    if xi[start] == 0.0:
+        for j in range(ns):
+            v = 0.0
+            for q in range(n):
+                v += steady[j * n + q] * x[q]
+            state[j] = v
+        xi[start] = 1.0
+    new = np.empty(ns)
+    for j in range(ns):
+        v = 0.0
+        for k in range(ns):
+            v += state[k] * a[j * ns + k]
+        for q in range(n):
+            v += x[q] * b[j * n + q]
+        new[j] = v
+    for j in range(ns):
+        state[j] = new[j]
+    for q in range(n):
+        v = 0.0
+        for k in range(ns):
+            v += state[k] * c[q * ns + k]
+        for p in range(n):
+            v += x[p] * d[q * n + p]
+        y[q] = v
+
+
+@njit(nogil=True, cache=True)
+def _bank_size(bank):  # type: ignore[no-untyped-def]
+    """The length of a bank's numbers (1 for none)."""
+    ns = int(bank[0])
+    if ns < 0:
+        return 1
+    n = int(round(np.sqrt(0.0 + 0) + 0))  # placeholder, replaced below
+    return n
+
+
+@njit(nogil=True, cache=True)
+def _inner(code, t, obs, n, f, i, s, r, u, waves):  # type: ignore[no-untyped-def]
     if code == FORCE_WBC:
         _force_wbc(t, obs, n, f, i, s, r, u, waves)
     elif code == FORCE_WBC6:
         _force_wbc6(t, obs, f, i, s, r, u, waves)
     elif code == IDEAL_WBC:
         u[0] = _wave_outer(t, obs, f[0], r, s)
+    elif code == PID_WBC:
+        _pid_wbc(t, obs, n, f, s, r, u)
     else:
-        _pid_wbc(t, obs, f, s, r, u)
+        _rigid_pd(t, obs, n, f, i, s, r, u)
+
+
+@njit(nogil=True, cache=True)
+def control(code, t, obs, n, f, i, s, r, u, waves):  # type: ignore[no-untyped-def]
+    """The command u (n,) of controller ``code`` at time t; its state s is updated."""
+    if code != FILTERED:
+        _inner(code, t, obs, n, f, i, s, r, u, waves)
+        return
+    nf, ns, inner = int(f[0]), int(f[1]), int(f[2])
+    msize, csize = int(f[3]), int(f[4])
+    measurement, command = f[5 : 5 + msize], f[5 + msize : 5 + msize + csize]
+    inner_f = f[5 + msize + csize : 5 + msize + csize + nf]
+    seen = obs
+    start = ns
+    if measurement[0] >= 0:  # the positions the inner controller sees are filtered
+        seen = obs.copy()
+        _run_bank(measurement, s, start, obs[:n].copy(), seen[:n])
+        start += 1 + int(measurement[0])
+    _inner(inner, t, seen, n, inner_f, i, s[:ns], r, u, waves)
+    if command[0] >= 0:
+        _run_bank(command, s, start, u.copy(), u)
