@@ -11,6 +11,8 @@ import numpy as np
 import pytest
 import rerun.chunk as rc
 from conftest import SCENARIOS, png_size
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
 
 from wbc_mujoco.config.scenario import Scenario, load_scenario
 from wbc_mujoco.sim.run import run_scenario
@@ -82,4 +84,57 @@ def test_figure_gains_the_thrust_and_wheel_panels(flight: Scenario, flight_run: 
     titles = [ax.get_title() for ax in fig.axes]
     assert any("thrusters" in t for t in titles) and any("reaction wheel" in t for t in titles)
     thrust_ax = next(ax for ax in fig.axes if "thrusters" in ax.get_title())
-    assert thrust_ax.get_ylabel() == "thrust (N)" and len(thrust_ax.collections) == len(flight_run.meta["thrusters"])
+    assert thrust_ax.get_ylabel() == "thrust (N)"
+
+
+def _panel(fig: Figure, title: str) -> Axes:
+    (ax,) = [ax for ax in fig.axes if ax.get_title().startswith(title)]
+    return ax
+
+
+def _direction_name(u: list[float]) -> str:
+    (axis,) = np.flatnonzero(np.abs(u) > 0.5)  # the default sets' jets lie along an axis
+    return ("+" if u[axis] > 0 else "-") + "xyz"[axis]
+
+
+def _check_jet_groups(fig: Figure, traj: Trajectory) -> int:
+    """One line per force direction the set's geometry has, each the sum of its jets' thrust
+    and labelled with its direction; the legend inside the panel. How many directions."""
+    ax = _panel(fig, "thrusters")
+    directions: dict[str, list[int]] = {}
+    for i, jet in enumerate(traj.meta["thrusters"]):
+        directions.setdefault(_direction_name(jet["direction"]), []).append(i)
+    labels = [text.get_text() for text in ax.get_legend().get_texts()]
+    assert sorted(label.split(":")[0] for label in labels) == sorted(directions)  # one entry per direction
+    step = round(ax.get_lines()[0].get_xdata()[1] / traj.period_s)  # the figure's thinning
+    for line in ax.get_lines():
+        jets = directions[line.get_label().split(":")[0]]
+        np.testing.assert_allclose(line.get_ydata(), traj.truth["thrust_n"][::step, jets].sum(axis=1), rtol=1e-12)
+    assert any(np.ptp(line.get_ydata()) > 0 for line in ax.get_lines())
+    fig.canvas.draw()
+    inside, legend = ax.get_window_extent(), ax.get_legend().get_window_extent()
+    assert inside.x0 <= legend.x0 and legend.x1 <= inside.x1 and inside.y0 <= legend.y0 and legend.y1 <= inside.y1
+    return len(directions)
+
+
+def test_planar_jets_are_grouped_by_direction(flight_run: Trajectory) -> None:
+    """The eight corner jets: four directions (two jets each), one legend entry each."""
+    assert _check_jet_groups(spacecraft_figure(flight_run), flight_run) == 4
+    assert len(flight_run.meta["thrusters"]) == 8
+
+
+def test_wheel_panel_reads_speed_and_momentum_on_two_labelled_axes(flight_run: Trajectory) -> None:
+    """Speed (rad/s) on the left axis, momentum (N m s) on a twin right axis: each axis names
+    its unit, the two lines differ in colour and style, and one legend names both."""
+    fig = spacecraft_figure(flight_run)
+    ax = _panel(fig, "reaction wheel")
+    (twin,) = [other for other in ax.get_shared_x_axes().get_siblings(ax) if other is not ax]
+    assert "(rad/s)" in ax.get_ylabel() and "(N m s)" in twin.get_ylabel()
+    (speed,), (momentum,) = ax.get_lines(), twin.get_lines()
+    assert speed.get_color() != momentum.get_color() and speed.get_linestyle() != momentum.get_linestyle()
+    step = round(speed.get_xdata()[1] / flight_run.period_s)
+    np.testing.assert_array_equal(speed.get_ydata(), flight_run.truth["wheel_speed_rad_s"][::step])
+    np.testing.assert_array_equal(momentum.get_ydata(), flight_run.truth["wheel_momentum_nms"][::step])
+    legends = [a.get_legend() for a in (ax, twin) if a.get_legend() is not None]
+    assert len(legends) == 1
+    assert [t.get_text() for t in legends[0].get_texts()] == [speed.get_label(), momentum.get_label()]

@@ -1,6 +1,7 @@
 """What the sinks draw of the spacecraft-grade actuators, where a run has them: each firing
 thruster as an arrow at its site (the recording's scene), the thrust and the wheel's speed
-and momentum (recording plots and the figures' thrust panel).
+and momentum (recording plots; the figures' thrust panel, one line per force direction, and
+wheel panel, speed and momentum on two labelled axes).
 
     world/thrusters              S  Arrows2D: every thruster firing in that frame, from its
                                     nozzle along its plume (opposite its force), as long as
@@ -17,10 +18,12 @@ from typing import Any, Final
 import numpy as np
 
 from wbc_mujoco.sim.trajectory import Trajectory
+from wbc_mujoco.sinks.palette import hex_colour
 
 __all__ = [
     "THRUST_ARROW_M_PER_N",
     "has_hardware",
+    "jet_groups",
     "send_hardware",
     "thrust_panel",
     "thruster_arrows",
@@ -93,31 +96,70 @@ def send_hardware(rec: Any, traj: Trajectory, frames: np.ndarray, series: np.nda
             scalars(f"plots/wheel/{leaf}", series, traj.truth[channel][series], WHEEL_SERIES[leaf], leaf)
 
 
+def jet_groups(thrusters: list[dict[str, Any]]) -> list[tuple[str, list[int]]]:
+    """The jets of a set grouped by the direction of their force on the bus (bus axes), as
+    (label, indices): ``+x``, ``-x``, ``+y``, ... for jets along an axis, in that order, then
+    any canted direction as its components; only the directions the set has."""
+    groups: dict[tuple[float, ...], list[int]] = {}
+    for i, jet in enumerate(thrusters):
+        groups.setdefault(tuple(round(float(u), 6) + 0.0 for u in jet["direction"]), []).append(i)
+
+    def label(u: tuple[float, ...]) -> str:
+        axes = [i for i, v in enumerate(u) if v != 0.0]
+        if len(axes) == 1:
+            return f"{'+' if u[axes[0]] > 0 else '-'}{'xyz'[axes[0]]}"
+        return "(" + ", ".join(f"{v:.2g}" for v in u) + ")"
+
+    def order(u: tuple[float, ...]) -> tuple[int, int, tuple[float, ...]]:
+        axes = [i for i, v in enumerate(u) if v != 0.0]
+        return (0, 2 * axes[0] + (u[axes[0]] < 0), u) if len(axes) == 1 else (1, 0, u)
+
+    return [(label(u), groups[u]) for u in sorted(groups, key=order)]
+
+
 def thrust_panel(ax: Any, traj: Trajectory, stride: int) -> None:
-    """The figures' thrust panel: each thruster's period-average thrust, stacked."""
+    """The figures' thrust panel: the period-average thrust of each direction's jets, summed
+    (one line per direction the set has: the colour its axis, solid for +, dashed for -)."""
     t = traj.time_s[::stride]
     thrust = traj.truth["thrust_n"][::stride]
-    names = [m["name"] for m in traj.meta["thrusters"]]
-    ax.stackplot(t, thrust.T, labels=names, linewidth=0.0)
+    for name, jets in jet_groups(traj.meta["thrusters"]):
+        axis = name[1] if name[0] in "+-" else None
+        style = {"color": hex_colour(axis) if axis else None, "linestyle": "--" if name[0] == "-" else "-"}
+        label = f"{name}: {len(jets)} jet{'s' if len(jets) > 1 else ''}"
+        # the thrust at sample k is the average over the period before it: a step ending at t_k
+        ax.plot(t, thrust[:, jets].sum(axis=1), label=label, linewidth=1.1, drawstyle="steps-pre", **style)
     ax.set_xlabel("time (s)")
     ax.set_ylabel("thrust (N)")
-    ax.set_title("thrusters: period-average thrust, stacked", fontsize=10)
+    ax.set_title("thrusters: period-average thrust by force direction (bus axes)", fontsize=10)
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=6, loc="upper right", ncol=4)
+    ax.legend(fontsize=8, loc="upper right", ncol=2, framealpha=0.85)
 
 
 def wheel_panel(ax: Any, traj: Trajectory, stride: int) -> None:
-    """The reaction wheel's speed relative to the bus, and its absolute momentum."""
+    """The reaction wheels' speed relative to the bus (left axis, rad/s) and absolute
+    momentum (right axis, N m s): the speed wide and solid, the momentum thin and dashed on
+    top, so that both show where they are proportional; one legend for both axes."""
     t = traj.time_s[::stride]
-    ax.plot(t, traj.truth["wheel_speed_rad_s"][::stride], label="speed (rad/s)", linewidth=1.2)
+    speed = np.asarray(traj.truth["wheel_speed_rad_s"])[::stride].reshape(len(t), -1)
+    momentum = np.asarray(traj.truth["wheel_momentum_nms"])[::stride].reshape(len(t), -1)
+    n = speed.shape[1]
     twin = ax.twinx()
-    twin.plot(
-        t, traj.truth["wheel_momentum_nms"][::stride], color="tab:purple", label="momentum (N m s)", linewidth=1.0
-    )
-    twin.set_ylabel("momentum (N m s)")
+    for i in range(n):
+        which = "" if n == 1 else f" {i + 1}"
+        colours = ("wheel_speed", "wheel_momentum") if n == 1 else ("xyz"[i % 3],) * 2
+        ax.plot(t, speed[:, i], label=f"speed{which} (rad/s, left)", color=hex_colour(colours[0]), linewidth=3.0)
+        twin.plot(
+            t,
+            momentum[:, i],
+            label=f"momentum{which} (N m s, right)",
+            color=hex_colour(colours[1]),
+            linewidth=1.3,
+            linestyle=(0, (4, 2)),
+        )
     ax.set_xlabel("time (s)")
-    ax.set_ylabel("wheel speed (rad/s)")
-    ax.set_title("reaction wheel", fontsize=10)
+    ax.set_ylabel("wheel speed (rad/s)", color=hex_colour("wheel_speed") if n == 1 else None)
+    twin.set_ylabel("wheel momentum (N m s)", color=hex_colour("wheel_momentum") if n == 1 else None)
+    ax.set_title("reaction wheel" + ("s" if n > 1 else ""), fontsize=10)
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8, loc="upper left")
-    twin.legend(fontsize=8, loc="upper right")
+    lines = ax.get_lines() + twin.get_lines()
+    twin.legend(lines, [line.get_label() for line in lines], fontsize=8, loc="best", framealpha=0.85)

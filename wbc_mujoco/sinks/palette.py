@@ -41,6 +41,10 @@ COLOURS: Final[dict[str, str]] = {
     "x": "#EE6677",
     "y": "#33A6CC",
     "theta": "#AA3377",
+    "z": "#004488",  # a six-DOF vector's third component (dark blue: apart from x's red and y's cyan)
+    # a reaction wheel's two series, drawn on twin axes in the figures
+    "wheel_speed": "#0077BB",
+    "wheel_momentum": "#EE3377",
     # waves (Eqs. 2, 11-14) and energy
     "a": "#DDAA33",
     "b": "#004488",
