@@ -146,7 +146,7 @@ def test_run_writes_a_recording_and_a_figure(tmp_path: Path) -> None:
     rrd, png = tmp_path / "r" / "fig09.rrd", tmp_path / "p" / "fig09.png"
     result = cli("run", str(FIG09), "--horizon", "2.5", "--rrd", str(rrd), "--rrd-every", "10", "--plot", str(png))
     assert result.returncode == 0, result.stderr
-    assert png_size(png) == figure_size_px(3)
+    assert png_size(png) == figure_size_px(4)
     import rerun.chunk as rc
 
     reader = rc.RrdReader(rrd)
@@ -266,7 +266,7 @@ def test_a_failing_recording_spares_the_json_figure_and_table(
     assert cli_module.main(args) == 2
     captured = capsys.readouterr()
     assert json.loads(out.read_text())["scenario"] == "fig09_quick"
-    assert png_size(png) == figure_size_px(3)
+    assert png_size(png) == figure_size_px(4)
     assert not rrd.exists() and list(tmp_path.glob(".s.rrd*")) == []
     assert "tip_left" in captured.out and "settling" in captured.out  # the metrics table
     lines = [line for line in captured.err.strip().splitlines() if not line.startswith("warning:")]

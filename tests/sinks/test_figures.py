@@ -18,7 +18,7 @@ from wbc_mujoco.sinks.figures import chain_figure, figure_size_px, spacecraft_fi
 from wbc_mujoco.studies.report import write_report
 
 SHORT_HORIZON_S = 5.0
-UNIT = re.compile(r"\((m|mrad|rad|N|N m|s)\)")
+UNIT = re.compile(r"\((m|mm|µm|mrad|rad|N|N m|s)\)")
 
 
 def _labelled(fig) -> None:  # type: ignore[no-untyped-def]
@@ -31,10 +31,10 @@ def test_spacecraft_figure_is_a_png_of_the_expected_size(
     fig09: Scenario, fig09_run: Trajectory, tmp_path: Path
 ) -> None:
     path = write_run_figure(fig09, fig09_run, tmp_path / "deep" / "fig09.png")
-    assert png_size(path) == figure_size_px(3)
+    assert png_size(path) == figure_size_px(4)
     assert [p.name for p in path.parent.iterdir()] == ["fig09.png"]  # written atomically, nothing left over
     fig = spacecraft_figure(fig09_run)
-    assert len(fig.axes) == 6
+    assert len(fig.axes) == 7  # and the tips' deflection
     _labelled(fig)
     # the x panel draws the bus and the tips as displacements and the reference
     labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]

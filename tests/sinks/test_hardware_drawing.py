@@ -79,7 +79,7 @@ def test_recording_draws_each_firing_thruster_at_its_nozzle(flight: Scenario, fl
 @pytest.mark.slow
 def test_figure_gains_the_thrust_and_wheel_panels(flight: Scenario, flight_run: Trajectory, tmp_path: Path):
     path = write_run_figure(flight, flight_run, tmp_path / "flight.png")
-    assert png_size(path) == figure_size_px(4)
+    assert png_size(path) == figure_size_px(5)  # three rows, the deflection's, the thrust and the wheel's
     fig = spacecraft_figure(flight_run)
     titles = [ax.get_title() for ax in fig.axes]
     assert any("thrusters" in t for t in titles) and any("reaction wheel" in t for t in titles)

@@ -2,14 +2,17 @@
 
 * a spacecraft run (Figs. 9-15): x and y displacement of the bus and both tips with the
   reference, the attitude with its reference, the path in the plane (Fig. 13), the input
-  forces (Fig. 10) and torque (Fig. 12); with thrusters or a wheel, a row more: the thrust
-  panel and the wheel's speed (``hardware_drawing.py``);
+  forces (Fig. 10) and torque (Fig. 12), the tips' deflection from the rigid motion (the
+  residual vibration, bus axes); with thrusters or a wheel, the thrust by force direction
+  and the wheel's speed and momentum (``hardware_drawing.py``);
 * a chain run (Figs. 1, 7): displacement of the actuator and every mass with the
   reference, the actuator force and the interface force f0;
 * a family of chain runs that differ in one parameter (Figs. 3, 5, 6): the actuator and the
   last mass of each, overlaid, with the ideal actuator dashed when it is at hand.
 
 Displacements are from each point's own starting position, as in the paper's plots.
+No round-off is drawn as signal: a panel of metres, radians, newtons or newton metres whose
+whole range is below RESOLUTION (1e-9 of each) is drawn on that span and says so.
 Matplotlib's object API draws on the Agg canvas (no pyplot, no global state, no display);
 every file is written atomically.
 """
@@ -41,12 +44,19 @@ if TYPE_CHECKING:
 
 __all__ = [
     "Member",
+    "RESOLUTION",
     "ReportFigures",
     "chain_figure",
     "family_figure",
     "family_of",
+    "deflection_panel",
+    "draw_hardware",
     "figure_size_px",
+    "grid_figure",
+    "hardware_rows",
+    "hold_resolution",
     "member",
+    "planar_deflection",
     "spacecraft_figure",
     "write_run_figure",
 ]
@@ -67,6 +77,11 @@ POINT_STYLE: Final = {
     "tip_left": {"color": hex_colour("tip_left"), "linewidth": 1.8, "zorder": 3},
     "tip_right": {"color": hex_colour("tip_right"), "linewidth": 1.1, "linestyle": (0, (4, 2)), "zorder": 4},
 }
+# A quantity whose whole range is below this is round-off, not signal (a force or torque:
+# the controllers' response to round-off in the state, ~1e-12 N m in a pure translation).
+RESOLUTION: Final = {"m": 1e-9, "rad": 1e-9, "N": 1e-9, "N m": 1e-9}
+BUS_AXES: Final = ("x_b", "y_b", "z_b")
+COMPONENT_STYLE: Final = ("-", (0, (4, 2)), ":")  # a vector's x, y, z component, one colour per point
 _FAMILY = re.compile(r"^(?P<family>.+)_(?P<param>m0|k0)_(?P<value>\d+(?:\.\d+)?)$")
 _PARAM_LABEL = {"m0": ("m0", "kg"), "k0": ("k0", "N/m")}
 
@@ -81,6 +96,76 @@ def _new_figure(rows: int, cols: int) -> tuple[Figure, np.ndarray]:
     FigureCanvasAgg(fig)
     axes = np.array(fig.subplots(rows, cols, squeeze=False))
     return fig, axes
+
+
+def grid_figure(rows: list[list[str]], spatial: frozenset[str] = frozenset()) -> tuple[Figure, dict[str, Axes]]:
+    """A figure of named panels, row by row in two columns; a row of one panel spans both.
+
+    The axes are made in reading order (``fig.axes`` lists them so); ``spatial`` names the
+    panels with a 3-D projection.
+    """
+    fig = Figure(figsize=(WIDTH_IN, len(rows) * PANEL_HEIGHT_IN), dpi=DPI, layout="constrained")
+    FigureCanvasAgg(fig)
+    grid = fig.add_gridspec(len(rows), 2)
+    axes: dict[str, Axes] = {}
+    for r, row in enumerate(rows):
+        for c, name in enumerate(row):
+            cell = grid[r, :] if len(row) == 1 else grid[r, c]
+            axes[name] = fig.add_subplot(cell, projection="3d" if name in spatial else None)
+    return fig, axes
+
+
+def _resolution_text(value: float, unit: str) -> str:
+    mantissa, exponent = f"{value:.0e}".split("e")
+    return f"{mantissa}e{int(exponent)} {unit}"
+
+
+def hold_resolution(ax: Axes, factor: float, unit: str) -> bool:
+    """Keep round-off from filling a panel: when every line drawn on ax (in data units, the
+    quantity in ``unit`` times ``factor``) spans less than RESOLUTION[unit], draw it on that
+    span, centred on the lines, and say so on the panel. Whether it did."""
+    floor = RESOLUTION[unit] * factor
+    ys = [np.asarray(line.get_ydata(), dtype=float) for line in ax.get_lines() if line.get_transform() is ax.transData]
+    y = np.concatenate(ys) if ys else np.empty(0)
+    y = y[np.isfinite(y)]
+    if not y.size or float(y.max() - y.min()) >= floor:
+        return False
+    mid = 0.5 * float(y.max() + y.min())
+    ax.set_ylim(mid - 0.5 * floor, mid + 0.5 * floor)
+    ax.text(
+        0.5,
+        0.8,
+        f"all below the {_resolution_text(RESOLUTION[unit], unit)} resolution: round-off, drawn on that span",
+        transform=ax.transAxes,
+        ha="center",
+        fontsize=9,
+        color=hex_colour("reference"),
+    )
+    return True
+
+
+def deflection_panel(ax: Axes, t: np.ndarray, deflection: dict[str, np.ndarray], stride: int) -> None:
+    """Each tip's deflection from where the rigid spacecraft (the bus pose) carries its rest
+    position, in bus axes: one colour per tip, one line style per axis, in m, mm or um by
+    magnitude, floored at the resolution."""
+    peak = max((float(np.abs(d).max()) for d in deflection.values() if d.size), default=0.0)
+    factor, unit = unit_for(max(peak, RESOLUTION["m"]), "m")
+    for name, d in deflection.items():
+        style = POINT_STYLE.get(name, {})  # its colour, and coinciding tips widest first
+        for i in range(d.shape[1]):
+            ax.plot(
+                t,
+                factor * d[::stride, i],
+                label=f"{LABELS.get(name, name)}, {BUS_AXES[i]}",
+                color=style.get("color"),
+                linewidth=min(2.0, style.get("linewidth", 1.2)),
+                zorder=style.get("zorder", 2),
+                linestyle=COMPONENT_STYLE[i],
+            )
+    _finish(ax, f"deflection ({unit})", "tip deflection from the rigid motion (bus axes)")
+    if len(ax.get_lines()) > 3:
+        ax.legend(fontsize=8, loc="best", framealpha=0.85, ncol=2)
+    hold_resolution(ax, factor, "m")
 
 
 def _save(fig: Figure, path: str | Path) -> Path:
@@ -151,31 +236,67 @@ def scenario_kind(traj: Trajectory) -> PlantKind:
     return plant_kind(traj.meta["kind"])
 
 
-def spacecraft_figure(traj: Trajectory, title: str = "") -> Figure:
-    """Six panels: x, y, theta, the planar path, the forces and the torque (and the thrust
-    and wheel panels when the run has them)."""
+def planar_deflection(traj: Trajectory) -> dict[str, np.ndarray]:
+    """(N+1, 2) deflection of each tip in bus axes: its position less where the rigid
+    spacecraft, moved as the bus moved, would carry its starting position."""
+    bus = traj.truth["bus_qpos"]
+    c, s = np.cos(bus[:, 2]), np.sin(bus[:, 2])
+    out = {}
+    for name, p in scenario_kind(traj).tip_positions(traj).items():
+        rel = p[0] - bus[0, :2]
+        rigid = bus[:, :2] + np.stack([c * rel[0] - s * rel[1], s * rel[0] + c * rel[1]], axis=1)
+        d = p - rigid
+        out[name] = np.stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1]], axis=1)  # R(theta)^T d
+    return out
+
+
+def hardware_rows(traj: Trajectory, first: list[str]) -> list[list[str]]:
+    """The last rows of a spacecraft figure: the panels of ``first``, then the thrust and wheel
+    panels the run has, two to a row (a lone panel spans the row)."""
     thrusters, wheel = has_hardware(traj)
-    fig, axes = _new_figure(4 if thrusters or wheel else 3, 2)
+    cells = [*first, *(["thrust"] if thrusters else []), *(["wheel"] if wheel else [])]
+    if len(cells) == 3:
+        return [cells[:1], cells[1:]]
+    return [cells] if cells else []
+
+
+def draw_hardware(axes: dict[str, Axes], traj: Trajectory, stride: int) -> list[Axes]:
+    """The thrust and wheel panels, where the figure has them; the axes drawn."""
+    drawn = []
+    for name, panel in (("thrust", thrust_panel), ("wheel", wheel_panel)):
+        if name in axes:
+            panel(axes[name], traj, stride)
+            drawn.append(axes[name])
+    return drawn
+
+
+def spacecraft_figure(traj: Trajectory, title: str = "") -> Figure:
+    """Seven panels: x, y, theta, the planar path, the forces, the torque and the tips'
+    deflection (and the thrust and wheel panels when the run has them)."""
+    rows = [["x", "y"], ["attitude", "path"], ["forces", "torque"], *hardware_rows(traj, ["deflection"])]
+    fig, axes = grid_figure(rows)
     s = _stride(len(traj.time_s))
     t = traj.time_s[::s]
     tc = traj.time_s[: len(traj.command)][::s]
     bus = traj.truth["bus_qpos"]
     points = {"bus": bus[:, :2], **scenario_kind(traj).tip_positions(traj)}
     for i, axis in enumerate(("x", "y")):
-        ax = axes[0, i]
+        ax = axes[axis]
         for name, p in points.items():
             ax.plot(t, (p[:, i] - p[0, i])[::s], label=LABELS[name], **POINT_STYLE[name])
         ax.plot(t, traj.reference[::s, i], label=f"reference {axis}", **REFERENCE_STYLE)
         _mark_divergence(ax, traj)
         _finish(ax, f"{axis} displacement (m)", f"{axis} displacement: bus and tips")
-    ax = axes[1, 0]
+        hold_resolution(ax, 1.0, "m")
+    ax = axes["attitude"]
     peak = float(max(np.abs(bus[:, 2]).max(), np.abs(traj.reference[:, 2]).max()))
-    factor, unit = unit_for(peak, "rad")  # a 1 rad slew in rad, a 2 mrad wobble in mrad
+    factor, unit = unit_for(max(peak, RESOLUTION["rad"]), "rad")  # a 1 rad slew in rad, a 2 mrad wobble in mrad
     ax.plot(t, factor * bus[::s, 2], label="bus theta", **POINT_STYLE["bus"])
     ax.plot(t, factor * traj.reference[::s, 2], label="reference theta", **REFERENCE_STYLE)
     _mark_divergence(ax, traj)
     _finish(ax, f"attitude ({unit})", "attitude")
-    ax = axes[1, 1]
+    hold_resolution(ax, factor, "rad")
+    ax = axes["path"]
     for name, p in points.items():
         ax.plot(p[::s, 0], p[::s, 1], label=LABELS[name], **POINT_STYLE[name])
     r0 = bus[0, :2]
@@ -183,21 +304,19 @@ def spacecraft_figure(traj: Trajectory, title: str = "") -> Figure:
     ax.set_aspect("equal", adjustable="datalim")
     _finish(ax, "y (m)", "path in the plane", xlabel="x (m)")
     ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)  # beside: no path under it
-    ax = axes[2, 0]
+    ax = axes["forces"]
     ax.plot(tc, traj.command[::s, 0], label="f_cx", linewidth=1.2, color=hex_colour("x"))
     ax.plot(tc, traj.command[::s, 1], label="f_cy", linewidth=1.2, color=hex_colour("y"))
     _finish(ax, "input force (N)", "input forces on the bus")
-    ax = axes[2, 1]
+    hold_resolution(ax, 1.0, "N")
+    ax = axes["torque"]
     ax.plot(tc, traj.command[::s, 2], label="M_c", linewidth=1.2, color=hex_colour("theta"))
     _finish(ax, "input torque (N m)", "input torque on the bus")
+    hold_resolution(ax, 1.0, "N m")
+    deflection_panel(axes["deflection"], t, planar_deflection(traj), s)
     window = manoeuvre_window(traj)
-    timed = [axes[0, 0], axes[0, 1], axes[1, 0], axes[2, 0], axes[2, 1]]
-    for col, (present, panel) in enumerate(((thrusters, thrust_panel), (wheel, wheel_panel))):
-        if present:
-            panel(axes[3, col], traj, s)
-            timed.append(axes[3, col])
-        elif thrusters or wheel:
-            axes[3, col].set_axis_off()
+    timed = [axes[n] for n in ("x", "y", "attitude", "forces", "torque", "deflection")]
+    timed += draw_hardware(axes, traj, s)
     _cut_time(timed, window.end_s, window.run_end_s)
     if title:
         fig.suptitle(title, fontsize=11)

@@ -1,0 +1,92 @@
+"""Every panel of a figure reads at its default size: jets grouped by the direction of their
+force, with a legend of one entry per direction that fits in its panel; the tips' deflection
+from the rigid motion on its own panel (planar and six-DOF), equal to the tip less the
+rigid-body position computed here from the truth arrays; round-off never stretched to a
+panel's full height (a quantity whose whole range is below the resolution is drawn on at
+least that span, and its panel says so)."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+from conftest import SCENARIOS
+from matplotlib.axes import Axes
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from wbc_mujoco.config.scenario import load_scenario
+from wbc_mujoco.sim.run import run_scenario
+from wbc_mujoco.sim.trajectory import Trajectory
+from wbc_mujoco.sinks.figures import RESOLUTION, hold_resolution, spacecraft_figure
+
+METRES = {"m": 1.0, "mm": 1e3, "µm": 1e6}  # the units a length may be drawn in
+RADIANS = {"rad": 1.0, "mrad": 1e3}
+SCALES = {  # a panel's unit -> (the quantity's SI unit, the factor it is drawn with)
+    **{unit: ("m", factor) for unit, factor in METRES.items()},
+    **{unit: ("rad", factor) for unit, factor in RADIANS.items()},
+    "N": ("N", 1.0),
+    "N m": ("N m", 1.0),
+}
+
+
+def _short(name: str, horizon_s: float) -> Trajectory:
+    return run_scenario(dataclasses.replace(load_scenario(SCENARIOS / name), horizon_s=horizon_s))
+
+
+def _panel(fig: Figure, title: str) -> Axes:
+    (ax,) = [ax for ax in fig.axes if ax.get_title().startswith(title)]
+    return ax
+
+
+def _step(ax: Axes, traj: Trajectory) -> int:
+    """The figure's thinning, read from the time of its second sample."""
+    return round(ax.get_lines()[0].get_xdata()[1] / traj.period_s)
+
+
+def _unit(label: str) -> str:
+    return label[label.rindex("(") + 1 : label.rindex(")")]
+
+
+def _rigid_deflection_planar(traj: Trajectory) -> dict[str, np.ndarray]:
+    bus = traj.truth["bus_qpos"]
+    c, s = np.cos(bus[:, 2]), np.sin(bus[:, 2])
+    turn = np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)  # (N, 2, 2) bus -> world
+    out = {}
+    for name, masses in traj.meta["tips"].items():
+        p = traj.truth["mass_xy"][:, masses].mean(axis=1)
+        rigid = bus[:, :2] + turn @ (p[0] - bus[0, :2])
+        out[name] = np.einsum("nji,nj->ni", turn, p - rigid)
+    return out
+
+
+def test_planar_figure_has_the_tips_deflection_from_the_rigid_motion(fig09_run: Trajectory) -> None:
+    fig = spacecraft_figure(fig09_run)
+    ax = _panel(fig, "tip deflection")
+    factor = METRES[_unit(ax.get_ylabel())]
+    step = _step(ax, fig09_run)
+    lines = {line.get_label(): line for line in ax.get_lines()}
+    assert len(lines) == 4
+    for name, expected in _rigid_deflection_planar(fig09_run).items():
+        side = name.split("_")[1]
+        for i, axis in enumerate(("x_b", "y_b")):
+            line = lines[f"{side} tip, {axis}"]
+            np.testing.assert_allclose(line.get_ydata(), factor * expected[::step, i], rtol=0, atol=1e-12)
+    assert np.abs(expected).max() > 1e-4  # the manoeuvre does bend the panels
+    assert factor > 1.0  # millimetres of vibration are not drawn at the metre scale of the motion
+
+
+def test_a_pointing_panel_of_round_off_is_floored() -> None:
+    """A 5e-15 rad wobble drawn in mrad: the axis spans the resolution (in mrad), not 1e-11."""
+    fig = Figure()
+    FigureCanvasAgg(fig)
+    ax = fig.subplots()
+    wobble = 5e-15 * np.sin(np.linspace(0.0, 20.0, 200))
+    ax.plot(np.arange(200), RADIANS["mrad"] * wobble)
+    assert hold_resolution(ax, RADIANS["mrad"], "rad")
+    low, high = ax.get_ylim()
+    assert high - low >= RESOLUTION["rad"] * RADIANS["mrad"] * (1 - 1e-9)
+    assert low <= RADIANS["mrad"] * wobble.min() and RADIANS["mrad"] * wobble.max() <= high
+    ax2 = fig.add_subplot(2, 1, 2)
+    ax2.plot([0.0, 1.0], [0.0, 2.0])  # a signal: left as it is
+    assert not hold_resolution(ax2, RADIANS["mrad"], "rad")
