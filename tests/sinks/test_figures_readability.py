@@ -10,12 +10,15 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
+import pytest
 from conftest import SCENARIOS
 from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from scipy.spatial.transform import Rotation
 
 from wbc_mujoco.config.scenario import load_scenario
+from wbc_mujoco.plants.spacecraft6.figure import spatial_figure
 from wbc_mujoco.sim.run import run_scenario
 from wbc_mujoco.sim.trajectory import Trajectory
 from wbc_mujoco.sinks.figures import RESOLUTION, hold_resolution, spacecraft_figure
@@ -34,6 +37,12 @@ def _short(name: str, horizon_s: float) -> Trajectory:
     return run_scenario(dataclasses.replace(load_scenario(SCENARIOS / name), horizon_s=horizon_s))
 
 
+@pytest.fixture(scope="module")
+def z_move() -> Trajectory:
+    """A six-DOF translation along z: x, y and the attitude stay at round-off."""
+    return _short("z_translation_3d.toml", 0.5)
+
+
 def _panel(fig: Figure, title: str) -> Axes:
     (ax,) = [ax for ax in fig.axes if ax.get_title().startswith(title)]
     return ax
@@ -46,6 +55,30 @@ def _step(ax: Axes, traj: Trajectory) -> int:
 
 def _unit(label: str) -> str:
     return label[label.rindex("(") + 1 : label.rindex(")")]
+
+
+def _rigid_deflection_6(traj: Trajectory, tip: str) -> np.ndarray:
+    """The tip less where the bus pose carries its starting offset, in bus axes (scipy's rotations)."""
+    bus = traj.truth["bus_qpos"]
+    turn = Rotation.from_quat(bus[:, 3:7], scalar_first=True)
+    p = traj.truth[tip]
+    rigid = bus[:, :3] + turn.apply(p[0] - bus[0, :3])
+    return turn.inv().apply(p - rigid)
+
+
+def test_six_dof_figure_has_the_tips_deflection_from_the_rigid_motion(z_move: Trajectory) -> None:
+    fig = spatial_figure(z_move)
+    ax = _panel(fig, "tip deflection")
+    factor = METRES[_unit(ax.get_ylabel())]
+    step = _step(ax, z_move)
+    lines = {line.get_label(): line for line in ax.get_lines()}
+    assert len(lines) == 3 * len(z_move.meta["tips"])
+    for tip in z_move.meta["tips"]:
+        expected = _rigid_deflection_6(z_move, tip)
+        for i, axis in enumerate(("x_b", "y_b", "z_b")):
+            line = lines[f"{tip.split('_')[1]} tip, {axis}"]
+            np.testing.assert_allclose(line.get_ydata(), factor * expected[::step, i], rtol=0, atol=1e-12)
+        assert np.abs(expected[:, 2]).max() > 1e-4  # the push along z bends the panels out of their plane
 
 
 def _rigid_deflection_planar(traj: Trajectory) -> dict[str, np.ndarray]:
@@ -74,6 +107,38 @@ def test_planar_figure_has_the_tips_deflection_from_the_rigid_motion(fig09_run: 
             np.testing.assert_allclose(line.get_ydata(), factor * expected[::step, i], rtol=0, atol=1e-12)
     assert np.abs(expected).max() > 1e-4  # the manoeuvre does bend the panels
     assert factor > 1.0  # millimetres of vibration are not drawn at the metre scale of the motion
+
+
+def test_round_off_is_drawn_on_the_resolution_span(z_move: Trajectory) -> None:
+    """A z translation: the attitude and the torque asked are round-off, and so is every
+    point's displacement along some axis (checked here from the truth). A panel whose whole range is below the
+    resolution spans at least the resolution, in its own unit, and says so; a panel with
+    signal on it (z, the force) is autoscaled and says nothing."""
+    bus = z_move.truth["bus_qpos"]
+    points = [bus[:, :3], *(z_move.truth[tip] for tip in z_move.meta["tips"])]
+    reference = z_move.reference
+    ranges = {  # the range of everything a panel draws, all its lines together
+        f"{axis} displacement": np.ptp(np.concatenate([*(p[:, i] - p[0, i] for p in points), reference[:, i]]))
+        for i, axis in enumerate("xyz")
+    }
+    ranges["attitude"] = np.ptp(np.concatenate([z_move.position[:, 3:6], reference[:, 3:6]]))
+    ranges["input f_c"], ranges["input M_c"] = np.ptp(z_move.command[:, :3]), np.ptp(z_move.command[:, 3:])
+    assert ranges["attitude"] < RESOLUTION["rad"] and ranges["input M_c"] < RESOLUTION["N m"]
+    assert ranges["z displacement"] > 0.01 and ranges["input f_c"] > 1.0
+    assert any(ranges[f"{axis} displacement"] < RESOLUTION["m"] for axis in "xy")
+    fig = spatial_figure(z_move)
+    for title, whole in ranges.items():
+        ax = _panel(fig, title)
+        unit = _unit(ax.get_ylabel())
+        base, factor = SCALES[unit]
+        resolution = RESOLUTION[base]
+        low, high = ax.get_ylim()
+        if whole < resolution:
+            assert high - low >= resolution * factor * (1 - 1e-9), title
+            assert any("below" in text.get_text() and "resolution" in text.get_text() for text in ax.texts)
+        else:
+            assert not ax.texts
+            assert high - low < 2 * whole * factor, title  # autoscaled to the motion
 
 
 def test_a_pointing_panel_of_round_off_is_floored() -> None:

@@ -15,6 +15,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from wbc_mujoco.config.scenario import Scenario, load_scenario
+from wbc_mujoco.plants.spacecraft6.figure import spatial_figure
 from wbc_mujoco.sim.run import run_scenario
 from wbc_mujoco.sim.trajectory import Trajectory
 from wbc_mujoco.sinks.figures import figure_size_px, spacecraft_figure, write_run_figure
@@ -121,6 +122,14 @@ def test_planar_jets_are_grouped_by_direction(flight_run: Trajectory) -> None:
     """The eight corner jets: four directions (two jets each), one legend entry each."""
     assert _check_jet_groups(spacecraft_figure(flight_run), flight_run) == 4
     assert len(flight_run.meta["thrusters"]) == 8
+
+
+def test_six_dof_jets_are_grouped_by_direction() -> None:
+    """The twelve-jet box set: six directions, one legend entry each."""
+    scenario = load_scenario(SCENARIOS / "slew_3axis_3d_thrusters.toml")
+    traj = run_scenario(dataclasses.replace(scenario, horizon_s=1.0))
+    assert _check_jet_groups(spatial_figure(traj), traj) == 6
+    assert len(traj.meta["thrusters"]) == 12
 
 
 def test_wheel_panel_reads_speed_and_momentum_on_two_labelled_axes(flight_run: Trajectory) -> None:
