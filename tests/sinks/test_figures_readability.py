@@ -12,6 +12,7 @@ import dataclasses
 import numpy as np
 import pytest
 from conftest import SCENARIOS
+from figure_checks import assert_panels_apart
 from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
@@ -155,3 +156,9 @@ def test_a_pointing_panel_of_round_off_is_floored() -> None:
     ax2 = fig.add_subplot(2, 1, 2)
     ax2.plot([0.0, 1.0], [0.0, 2.0])  # a signal: left as it is
     assert not hold_resolution(ax2, RADIANS["mrad"], "rad")
+
+
+def test_panels_keep_apart(fig09_run: Trajectory, z_move: Trajectory) -> None:
+    """On the fixed grid, no panel's labels, ticks or legend run into another's or off the page."""
+    assert_panels_apart(spacecraft_figure(fig09_run, "fig09: a title as long as the scenarios' titles are, or so"))
+    assert_panels_apart(spatial_figure(z_move, "z translation: a title as long as the scenarios' titles are"))

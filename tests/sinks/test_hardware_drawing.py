@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 import rerun.chunk as rc
 from conftest import SCENARIOS, png_size
+from figure_checks import assert_panels_apart
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
@@ -86,6 +87,7 @@ def test_figure_gains_the_thrust_and_wheel_panels(flight: Scenario, flight_run: 
     assert any("thrusters" in t for t in titles) and any("reaction wheel" in t for t in titles)
     thrust_ax = next(ax for ax in fig.axes if "thrusters" in ax.get_title())
     assert thrust_ax.get_ylabel() == "thrust (N)"
+    assert_panels_apart(fig)
 
 
 def _panel(fig: Figure, title: str) -> Axes:
@@ -124,11 +126,14 @@ def test_planar_jets_are_grouped_by_direction(flight_run: Trajectory) -> None:
     assert len(flight_run.meta["thrusters"]) == 8
 
 
+@pytest.mark.slow
 def test_six_dof_jets_are_grouped_by_direction() -> None:
     """The twelve-jet box set: six directions, one legend entry each."""
     scenario = load_scenario(SCENARIOS / "slew_3axis_3d_thrusters.toml")
     traj = run_scenario(dataclasses.replace(scenario, horizon_s=1.0))
-    assert _check_jet_groups(spatial_figure(traj), traj) == 6
+    fig = spatial_figure(traj, scenario.title)
+    assert _check_jet_groups(fig, traj) == 6
+    assert_panels_apart(fig)
     assert len(traj.meta["thrusters"]) == 12
 
 

@@ -53,6 +53,7 @@ __all__ = [
     "draw_hardware",
     "figure_size_px",
     "grid_figure",
+    "suptitle",
     "hardware_rows",
     "hold_resolution",
     "member",
@@ -64,6 +65,11 @@ __all__ = [
 DPI: Final = 100
 WIDTH_IN: Final = 12.0
 PANEL_HEIGHT_IN: Final = 3.0
+# grid_figure's margins (inches): left of each axes its tick labels and y label, right a gap,
+# above its title, below its tick labels and time label, and above the first row the title
+GRID_IN: Final = {"left": 1.0, "right": 0.2, "title": 0.3, "below": 0.55, "suptitle": 0.3}
+LEGEND_BESIDE_IN: Final = 1.4  # a legend beside its panel (the path's)
+TWIN_AXIS_IN: Final = 0.75  # a twin y axis' tick labels and label (the wheel's momentum)
 MAX_POINTS: Final = 4000  # per line; the runs have up to 120 001 samples
 DIVERGED_CLIP: Final = 3.0  # diverging lines are cut off at this multiple of the reference step
 WINDOW_BAND: Final = 0.005
@@ -98,21 +104,40 @@ def _new_figure(rows: int, cols: int) -> tuple[Figure, np.ndarray]:
     return fig, axes
 
 
-def grid_figure(rows: list[list[str]], spatial: frozenset[str] = frozenset()) -> tuple[Figure, dict[str, Axes]]:
+def grid_figure(
+    rows: list[list[str]], spatial: frozenset[str] = frozenset(), beside: dict[str, float] | None = None
+) -> tuple[Figure, dict[str, Axes]]:
     """A figure of named panels, row by row in two columns; a row of one panel spans both.
 
-    The axes are made in reading order (``fig.axes`` lists them so); ``spatial`` names the
-    panels with a 3-D projection.
+    The axes are placed on fixed margins (GRID_IN), not by constrained layout: our panels'
+    decorations are alike (a title above, the time axis below, tick labels of at most eight
+    characters), and the layout engine's passes over every tick label took a third of the
+    figure's time. ``beside`` gives a panel more room on its right (inches) for a legend
+    beside it or a twin axis. The axes are made in reading order (``fig.axes`` lists them
+    so); ``spatial`` names the panels with a 3-D projection.
     """
-    fig = Figure(figsize=(WIDTH_IN, len(rows) * PANEL_HEIGHT_IN), dpi=DPI, layout="constrained")
+    beside = beside or {}
+    height = len(rows) * PANEL_HEIGHT_IN
+    fig = Figure(figsize=(WIDTH_IN, height), dpi=DPI)
     FigureCanvasAgg(fig)
-    grid = fig.add_gridspec(len(rows), 2)
+    row_in = (height - GRID_IN["suptitle"]) / len(rows)
     axes: dict[str, Axes] = {}
     for r, row in enumerate(rows):
+        top = height - GRID_IN["suptitle"] - r * row_in - GRID_IN["title"]
+        bottom = height - GRID_IN["suptitle"] - (r + 1) * row_in + GRID_IN["below"]
+        width = WIDTH_IN / len(row)
         for c, name in enumerate(row):
-            cell = grid[r, :] if len(row) == 1 else grid[r, c]
-            axes[name] = fig.add_subplot(cell, projection="3d" if name in spatial else None)
+            left = c * width + GRID_IN["left"]
+            right = (c + 1) * width - GRID_IN["right"] - beside.get(name, 0.0)
+            rect = (left / WIDTH_IN, bottom / height, (right - left) / WIDTH_IN, (top - bottom) / height)
+            axes[name] = fig.add_axes(rect, projection="3d" if name in spatial else None)
     return fig, axes
+
+
+def suptitle(fig: Figure, title: str) -> None:
+    """The figure's title, in the room grid_figure leaves above the first row."""
+    if title:
+        fig.suptitle(title, fontsize=11, y=1.0 - 0.06 / fig.get_figheight(), va="top")
 
 
 def _resolution_text(value: float, unit: str) -> str:
@@ -274,7 +299,7 @@ def spacecraft_figure(traj: Trajectory, title: str = "") -> Figure:
     """Seven panels: x, y, theta, the planar path, the forces, the torque and the tips'
     deflection (and the thrust and wheel panels when the run has them)."""
     rows = [["x", "y"], ["attitude", "path"], ["forces", "torque"], *hardware_rows(traj, ["deflection"])]
-    fig, axes = grid_figure(rows)
+    fig, axes = grid_figure(rows, beside={"path": LEGEND_BESIDE_IN, "wheel": TWIN_AXIS_IN})
     s = _stride(len(traj.time_s))
     t = traj.time_s[::s]
     tc = traj.time_s[: len(traj.command)][::s]
@@ -318,8 +343,7 @@ def spacecraft_figure(traj: Trajectory, title: str = "") -> Figure:
     timed = [axes[n] for n in ("x", "y", "attitude", "forces", "torque", "deflection")]
     timed += draw_hardware(axes, traj, s)
     _cut_time(timed, window.end_s, window.run_end_s)
-    if title:
-        fig.suptitle(title, fontsize=11)
+    suptitle(fig, title)
     return fig
 
 

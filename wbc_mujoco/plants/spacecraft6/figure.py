@@ -20,9 +20,11 @@ from wbc_mujoco.controllers.so3 import attitude_error_world, quat_conj, quat_exp
 from wbc_mujoco.sim.trajectory import Trajectory
 from wbc_mujoco.sinks.figures import (
     LABELS,
+    LEGEND_BESIDE_IN,
     POINT_STYLE,
     REFERENCE_STYLE,
     RESOLUTION,
+    TWIN_AXIS_IN,
     _finish,
     _mark_divergence,
     _stride,
@@ -32,6 +34,7 @@ from wbc_mujoco.sinks.figures import (
     grid_figure,
     hardware_rows,
     hold_resolution,
+    suptitle,
 )
 from wbc_mujoco.sinks.palette import hex_colour
 from wbc_mujoco.sinks.window import unit_for
@@ -63,7 +66,8 @@ def spatial_figure(traj: Trajectory, title: str = "") -> Figure:
     """Eight panels: x, y, z, attitude, deflection, the paths in 3-D, forces, torques (and
     the thrust and wheel panels when the run has them)."""
     rows = [["x", "y"], ["z", "attitude"], ["deflection", "paths"], ["forces", "torques"]]
-    fig, axes = grid_figure([*rows, *hardware_rows(traj, [])], spatial=frozenset({"paths"}))
+    beside = {"paths": LEGEND_BESIDE_IN - 0.4, "wheel": TWIN_AXIS_IN}
+    fig, axes = grid_figure([*rows, *hardware_rows(traj, [])], spatial=frozenset({"paths"}), beside=beside)
     s = _stride(len(traj.time_s))
     t = traj.time_s[::s]
     tc = traj.time_s[: len(traj.command)][::s]
@@ -117,6 +121,5 @@ def spatial_figure(traj: Trajectory, title: str = "") -> Figure:
     end = _window_s(traj, list(points.values()))
     for ax in timed:
         ax.set_xlim(0.0, end)
-    if title:
-        fig.suptitle(title, fontsize=11)
+    suptitle(fig, title)
     return fig
