@@ -152,3 +152,24 @@ def test_wheel_panel_reads_speed_and_momentum_on_two_labelled_axes(flight_run: T
     legends = [a.get_legend() for a in (ax, twin) if a.get_legend() is not None]
     assert len(legends) == 1
     assert [t.get_text() for t in legends[0].get_texts()] == [speed.get_label(), momentum.get_label()]
+
+
+def test_a_wheel_sets_panel_has_each_wheel_on_both_axes() -> None:
+    """The four-wheel pyramid: each wheel's speed on the left axis and momentum on the right,
+    one colour per wheel on both, one legend naming all of them."""
+    scenario = load_scenario(SCENARIOS / "slew_3axis_3d_wheels.toml")
+    traj = run_scenario(dataclasses.replace(scenario, horizon_s=0.5))
+    fig = spatial_figure(traj, scenario.title)
+    ax = _panel(fig, "reaction wheels")
+    (twin,) = [other for other in ax.get_shared_x_axes().get_siblings(ax) if other is not ax]
+    assert "(rad/s)" in ax.get_ylabel() and "(N m s)" in twin.get_ylabel()
+    n = traj.truth["wheel_speed_rad_s"].shape[1]
+    assert n == 4 and len(ax.get_lines()) == len(twin.get_lines()) == n
+    step = round(ax.get_lines()[0].get_xdata()[1] / traj.period_s)
+    for i, (speed, momentum) in enumerate(zip(ax.get_lines(), twin.get_lines(), strict=True)):
+        np.testing.assert_array_equal(speed.get_ydata(), traj.truth["wheel_speed_rad_s"][::step, i])
+        np.testing.assert_array_equal(momentum.get_ydata(), traj.truth["wheel_momentum_nms"][::step, i])
+        assert speed.get_color() == momentum.get_color() and speed.get_linestyle() != momentum.get_linestyle()
+    assert len({line.get_color() for line in ax.get_lines()}) == n
+    assert len(twin.get_legend().get_texts()) == 2 * n
+    assert_panels_apart(fig)

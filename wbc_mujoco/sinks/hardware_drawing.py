@@ -33,6 +33,7 @@ __all__ = [
 THRUST_ARROW_M_PER_N: Final = 0.02  # a 10 N thruster's plume is drawn 0.2 m long
 THRUSTER_COLOUR: Final = (255, 120, 40)
 THRUST_SERIES: Final = {"total": (255, 120, 40), "undelivered": (200, 60, 60)}
+WHEEL_COLOURS: Final = ("x", "y", "z", "a")  # the figures' wheels of a set, in turn (palette names)
 WHEEL_SERIES: Final = {"speed": (120, 140, 255), "momentum": (200, 120, 230)}
 
 
@@ -138,7 +139,9 @@ def thrust_panel(ax: Any, traj: Trajectory, stride: int) -> None:
 def wheel_panel(ax: Any, traj: Trajectory, stride: int) -> None:
     """The reaction wheels' speed relative to the bus (left axis, rad/s) and absolute
     momentum (right axis, N m s): the speed wide and solid, the momentum thin and dashed on
-    top, so that both show where they are proportional; one legend for both axes."""
+    top, so that both show where they are proportional; one legend for both axes. One wheel
+    has a colour per series (its axis labels take them); a set, a colour per wheel
+    (WHEEL_COLOURS, both series: the speed a translucent band, the momentum dashed in it)."""
     t = traj.time_s[::stride]
     speed = np.asarray(traj.truth["wheel_speed_rad_s"])[::stride].reshape(len(t), -1)
     momentum = np.asarray(traj.truth["wheel_momentum_nms"])[::stride].reshape(len(t), -1)
@@ -146,8 +149,9 @@ def wheel_panel(ax: Any, traj: Trajectory, stride: int) -> None:
     twin = ax.twinx()
     for i in range(n):
         which = "" if n == 1 else f" {i + 1}"
-        colours = ("wheel_speed", "wheel_momentum") if n == 1 else ("xyz"[i % 3],) * 2
-        ax.plot(t, speed[:, i], label=f"speed{which} (rad/s, left)", color=hex_colour(colours[0]), linewidth=3.0)
+        colours = ("wheel_speed", "wheel_momentum") if n == 1 else (WHEEL_COLOURS[i % len(WHEEL_COLOURS)],) * 2
+        band = {"linewidth": 3.5} if n == 1 else {"linewidth": 3.5, "alpha": 0.45}  # a set's: dashes in a light band
+        ax.plot(t, speed[:, i], label=f"speed{which} (rad/s, left)", color=hex_colour(colours[0]), **band)
         twin.plot(
             t,
             momentum[:, i],
@@ -157,9 +161,10 @@ def wheel_panel(ax: Any, traj: Trajectory, stride: int) -> None:
             linestyle=(0, (4, 2)),
         )
     ax.set_xlabel("time (s)")
-    ax.set_ylabel("wheel speed (rad/s)", color=hex_colour("wheel_speed") if n == 1 else None)
-    twin.set_ylabel("wheel momentum (N m s)", color=hex_colour("wheel_momentum") if n == 1 else None)
+    ax.set_ylabel("wheel speed (rad/s)", **({"color": hex_colour("wheel_speed")} if n == 1 else {}))
+    twin.set_ylabel("wheel momentum (N m s)", **({"color": hex_colour("wheel_momentum")} if n == 1 else {}))
     ax.set_title("reaction wheel" + ("s" if n > 1 else ""), fontsize=10)
     ax.grid(True, alpha=0.3)
-    lines = ax.get_lines() + twin.get_lines()
-    twin.legend(lines, [line.get_label() for line in lines], fontsize=8, loc="best", framealpha=0.85)
+    lines = ax.get_lines() + twin.get_lines()  # a set's: the speeds in the first column, the momenta in the second
+    labels = [line.get_label() for line in lines]
+    twin.legend(lines, labels, fontsize=8, loc="best", framealpha=0.85, ncol=1 if n == 1 else 2)
