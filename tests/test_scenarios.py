@@ -160,11 +160,10 @@ def _compiled_form(scenario) -> bool:  # type: ignore[no-untyped-def]
     ORACLE LQR, not the six-DOF PD) on the chain, the planar or the six-DOF spacecraft with
     the paper's ideal actuators (any control period, any computation delay), saturated
     motors or a reaction wheel (a set) beside the force motors, ideal or
-    noisy/sampled/delayed sensors and lattice panels, disturbed or not. Anything else is
-    refused by name and runs in Python."""
+    noisy/sampled/delayed sensors, lattice panels or mounted appendages (hinged, modal,
+    beams), disturbed or not. Anything else is refused by name and runs in Python."""
     known = type(scenario.controller).__name__ in COMPILED_CONTROLLERS
-    lattice_only = not getattr(scenario.plant, "structures", ())  # a mounted appendage's reader has no compiled form
-    return known and _compiled_actuators(scenario) and lattice_only
+    return known and _compiled_actuators(scenario)
 
 
 @pytest.mark.parametrize("path", [pytest.param(p, id=p.stem, marks=_marks(p)) for p in FILES])

@@ -15,7 +15,7 @@ from wbc_mujoco import cli
 from wbc_mujoco.sim import compiled
 
 FIG01 = ROOT / "scenarios" / "fig01_ideal_actuator.toml"
-NOTCH = ROOT / "scenarios" / "fig09_rigid_pd_notch.toml"  # its filtered PD has no compiled form
+ORACLE = ROOT / "scenarios" / "fig09_lqr_oracle.toml"  # its full-state reader has no compiled form
 
 needs_numba = pytest.mark.skipif(compiled.unavailable() is not None, reason="the compiled engine needs numba")
 
@@ -44,10 +44,10 @@ def test_the_default_is_the_compiled_loop_and_moves_no_metric(
 def test_where_the_compiled_loop_cannot_run_the_python_loop_says_why_once(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    summary = _run(tmp_path, NOTCH)
+    summary = _run(tmp_path, ORACLE)
     notes = [line for line in capsys.readouterr().err.splitlines() if line.startswith("note:")]
     assert summary["run"]["engine"] == "python"
-    assert len(notes) == 1 and notes[0].startswith("note: fig09_rigid_pd_notch: ran the Python loop: ")
+    assert len(notes) == 1 and notes[0].startswith("note: fig09_lqr_oracle: ran the Python loop: ")
     assert summary["run"]["engine_note"] == notes[0].split("ran the Python loop: ", 1)[1]
 
 

@@ -62,7 +62,8 @@ SIX_DOF = "fig09_3d.toml"
 SIX_DOF_WHEELS = "slew_3axis_3d_wheels.toml"  # its reader adds the wheels' torque on the bus
 
 
-READERS = ["fig09_xy_translation.toml", CHAIN, "fig01_ideal_actuator.toml", SIX_DOF, SIX_DOF_WHEELS]
+MOUNTED = "hinged_panels_slew.toml"  # its reader adds the mounts' load cells
+READERS = ["fig09_xy_translation.toml", CHAIN, "fig01_ideal_actuator.toml", SIX_DOF, SIX_DOF_WHEELS, MOUNTED]
 
 
 @pytest.mark.parametrize("name", READERS)
@@ -517,7 +518,8 @@ def test_the_compiled_wheels_drive_what_the_wheel_models_drive(name: str) -> Non
             pass
         expected, limited = plant.data.ctrl.copy(), float(wheels.limited[0])
         plant.data.ctrl[:] = np.nan
-        _drive_wheels(command[0], obs, plant.data.ctrl, plant.data.qvel, form.part.i, form.part.f, form.state)
+        u = command[0]  # the force motors unlimited here: what they give is the command
+        _drive_wheels(u, u, obs, plant.data.ctrl, plant.data.qvel, form.part.i, form.part.f, form.state)
         forces = list(session.actuator.forces.columns)  # type: ignore[attr-defined]
         np.testing.assert_array_equal(plant.data.ctrl[forces], command[0, forces])
         bound = 0.0 if n == 3 else 8 * EPS * limit_t

@@ -5,11 +5,13 @@ the mount's frame, which is the bus frame (the mount is fixed to the bus, unrota
 torque about the mount's site. Its moment about the bus centre adds the arm of the site:
 M = tau_z + (p x F)_z. Each mount's wrench is added to the root springs' (the lattice's)
 in the bus frame, before the rotation to world axes and the shift to the mass centre, as
-``SpacecraftSensors.read`` does for the springs. A subclass, so that the compiled engine
-(which knows ``SpacecraftSensors`` by its exact type) refuses it by name and runs Python.
+``SpacecraftSensors.read`` does for the springs. Its compiled form is the planar one's
+with the mounts added (``sim/compiled/readers._read_mounted``).
 """
 
 from __future__ import annotations
+
+from typing import Any
 
 import mujoco
 import numpy as np
@@ -63,3 +65,14 @@ class MountedSensors(SpacecraftSensors):
             interface_moment_bus=bus_moment,
             system_com=obs.system_com,
         )
+
+    def compiled(self) -> tuple[Any, Any]:
+        """The planar reader's compiled form with the mounts' load cells
+        (``sim/compiled/readers._read_mounted``)."""
+        from wbc_mujoco.sim.compiled.parts import MOUNTED_READER, Refusal
+
+        if type(self) is not MountedSensors:
+            raise Refusal(f"the reader {type(self).__name__} has no compiled form")
+        m = len(self.mounts)
+        more_i = [m, *self._mount_force.reshape(-1), *self._mount_torque]
+        return self._compiled_as(MOUNTED_READER, self._mount_at.reshape(-1), more_i)

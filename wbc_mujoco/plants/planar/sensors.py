@@ -129,15 +129,21 @@ class SpacecraftSensors(Reader):
     def compiled(self) -> tuple[Any, Any]:
         """The compiled form (``sim/compiled/readers._read_planar``): the reader's own lookups,
         taken as they are (its gather is the one it slices with)."""
-        from wbc_mujoco.sim.compiled.parts import PLANAR_READER, ObsLayout, Part, Refusal, single_calibration
+        from wbc_mujoco.sim.compiled.parts import PLANAR_READER, Refusal
 
         if type(self) is not SpacecraftSensors:
             raise Refusal(f"the reader {type(self).__name__} has no compiled form")
+        return self._compiled_as(PLANAR_READER, [], [])
+
+    def _compiled_as(self, code: int, more_f: Any, more_i: Any) -> tuple[Any, Any]:
+        """The planar reader's part under ``code``, with a subclass's numbers appended."""
+        from wbc_mujoco.sim.compiled.parts import ObsLayout, Part, single_calibration
+
         gather = np.asarray(self._gather, dtype=np.int64)
         stiffness = single_calibration(self.stiffness, "stiffness")
         damping = single_calibration(self.damping, "damping")
         rest = single_calibration(self.rest_length, "rest length")
         resultant = np.asarray(self._resultant, dtype=np.float64)
-        f = np.concatenate([stiffness, damping, rest, resultant.ravel()])
-        ints = np.concatenate([[self._n], gather, [int(self.wheel)]])
-        return Part.of(PLANAR_READER, f, ints), ObsLayout(3, 2, True)
+        f = np.concatenate([stiffness, damping, rest, resultant.ravel(), np.asarray(more_f, dtype=np.float64)])
+        ints = np.concatenate([[self._n], gather, [int(self.wheel)], np.asarray(more_i, dtype=np.int64)])
+        return Part.of(code, f, ints), ObsLayout(3, 2, True)

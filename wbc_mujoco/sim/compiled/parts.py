@@ -26,6 +26,7 @@ import numpy as np
 
 __all__ = [
     "CHAIN_READER",
+    "MOUNTED_READER",
     "COMPILED_SOURCES",
     "PLANAR_READER",
     "SPACECRAFT6_READER",
@@ -44,6 +45,7 @@ COMPILED_SOURCES = ("capi.py", "controllers.py", "kernel.py", "readers.py", "so3
 PLANAR_READER = 0
 CHAIN_READER = 1
 SPACECRAFT6_READER = 2
+MOUNTED_READER = 3  # the planar reader with the mounts' load cells (plants/appendages)
 
 
 def clear_stale_cache(here: Path = _HERE, sources: tuple[str, ...] = COMPILED_SOURCES) -> bool:

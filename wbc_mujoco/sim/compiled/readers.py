@@ -16,12 +16,13 @@ from numba import njit
 
 from wbc_mujoco.plants.base import Reader
 from wbc_mujoco.sim.compiled.parts import CHAIN_READER as CHAIN
+from wbc_mujoco.sim.compiled.parts import MOUNTED_READER as MOUNTED
 from wbc_mujoco.sim.compiled.parts import PLANAR_READER as PLANAR
 from wbc_mujoco.sim.compiled.parts import SPACECRAFT6_READER as SPACECRAFT6
 from wbc_mujoco.sim.compiled.parts import ObsLayout, Part, Refusal
 from wbc_mujoco.sim.compiled.so3 import quat_log, rotate
 
-__all__ = ["CHAIN", "PLANAR", "SPACECRAFT6", "read", "reader_part"]
+__all__ = ["CHAIN", "MOUNTED", "PLANAR", "SPACECRAFT6", "read", "reader_part"]
 
 
 def reader_part(reader: object) -> tuple[Part, ObsLayout]:
@@ -37,7 +38,7 @@ def _read_planar(sd: np.ndarray, f: np.ndarray, i: np.ndarray, obs: np.ndarray) 
     n = i[0]
     g = i[1:]
     stiffness, damping, rest = f[0:n], f[n : 2 * n], f[2 * n : 3 * n]
-    resultant = f[3 * n :]  # (2n, 3) row-major
+    resultant = f[3 * n : 9 * n]  # (2n, 3) row-major
     l0 = 0.0
     l1 = 0.0
     l2 = 0.0
@@ -68,6 +69,36 @@ def _read_planar(sd: np.ndarray, f: np.ndarray, i: np.ndarray, obs: np.ndarray) 
     obs[9] = l2
     obs[10] = sd[g[6]]
     obs[11] = sd[g[7]]
+
+
+@njit(nogil=True, cache=True)
+def _read_mounted(sd: np.ndarray, f: np.ndarray, i: np.ndarray, obs: np.ndarray) -> None:
+    """``MountedSensors.read``: the planar reader, then each mount's load cell (the wrench the
+    bus exerts on its appendage, bus frame, the torque about the mount's site) added to the
+    loads in the bus frame before their rotation and the shift to the mass centre. After the
+    planar reader's numbers: i = n mounts, each one's force (x, y) and torque (z) index;
+    f = each mount's site (x, y) on the bus."""
+    _read_planar(sd, f, i, obs)
+    n = i[0]
+    m = i[10 + 4 * n]
+    force_idx = i[11 + 4 * n : 11 + 4 * n + 2 * m]
+    torque_idx = i[11 + 4 * n + 2 * m : 11 + 4 * n + 3 * m]
+    at = f[9 * n : 9 * n + 2 * m]
+    fx, fy, torque, arms = 0.0, 0.0, 0.0, 0.0
+    for j in range(m):
+        fx += sd[force_idx[2 * j]]
+        fy += sd[force_idx[2 * j + 1]]
+        torque += sd[torque_idx[j]]
+        arms += at[2 * j] * sd[force_idx[2 * j + 1]] - at[2 * j + 1] * sd[force_idx[2 * j]]
+    moment = torque + arms
+    cos, sin = np.cos(obs[2]), np.sin(obs[2])
+    w0 = cos * fx - sin * fy
+    w1 = sin * fx + cos * fy
+    arm0, arm1 = obs[0] - obs[10], obs[1] - obs[11]
+    obs[6] += w0
+    obs[7] += w1
+    obs[8] += moment + arm0 * w1 - arm1 * w0
+    obs[9] += moment
 
 
 @njit(nogil=True, cache=True)
@@ -138,5 +169,7 @@ def read(code: int, sd: np.ndarray, f: np.ndarray, i: np.ndarray, obs: np.ndarra
         _read_planar(sd, f, i, obs)
     elif code == SPACECRAFT6:
         _read_spacecraft6(sd, f, i, obs)
+    elif code == MOUNTED:
+        _read_mounted(sd, f, i, obs)
     else:
         _read_chain(sd, f, i, obs)
