@@ -142,7 +142,7 @@ def _marks(path: Path) -> list[pytest.MarkDecorator]:
 
 # the controller specs with a compiled form (sim/compiled/controllers.py): the force WBC of
 # every kind, the classic WBC (ideal on the chain, PID on the chain and the plane) and the
-# rigid PD of the chain and the plane with its filters and shaped references
+# rigid PD of the chain and the plane with its filters and shaped references, the ORACLE LQR
 COMPILED_CONTROLLERS = (
     "ChainForceWbcSpec",
     "PlanarForceWbcSpec",
@@ -152,12 +152,14 @@ COMPILED_CONTROLLERS = (
     "PlanarPidWbcSpec",
     "ChainRigidPdSpec",
     "PlanarRigidPdSpec",
+    "ChainLqrOracleSpec",
+    "PlanarLqrOracleSpec",
 )
 
 
 def _compiled_form(scenario) -> bool:  # type: ignore[no-untyped-def]
     """The pieces the compiled loop implements (sim/compiled): the controllers above (not the
-    ORACLE LQR, not the six-DOF PD) on the chain, the planar or the six-DOF spacecraft with
+    six-DOF PD) on the chain, the planar or the six-DOF spacecraft with
     the paper's ideal actuators (any control period, any computation delay), saturated
     motors or a reaction wheel (a set) beside the force motors, ideal or
     noisy/sampled/delayed sensors, lattice panels or mounted appendages (hinged, modal,

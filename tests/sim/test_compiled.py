@@ -11,6 +11,7 @@ which is the reference (its physics is tested in its own files).
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -579,3 +580,43 @@ def test_saturated_motors_run_compiled_as_in_python(tmp_path, saturation: dict, 
     assert fast.meta["engine"] == "compiled", fast.meta.get("engine_note")
     assert np.abs(python.command[:, :2]).max() > 4.0  # the limit was reached
     assert not run_differences(python, fast)
+
+
+def test_the_compiled_oracle_commands_what_the_lqr_oracle_commands() -> None:
+    """The ORACLE LQR on fig11_translate_and_slew (its target following the manoeuvre as a
+    rigid motion, the deviation turned into the final frame while the body still turns) on
+    200 random full states along the reference: the command is the Python oracle's within
+    1e-12 of its size (numpy takes K x through BLAS, in its own order: (nx - 1) eps of the
+    sum of |terms|, here well under that)."""
+    from wbc_mujoco.config.scenario import parse_scenario
+    from wbc_mujoco.config.schema import read_toml
+    from wbc_mujoco.sensing.oracle import OracleObservation
+    from wbc_mujoco.sim.compiled.controllers import lqr_table
+
+    doc = read_toml(Path("scenarios/fig11_translate_and_slew.toml"), "scenario")
+    doc["controller"] = {"type": "lqr_oracle"}
+    controller = parse_scenario(doc, "slew_oracle").make_controller()
+    nq = controller.qpos_target.size
+    nx = controller.gain.shape[1]
+    layout = ObsLayout(3, 2, True, nstate=nx)
+    part, _, _, _ = controller_part(controller, layout)
+    period, count = 0.02, 200  # 4 s: through the ramps, where the body turns
+    table = lqr_table(controller, count, period)
+    rng = np.random.default_rng(9)
+    turned = 0
+    for k in range(count):
+        t = k * period
+        x = controller.target(t) + rng.normal(scale=0.01, size=nx)
+        base = _observations(3, True, 1, seed=k)[0]
+        obs = OracleObservation(
+            **{f: getattr(base, f) for f in ("position", "applied", "interface", "interface_moment_bus", "system_com")},
+            qpos=x[None, :nq],
+            qvel=x[None, nq:],
+        )
+        expected = controller(t, obs)[0]
+        vector = np.concatenate([_vector(base), x])
+        u = np.empty(3)
+        control(part.code, t, vector, 3, part.f, part.i, np.zeros(1), table[k], u, np.empty(9))
+        np.testing.assert_allclose(u, expected, rtol=0.0, atol=1e-12 * (1.0 + np.abs(expected).max()))
+        turned += table[k, -1] != 0.0
+    assert turned > 50  # the turning branch was taken

@@ -19,12 +19,12 @@ from wbc_mujoco.controllers.linear import Layout
 from wbc_mujoco.sensing.observation import Observation
 from wbc_mujoco.sensing.oracle import OracleObservation, is_oracle
 
-__all__ = ["oracle_layout", "oracle_reader", "reader_for"]
+__all__ = ["OracleReader", "oracle_layout", "oracle_reader", "reader_for"]
 
 Read = Callable[[np.ndarray], Observation]
 
 
-def oracle_reader(read: Read, plant: Any) -> Read:
+class OracleReader:
     """read, with the plant's current qpos and qvel attached (copies, (B, nq) and (B, nv)).
 
     Args:
@@ -33,14 +33,20 @@ def oracle_reader(read: Read, plant: Any) -> Read:
             (``sim.plant.SinglePlant``, ``BatchPlant``).
     """
 
-    names = [f.name for f in dataclasses.fields(Observation)]
+    _names = tuple(f.name for f in dataclasses.fields(Observation))
 
-    def read_with_state(sensordata: np.ndarray) -> Observation:
-        obs = read(sensordata)
-        fields = {name: getattr(obs, name) for name in names}
-        return OracleObservation(**fields, qpos=np.array(plant.qpos), qvel=np.array(plant.qvel))
+    def __init__(self, read: Read, plant: Any) -> None:
+        self.inner, self.plant = read, plant
 
-    return read_with_state
+    def __call__(self, sensordata: np.ndarray) -> Observation:
+        obs = self.inner(sensordata)
+        fields = {name: getattr(obs, name) for name in self._names}
+        return OracleObservation(**fields, qpos=np.array(self.plant.qpos), qvel=np.array(self.plant.qvel))
+
+
+def oracle_reader(read: Read, plant: Any) -> Read:
+    """The kind's reader with the plant's full state attached (``OracleReader``)."""
+    return OracleReader(read, plant)
 
 
 def reader_for(controller: object, read: Read, plant: Any) -> Read:

@@ -22,6 +22,7 @@ from wbc_mujoco.controllers.filters import FilterBank, Filtered
 from wbc_mujoco.controllers.force_wbc import ForceWbc
 from wbc_mujoco.controllers.force_wbc6 import N_LOOPS as N6
 from wbc_mujoco.controllers.force_wbc6 import ForceWbc6
+from wbc_mujoco.controllers.lqr import LqrOracle
 from wbc_mujoco.controllers.rigid_pd import RigidPd
 from wbc_mujoco.references import Constant, PiecewiseLinear, Ramp, Reference
 from wbc_mujoco.sim.compiled.parts import ObsLayout, Part, Refusal
@@ -32,10 +33,12 @@ __all__ = [
     "FORCE_WBC",
     "FORCE_WBC6",
     "IDEAL_WBC",
+    "LQR_ORACLE",
     "PID_WBC",
     "RIGID_PD",
     "control",
     "controller_part",
+    "lqr_table",
     "reference_table",
 ]
 
@@ -45,6 +48,7 @@ PID_WBC: Final = 2
 FORCE_WBC6: Final = 3
 RIGID_PD: Final = 4
 FILTERED: Final = 5  # filter banks on the positions and/or the command around an inner form
+LQR_ORACLE: Final = 6  # full-state feedback on the ground truth the ORACLE reader appends
 
 
 def _ramp(signal: Ramp, t: np.ndarray) -> np.ndarray:
@@ -72,6 +76,18 @@ def reference_table(reference: Reference, n_periods: int, period_s: float) -> np
         else:  # any other signal (a shaped one): its own scalar path, as Reference.__call__ calls it
             columns.append(np.array([float(signal(float(tk))) for tk in t]))
     return np.ascontiguousarray(np.column_stack(columns), dtype=np.float64).reshape(n_periods, len(reference.axes))
+
+
+def lqr_table(controller: LqrOracle, n_periods: int, period_s: float) -> np.ndarray:
+    """(n_periods, nx + 1) the oracle's target x*(k T) (its own ``target``) and the angle it
+    turns the deviation by (0 where it does not turn), as its ``__call__`` computes them."""
+    turns = controller._pairs is not None and controller.reference is not None
+    rows = []
+    for k in range(n_periods):
+        t = k * period_s
+        angle = controller._final_angle - float(controller.reference(t)[2]) if turns else 0.0  # type: ignore[misc]
+        rows.append(np.concatenate([controller.target(t), [angle]]))
+    return np.ascontiguousarray(np.array(rows), dtype=np.float64)
 
 
 def _bank(bank: FilterBank | None, n: int) -> list[float]:
@@ -148,6 +164,16 @@ def controller_part(controller: object, layout: ObsLayout) -> tuple[Part, np.nda
         return Part.of(RIGID_PD, f, i), np.zeros(2 * n + 2), controller.reference, False
     if type(controller) is Filtered:
         return _filtered(controller, layout)
+    if type(controller) is LqrOracle:
+        m, nx = controller.gain.shape
+        if layout.nstate != nx or m != n:
+            raise Refusal(
+                f"the LQR oracle needs {nx} ground-truth entries and {m} axes, the observation {layout.nstate}, {n}"
+            )
+        pairs = controller._pairs if controller._pairs is not None else np.zeros((0, 2), dtype=int)
+        f = np.concatenate([controller.gain.ravel(), controller.command_target])
+        i = [layout.state, nx, len(pairs), *pairs.ravel(), *controller._force_pair.ravel()]
+        return Part.of(LQR_ORACLE, f, i), np.zeros(1), controller.reference, False
     raise Refusal(f"the controller {type(controller).__name__} has no compiled form")
 
 
@@ -485,6 +511,46 @@ def _bank_size(bank):  # type: ignore[no-untyped-def]
 
 
 @njit(nogil=True, cache=True)
+def _lqr_oracle(obs, n, f, i, r, u):  # type: ignore[no-untyped-def]
+    """``LqrOracle.__call__``: u = u* - K (x - x*), the deviation turned into the final frame
+    and the force back where the body still turns (r: x* then the angle, ``lqr_table``)."""
+    at, nx, npairs = i[0], i[1], i[2]
+    pairs = i[3 : 3 + 2 * npairs]
+    f0, f1 = i[3 + 2 * npairs], i[4 + 2 * npairs]
+    gain, target = f[: n * nx], f[n * nx : n * nx + n]
+    angle = r[nx]
+    x = np.empty(nx)
+    for j in range(nx):
+        x[j] = obs[at + j] - r[j]
+    if angle == 0.0:
+        for q in range(n):
+            v = 0.0
+            for j in range(nx):
+                v += x[j] * gain[q * nx + j]
+            u[q] = target[q] - v
+        return
+    c, s = np.cos(angle), np.sin(angle)
+    turned = x.copy()
+    for p in range(npairs):
+        a, b = pairs[2 * p], pairs[2 * p + 1]
+        turned[a] = c * x[a] - s * x[b]
+        turned[b] = s * x[a] + c * x[b]
+    back = np.empty(n)
+    for q in range(n):
+        v = 0.0
+        for j in range(nx):
+            v += -turned[j] * gain[q * nx + j]
+        back[q] = v
+    c, s = np.cos(-angle), np.sin(-angle)
+    for q in range(n):
+        u[q] = back[q]
+    u[f0] = c * back[f0] - s * back[f1]
+    u[f1] = s * back[f0] + c * back[f1]
+    for q in range(n):
+        u[q] = target[q] + u[q]
+
+
+@njit(nogil=True, cache=True)
 def _inner(code, t, obs, n, f, i, s, r, u, waves):  # type: ignore[no-untyped-def]
     if code == FORCE_WBC:
         _force_wbc(t, obs, n, f, i, s, r, u, waves)
@@ -494,6 +560,8 @@ def _inner(code, t, obs, n, f, i, s, r, u, waves):  # type: ignore[no-untyped-de
         u[0] = _wave_outer(t, obs, f[0], r, s)
     elif code == PID_WBC:
         _pid_wbc(t, obs, n, f, s, r, u)
+    elif code == LQR_ORACLE:
+        _lqr_oracle(obs, n, f, i, r, u)
     else:
         _rigid_pd(t, obs, n, f, i, s, r, u)
 

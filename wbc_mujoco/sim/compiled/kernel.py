@@ -51,8 +51,10 @@ WHEELS: Final = 3
 TRUTH_FIELDS: Final = ("xpos", "qpos", "qvel", "qfrc_passive", "energy", "xmat")
 
 # cfg: the loop's integers; the computation delay D = DELAY_N periods + DELAY_D steps
+# and an ORACLE's ground truth: where in the observation, and how many qpos and qvel
 CFG_N, CFG_STEPS, CFG_INTEGRATOR, CFG_ENERGY, CFG_BALANCE, CFG_WAVES, CFG_DELAY_N, CFG_DELAY_D = range(8)
-CFG_SIZE: Final = 8
+CFG_STATE_AT, CFG_NQ, CFG_NV = 8, 9, 10
+CFG_SIZE: Final = 11
 
 NO_SENSOR_MODEL: Final = 0  # the reader reads sensordata as MuJoCo left it
 SENSOR_NOISE: Final = 1  # sensing/noise.SensorNoiseModel between them
@@ -268,6 +270,16 @@ def _noise(sd, out, ni, nf, draws, walk, held, ring, count):  # type: ignore[no-
 
 
 @njit(nogil=True, cache=True)
+def _ground_truth(obs, fields, cfg):  # type: ignore[no-untyped-def]
+    """An ORACLE's observation: qpos and qvel appended, as ``sim/oracle.OracleReader`` does."""
+    at, nq, nv = cfg[CFG_STATE_AT], cfg[CFG_NQ], cfg[CFG_NV]
+    for j in range(nq):
+        obs[at + j] = fields[1][j]
+    for j in range(nv):
+        obs[at + nq + j] = fields[2][j]
+
+
+@njit(nogil=True, cache=True)
 def _step_period(m, d, k, steps, integrator, mid, achieved, ctrl, bodies, table, xfrc):  # type: ignore[no-untyped-def]
     """Integrate period k: the first step reusing the stages sensing computed, ctrl set to
     ``achieved`` before step ``mid`` (a delayed command's arrival; -1: none), and with
@@ -325,6 +337,7 @@ def run_segment(  # type: ignore[no-untyped-def]
             _noise(sd, reported, si, sf, draws, swalk, sheld, sring, scount)
         reading = reported
     read(rcode, reading, rf, ri, obs)
+    _ground_truth(obs, fields, cfg)
     if commanded and k > 0:
         for q in range(n):
             obs[n + q] = cmd_rec[k - 1, q]
@@ -386,6 +399,7 @@ def run_segment(  # type: ignore[no-untyped-def]
         if scode == SENSOR_NOISE:
             _noise(sd, reported, si, sf, draws, swalk, sheld, sring, scount)
         read(rcode, reading, rf, ri, obs)
+        _ground_truth(obs, fields, cfg)
         if commanded:
             for q in range(n):
                 obs[n + q] = cmd_rec[k - 1, q]

@@ -38,7 +38,7 @@ from wbc_mujoco.actuators.wheel_set import WheelSetActuator
 from wbc_mujoco.controllers.base import Controller
 from wbc_mujoco.sensing.observation import Observation
 from wbc_mujoco.sim.compiled import kernel as kn
-from wbc_mujoco.sim.compiled.controllers import controller_part, reference_table
+from wbc_mujoco.sim.compiled.controllers import LQR_ORACLE, controller_part, lqr_table, reference_table
 from wbc_mujoco.sim.compiled.parts import ObsLayout, Part, Refusal
 from wbc_mujoco.sim.compiled.readers import reader_part
 from wbc_mujoco.sim.compiled.sensors import SensorPart, sensor_part
@@ -46,6 +46,7 @@ from wbc_mujoco.sim.compiled.truth import TruthGather, probe_truth
 from wbc_mujoco.sim.disturbances import DisturbedPlant
 from wbc_mujoco.sim.health import WARNING_CHECK_PERIODS
 from wbc_mujoco.sim.loop import PROGRESS_UPDATES, LoopRecord, Progress
+from wbc_mujoco.sim.oracle import OracleReader
 from wbc_mujoco.sim.plant import SinglePlant
 from wbc_mujoco.sim.session import Session
 from wbc_mujoco.sim.taps import WaveTap
@@ -209,15 +210,26 @@ def plan(session: Session, controller: Controller) -> Plan:
     if type(plant) is not SinglePlant:
         raise Refusal(f"the plant is a {type(plant).__name__}; the compiled loop runs one SinglePlant each")
     sensors = sensor_part(session)
-    reader = getattr(session.read, "__self__", None)
-    if reader is None or getattr(session.read, "__func__", None) is not getattr(type(reader), "read", None):
+    read = session.read
+    oracle = type(read) is OracleReader
+    if oracle:  # the kind's reader with the ground truth appended (sim/oracle.py)
+        if read.plant is not plant:  # type: ignore[union-attr]
+            raise Refusal("the ORACLE reader reads another plant than the session's")
+        read = read.inner  # type: ignore[union-attr]
+    reader = getattr(read, "__self__", None)
+    if reader is None or getattr(read, "__func__", None) is not getattr(type(reader), "read", None):
         raise Refusal("the session's reader is not a kind's reader object's read method")
     reader_form, layout = reader_part(reader)
+    if oracle:
+        layout = dataclasses.replace(layout, nstate=plant.model.nq + plant.model.nv)
     tap = controller if isinstance(controller, WaveTap) else None
     inner = tap.controller if tap is not None else controller
     control, state, reference, waves = controller_part(inner, layout)
-    refs = reference_table(reference, session.n_periods, session.period_s)
-    if refs.shape[1] != layout.n:
+    if control.code == LQR_ORACLE:  # its target and angle at every period
+        refs = lqr_table(inner, session.n_periods, session.period_s)  # type: ignore[arg-type]
+    else:
+        refs = reference_table(reference, session.n_periods, session.period_s)
+    if control.code != LQR_ORACLE and refs.shape[1] != layout.n:
         raise Refusal(f"the reference has {refs.shape[1]} axes, the controller {layout.n}")
     actuator = _actuator(session, layout.n)
     if disturbed and actuator.part.code not in (kn.IDEAL_MOTORS, kn.WHEELS):
@@ -229,7 +241,8 @@ def plan(session: Session, controller: Controller) -> Plan:
     integrator = int(plant.model.opt.integrator)
     energy = int(bool(plant.model.opt.enableflags & mujoco.mjtEnableBit.mjENBL_ENERGY))
     delay = divmod(session.delay_steps, session.period_steps)
-    cfg = np.array([layout.n, session.period_steps, integrator, energy, 0, int(waves), *delay], np.int64)
+    state_at = (layout.state, plant.model.nq, plant.model.nv) if oracle else (0, 0, 0)
+    cfg = np.array([layout.n, session.period_steps, integrator, energy, 0, int(waves), *delay, *state_at], np.int64)
     return Plan(controller, tap, layout, reader_form, control, state, refs, actuator, truth, sensors, cfg)
 
 

@@ -9,7 +9,7 @@ process.
 The observation travels through the kernel as one float64 vector, laid out as
 
     [position (n) | applied (n) | interface (n) | moment about the bus centre (nmoment)
-     | system com (ncom) | attitude quaternion (nattitude)]
+     | system com (ncom) | attitude quaternion (nattitude) | ORACLE qpos, qvel (nstate)]
 
 ``ObsLayout`` gives the offsets; the moment slot is there for every kind (one value in the
 plane, three in six DOF), used where the kind's observation has one; the attitude slot
@@ -115,6 +115,7 @@ class ObsLayout:
     moment_bus: bool
     nmoment: int = 1
     nattitude: int = 0
+    nstate: int = 0  # an ORACLE's ground truth (qpos, qvel) at the end
 
     @property
     def position(self) -> slice:
@@ -145,8 +146,13 @@ class ObsLayout:
         return slice(start, start + self.nattitude) if self.nattitude else None
 
     @property
-    def size(self) -> int:
+    def state(self) -> int:
+        """Where the ORACLE's (qpos, qvel) starts."""
         return 3 * self.n + self.nmoment + self.ncom + self.nattitude
+
+    @property
+    def size(self) -> int:
+        return 3 * self.n + self.nmoment + self.ncom + self.nattitude + self.nstate
 
 
 def single_calibration(values: np.ndarray, what: str) -> np.ndarray:
