@@ -27,7 +27,6 @@ from dataclasses import dataclass
 from typing import Any, Final
 
 import numpy as np
-from scipy.signal import find_peaks, welch
 
 __all__ = [
     "MODE_MATCH",
@@ -92,6 +91,8 @@ def psd_peaks(
 ) -> tuple[np.ndarray, np.ndarray, list[dict[str, Any]]]:
     """(Hz, PSD, peaks) of one error signal; each peak ``{frequency_hz, psd, mode_hz}``."""
     nperseg = min(error.size, max(8, int(round(PSD_SEGMENT_S / dt_s))))
+    from scipy.signal import find_peaks, welch  # here: scipy.signal costs every command 0.5 s to import
+
     hz, psd = welch(error, fs=1.0 / dt_s, window="hann", nperseg=nperseg, detrend="constant")
     found, _ = find_peaks(psd)
     top = sorted(found, key=lambda j: psd[j], reverse=True)[:n_peaks]
