@@ -15,14 +15,14 @@ from wbc_mujoco import cli
 from wbc_mujoco.sim import compiled
 
 FIG01 = ROOT / "scenarios" / "fig01_ideal_actuator.toml"
-ORACLE = ROOT / "scenarios" / "fig09_lqr_oracle.toml"  # its full-state reader has no compiled form
+THRUSTERS = ROOT / "scenarios" / "fig09_thrusters.toml"  # on/off jets: no compiled form yet
 
 needs_numba = pytest.mark.skipif(compiled.unavailable() is not None, reason="the compiled engine needs numba")
 
 
-def _run(tmp_path: Path, scenario: Path, *extra: str) -> dict:
+def _run(tmp_path: Path, scenario: Path, *extra: str, horizon_s: float = 3.0) -> dict:
     out = tmp_path / f"{len(list(tmp_path.iterdir()))}.json"
-    args = ["run", str(scenario), "--horizon", "3", "--no-progress", "--json", str(out), *extra]
+    args = ["run", str(scenario), "--horizon", str(horizon_s), "--no-progress", "--json", str(out), *extra]
     assert cli.main(args) == 0
     return json.loads(out.read_text())
 
@@ -44,10 +44,10 @@ def test_the_default_is_the_compiled_loop_and_moves_no_metric(
 def test_where_the_compiled_loop_cannot_run_the_python_loop_says_why_once(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    summary = _run(tmp_path, ORACLE)
+    summary = _run(tmp_path, THRUSTERS, horizon_s=6.5)  # its reference ends at 6 s
     notes = [line for line in capsys.readouterr().err.splitlines() if line.startswith("note:")]
     assert summary["run"]["engine"] == "python"
-    assert len(notes) == 1 and notes[0].startswith("note: fig09_lqr_oracle: ran the Python loop: ")
+    assert len(notes) == 1 and notes[0].startswith("note: fig09_thrusters: ran the Python loop: ")
     assert summary["run"]["engine_note"] == notes[0].split("ran the Python loop: ", 1)[1]
 
 
