@@ -25,6 +25,7 @@ import dataclasses
 import numpy as np
 import pytest
 import scipy.linalg as sl
+from conftest import fastest_engine
 
 from wbc_mujoco.analysis.stability import INVARIANT_TOL, close_loop, scenario_plant
 from wbc_mujoco.config.scenario import parse_scenario
@@ -129,7 +130,9 @@ def test_stationary_jitter_follows_the_discrete_lyapunov_equation():
     runs = run_batch(
         [dataclasses.replace(scenario, simulation=dataclasses.replace(scenario.simulation, seed=s)) for s in SEEDS],
         all_masses=True,
+        engine=fastest_engine(),  # the noise model's compiled form draws the same numbers
     )
+    assert all(traj.meta["engine"] == fastest_engine() for traj in runs)
     period = scenario.simulation.control_period_s
     n = int(round((horizon - skip) / period)) * len(SEEDS)
     for name, row in rows.items():
