@@ -77,8 +77,8 @@ def test_the_runs_table_json_and_sweep_row_give_one_settling_time(tmp_path) -> N
 
     from conftest import FIG09
 
+    from wbc_mujoco.analysis.pointing import pointing_summary
     from wbc_mujoco.config.scenario import load_scenario
-    from wbc_mujoco.plants import plant_kind
     from wbc_mujoco.sim.run import run_scenario
     from wbc_mujoco.sinks.summary import format_table, summarize
     from wbc_mujoco.studies.sweep import _row
@@ -89,4 +89,9 @@ def test_the_runs_table_json_and_sweep_row_give_one_settling_time(tmp_path) -> N
     settling = summary["metrics"]["settling_time_s"]
     assert settling == max(summary["metrics"][p]["settling_time_s"] for p in ("bus", "tip_left", "tip_right"))
     assert f"settled at {settling:.3f} s" in format_table(summary)
-    assert _row(0, {}, traj, None, plant_kind("spacecraft"), None)["settling_time_s"] == settling
+    row = _row(0, {}, traj, None, scenario, None)
+    assert row["settling_time_s"] == settling
+    # the sweep's pointing columns are the run summary's pointing block, summed up
+    expected = pointing_summary(summary["pointing"])
+    assert expected["pointing_ape_m"] is not None and expected["pointing_ape_rad"] is not None
+    assert {k: row[k] for k in expected} == expected

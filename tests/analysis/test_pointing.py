@@ -77,3 +77,27 @@ def test_a_run_writes_pointing_outside_the_regression_record(tmp_path: Path) -> 
     for p in block["axes"].values():
         assert p["ape"] >= p["rpe"]["1s"] / 2 and set(p["rpe"]) == {"1s", "10s"} and p["rpe"]["10s"] is None
     assert "pointing" not in json.dumps(record(summary))
+
+
+def test_the_summary_takes_the_worst_axis_of_each_unit_and_the_strongest_jitter_peak() -> None:
+    """Two translation axes and one attitude axis of known indices: the summary's APE and 1 s
+    RPE are the larger translation's (m) and the attitude's (rad), the jitter peak the
+    strongest one's frequency; a run with no block (diverged) has every entry None."""
+    from wbc_mujoco.analysis.pointing import SUMMARY_KEYS, pointing_summary
+
+    def axis(ape: float, rpe: float) -> dict:
+        return {"ape": ape, "mpe": {"1s": 0.0}, "rpe": {"1s": rpe, "10s": None}, "pde": {"1s": 0.0}}
+
+    block = {
+        "axes": {"x": axis(0.02, 0.005), "y": axis(0.03, 0.001), "theta": axis(1e-3, 2e-4)},
+        "jitter": {"theta": [{"frequency_hz": 0.4, "psd": 1e-9}, {"frequency_hz": 4.85, "psd": 3e-8}]},
+    }
+    out = pointing_summary(block)
+    assert out == {
+        "pointing_ape_m": 0.03,
+        "pointing_ape_rad": 1e-3,
+        "pointing_rpe_1s_m": 0.005,
+        "pointing_rpe_1s_rad": 2e-4,
+        "jitter_peak_hz": 4.85,
+    }
+    assert pointing_summary(None) == dict.fromkeys(SUMMARY_KEYS)

@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 from conftest import SCENARIOS, png_size, quick_fig09
 
+from wbc_mujoco.analysis.pointing import SUMMARY_KEYS
 from wbc_mujoco.analysis.settling import SETTLING_FRACTION
 from wbc_mujoco.analysis.stability import analyse
 from wbc_mujoco.cli import EXIT_OK, main
@@ -87,8 +88,13 @@ def test_the_json_has_exactly_the_issues_layout(chain_outcome) -> None:  # type:
         "bound_s",
         "robustness",
         "margins",
+        "pointing",
     }
     assert list(report["margins"]) == list(report["controllers"])
+    assert list(report["pointing"]) == list(report["controllers"])
+    for name, p in report["pointing"].items():  # the chain has one translation axis, no attitude
+        assert set(p) == set(SUMMARY_KEYS), name
+        assert p["pointing_ape_m"] > 0 and p["pointing_ape_rad"] is None and p["jitter_peak_hz"] is None, name
     for name, worst in report["margins"].items():  # every controller here has a linear form
         assert worst["delay_s"] > 0 and worst["modulus_db"] >= 0, name
     assert report["scenario"] == "fig05_force_wbc_k0_50"

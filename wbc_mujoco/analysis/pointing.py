@@ -32,11 +32,13 @@ __all__ = [
     "MODE_MATCH",
     "N_PEAKS",
     "ROTATIONS",
+    "SUMMARY_KEYS",
     "WINDOWS_S",
     "AxisPointing",
     "axis_pointing",
     "pointing",
     "pointing_lines",
+    "pointing_summary",
     "psd_peaks",
     "run_pointing",
 ]
@@ -168,6 +170,35 @@ def run_pointing(scenario: Any, traj: Any, stability: Any = None) -> dict[str, A
         traj.time_s, traj.position, traj.reference, axes, start_s=scenario.reference.end_s,
         rotations=rotations, mode_hz=modes,
     )  # fmt: skip
+
+
+SUMMARY_KEYS: Final = (
+    "pointing_ape_m",
+    "pointing_ape_rad",
+    "pointing_rpe_1s_m",
+    "pointing_rpe_1s_rad",
+    "jitter_peak_hz",
+)
+
+
+def pointing_summary(block: dict[str, Any] | None) -> dict[str, float | None]:
+    """A pointing block in a few numbers, for a sweep's row and a compare table: the worst
+    APE and 1 s RPE over the translation axes (m) and over the attitude axes (rad), and the
+    frequency of the strongest jitter peak of any attitude axis (Hz); None where the run has
+    no such axis, no such window or no block (it diverged, or ended with its reference)."""
+    out: dict[str, float | None] = dict.fromkeys(SUMMARY_KEYS)
+    if block is None:
+        return out
+    for unit, pick in (("m", lambda a: a not in ROTATIONS), ("rad", lambda a: a in ROTATIONS)):
+        axes = [v for a, v in block["axes"].items() if pick(a)]
+        if axes:
+            out[f"pointing_ape_{unit}"] = max(v["ape"] for v in axes)
+            rpe = [v["rpe"].get("1s") for v in axes if v["rpe"].get("1s") is not None]
+            out[f"pointing_rpe_1s_{unit}"] = max(rpe) if rpe else None
+    peaks = [p for found in block.get("jitter", {}).values() for p in found]
+    if peaks:
+        out["jitter_peak_hz"] = max(peaks, key=lambda p: p["psd"])["frequency_hz"]
+    return out
 
 
 def pointing_lines(block: dict[str, Any] | None) -> list[str]:

@@ -62,6 +62,11 @@ def format_compare(
         lines.append("  worst loop margins (gain dB / phase deg / delay ms / sensitivity peak dB):")
         for name, m in margins.items():
             lines.append(f"  {name:<14} {worst_text(m)}" + ("" if m else " (no linear form)"))
+    pointing = report.get("pointing") or {}
+    if any(v and any(x is not None for x in v.values()) for v in pointing.values()):
+        lines.append("  pointing after the reference's end (worst axis: APE, RPE over 1 s; jitter peak):")
+        for name, p in pointing.items():
+            lines.append(f"  {name:<14} {_pointing_text(p)}")
     from wbc_mujoco.studies.compare import METRIC_KEYS  # here: the study's imports are heavy for every command
 
     columns = {*METRIC_KEYS, "stable", "stability"}  # the table's own; any other number of a row is its hardware's
@@ -73,6 +78,20 @@ def format_compare(
             lines.append(f"  {name:<14} {shown or '-'}")
     lines += _robustness_lines(report["robustness"], worst)
     return "\n".join(lines)
+
+
+def _pointing_text(p: dict[str, Any] | None) -> str:
+    """One controller's pointing numbers: mm and mrad, the peak in Hz ('-' where none)."""
+    if not p:
+        return "-"
+    parts = []
+    for unit, scale, shown in (("m", 1e3, "mm"), ("rad", 1e3, "mrad")):
+        ape, rpe = p.get(f"pointing_ape_{unit}"), p.get(f"pointing_rpe_1s_{unit}")
+        if ape is not None:
+            parts.append(f"APE {_num(ape, scale)} {shown}, RPE {_num(rpe, scale)} {shown}")
+    if p.get("jitter_peak_hz") is not None:
+        parts.append(f"jitter peak {p['jitter_peak_hz']:.3g} Hz")
+    return "; ".join(parts) or "-"
 
 
 def _robustness_lines(robustness: dict[str, Any], worst: dict[str, float | None] | None) -> list[str]:

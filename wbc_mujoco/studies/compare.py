@@ -59,6 +59,7 @@ import numpy as np
 
 from wbc_mujoco.actuators.capability import capability
 from wbc_mujoco.analysis.margins import scenario_margins, worst
+from wbc_mujoco.analysis.pointing import pointing_summary, run_pointing
 from wbc_mujoco.analysis.rejection import rejection
 from wbc_mujoco.analysis.stability import StabilityResult, analyse
 from wbc_mujoco.analysis.verdict import stability_word
@@ -185,6 +186,7 @@ def run_nominal(compare: Compare, name: str, engine: str = "python") -> dict[str
     return {
         "name": name,
         "margins": None if margins is None else worst(margins),
+        "pointing": pointing_summary(run_pointing(scenario, traj, stability)),
         "metrics": compare_metrics(scenario.plant_kind, traj, stability, scenario.reference.end_s) | disturbed,
         "max_growth_rate_per_s": None if stability is None else stability.max_growth_rate_per_s,
         "diverged_at_s": traj.diverged_at_s,
@@ -294,9 +296,10 @@ class CompareOutcome:
 
 
 def compare_json(outcome: CompareOutcome) -> dict[str, Any]:
-    """scenario, controllers, time_optimal_s, reference_end_s, bound_s, robustness; and
-    margins: each controller's worst loop margins (``analysis.margins.worst``; None: no
-    linear form)."""
+    """scenario, controllers, time_optimal_s, reference_end_s, bound_s, robustness; margins:
+    each controller's worst loop margins (``analysis.margins.worst``; None: no linear form);
+    and pointing: each controller's pointing after the reference's end in a few numbers
+    (``analysis.pointing.pointing_summary``: worst APE and 1 s RPE per unit, the jitter peak)."""
     return {
         "scenario": outcome.compare.base.id,
         "controllers": {name: r["metrics"] for name, r in outcome.nominal.items()},
@@ -305,6 +308,7 @@ def compare_json(outcome: CompareOutcome) -> dict[str, Any]:
         "bound_s": outcome.bound_s,
         "robustness": {name: summarize_runs(rows) for name, rows in outcome.robustness.items() if rows},
         "margins": {name: r.get("margins") for name, r in outcome.nominal.items()},
+        "pointing": {name: r.get("pointing") for name, r in outcome.nominal.items()},
     }
 
 

@@ -30,6 +30,7 @@ from pathlib import Path
 from typing import Any, Final
 
 from wbc_mujoco.analysis.gain_check import check_derived, derived_gains
+from wbc_mujoco.analysis.pointing import SUMMARY_KEYS, pointing_summary, run_pointing
 from wbc_mujoco.analysis.stability import StabilityResult, analyse
 from wbc_mujoco.config.parameters import apply_parameters
 from wbc_mujoco.config.scenario import Scenario
@@ -77,6 +78,9 @@ METRIC_COLUMNS: Final = (
     "torque_peak_nm",
     "energy_final_j",
     "propellant_kg",  # thrusters only: sum of impulse / (Isp g0)
+    # the ECSS pointing after the reference's end (analysis/pointing.pointing_summary): the
+    # worst APE and 1 s RPE of the translation (m) and attitude (rad) axes, the jitter's peak
+    *SUMMARY_KEYS,
 )
 # stable / max_growth_rate_per_s: the eigen-analysis of the run's own linearised closed
 # loop at its target (stability.analyse, as `wbc-mujoco run` reports it); empty with
@@ -99,8 +103,14 @@ def columns(sweep: Sweep) -> list[str]:
 
 
 def _row(
-    run: int, values: dict[str, Any], traj: Trajectory, stability: StabilityResult | None, kind: Any, check: str | None
+    run: int,
+    values: dict[str, Any],
+    traj: Trajectory,
+    stability: StabilityResult | None,
+    scenario: Scenario,
+    check: str | None,
 ) -> dict[str, Any]:
+    kind = scenario.plant_kind
     row: dict[str, Any] = {"run": run, **values, "gain_check": check}
     if stability is not None:
         row.update(stable=stability.stable, max_growth_rate_per_s=stability.max_growth_rate_per_s)
@@ -121,6 +131,7 @@ def _row(
     for key in ("force_peak_n", "torque_peak_nm", "energy_final_j"):
         row[key] = m[key]
     row["propellant_kg"] = m["thrusters"]["propellant_kg"] if "thrusters" in m else None
+    row.update(pointing_summary(run_pointing(scenario, traj, stability)))
     return row
 
 
@@ -178,7 +189,7 @@ def run_chunk_timed(
             timings["analysis_s"] += time.perf_counter() - start
         start = time.perf_counter()
         for run, traj, stability in zip(members, trajectories, stabilities, strict=True):
-            rows[run] = _row(run, sweep.values[run], traj, stability, scenarios[run].plant_kind, checks[run])
+            rows[run] = _row(run, sweep.values[run], traj, stability, scenarios[run], checks[run])
         timings["metrics_s"] += time.perf_counter() - start
     return [rows[r] for r in sorted(rows)], timings
 
