@@ -311,8 +311,7 @@ def test_the_compiled_sensor_model_reads_what_the_noise_model_reads() -> None:
     (its normals drawn before the run from the same seed, ``compiled/sensors.py``) is the
     model's, bitwise, call for call."""
     from wbc_mujoco.sensing.noise import SensorNoiseModel, SensorNoiseParams
-    from wbc_mujoco.sim.compiled.kernel import _noise
-    from wbc_mujoco.sim.compiled.sensors import SensorPart
+    from wbc_mujoco.sim.compiled.sensors import SensorPart, _noise
 
     slices = {"a": slice(0, 3), "b": slice(3, 5), "c": slice(5, 7), "d": slice(7, 8)}
     specs = {

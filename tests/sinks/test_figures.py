@@ -86,7 +86,7 @@ def test_report_embeds_a_family_figure_and_single_figures(tmp_path: Path) -> Non
 
 
 def test_family_members_are_named_from_their_parameters() -> None:
-    from wbc_mujoco.sinks.figures import family_of
+    from wbc_mujoco.sinks.family_figures import family_of
 
     sc = load_scenario(SCENARIOS / "fig06_force_wbc_m0_20.toml")
     assert family_of(sc) == ("fig06_force_wbc", "m0", sc.plant.actuator_mass_kg)

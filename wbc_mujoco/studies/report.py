@@ -226,7 +226,7 @@ def write_report(
     out = Path(out)
     collector = None
     if figures:
-        from wbc_mujoco.sinks.figures import ReportFigures  # matplotlib only when figures are asked for
+        from wbc_mujoco.sinks.family_figures import ReportFigures  # matplotlib only when figures are asked for
 
         collector = ReportFigures(out.parent / FIGURES_DIR)
     rows = run_all(scenarios_dir, progress, on_run=None if collector is None else collector.add, log=log)

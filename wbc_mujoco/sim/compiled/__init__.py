@@ -6,12 +6,14 @@ stays the reference. It needs numba (``pip install "wbc-mujoco[compiled]"``); wi
 or where a piece of the loop has no compiled form, the Python loop runs and the record
 says why.
 
-Rooms: ``capi.py`` (MuJoCo's functions for numba), ``kernel.py`` (the loop), ``readers.py``,
-``controllers.py`` (the compiled forms, by code), ``truth.py`` (the ground-truth channels
-as gathers), ``loop.py`` (the driver: plan, segments, the Python health checks between
-them, the record), ``threads.py`` (many independent simulations on threads). A new
-compiled form is a function in ``readers.py`` or ``controllers.py``, a branch in its
-dispatcher and a case in its ``*_part``; everything without one is refused by name.
+Rooms: ``capi.py`` (MuJoCo's functions for numba), ``kernel.py`` (the loop, the actuator
+forms), ``readers.py``, ``controllers.py`` and ``baselines.py`` (the compiled forms, by code),
+``sensors.py`` (the sensor model), ``so3.py`` (quaternion maths), ``truth.py`` (the
+ground-truth channels as weighted sums of MjData elements), ``loop.py`` (the driver: plan,
+segments, the Python health checks between them, the record), ``threads.py`` (many
+independent simulations on threads). A new compiled form is a function in ``readers.py``
+or ``controllers.py``, a branch in its dispatcher and a case in its ``*_part``; everything
+without one is refused by name.
 """
 
 from __future__ import annotations

@@ -25,6 +25,7 @@ from numba import njit
 from wbc_mujoco.sim.compiled.capi import advance, sense, step_many
 from wbc_mujoco.sim.compiled.controllers import control
 from wbc_mujoco.sim.compiled.readers import read
+from wbc_mujoco.sim.compiled.sensors import NO_SENSOR_MODEL, SENSOR_NOISE, _noise
 
 __all__ = [
     "IDEAL_MOTORS",
@@ -55,9 +56,6 @@ TRUTH_FIELDS: Final = ("xpos", "qpos", "qvel", "qfrc_passive", "energy", "xmat")
 CFG_N, CFG_STEPS, CFG_INTEGRATOR, CFG_ENERGY, CFG_BALANCE, CFG_WAVES, CFG_DELAY_N, CFG_DELAY_D = range(8)
 CFG_STATE_AT, CFG_NQ, CFG_NV = 8, 9, 10
 CFG_SIZE: Final = 11
-
-NO_SENSOR_MODEL: Final = 0  # the reader reads sensordata as MuJoCo left it
-SENSOR_NOISE: Final = 1  # sensing/noise.SensorNoiseModel between them
 
 
 @njit(nogil=True, cache=True)
@@ -205,68 +203,6 @@ def _wheel_energy(energy, qvel, ai, af, astate):  # type: ignore[no-untyped-def]
             along = qvel[bus]
         stored += inertia[i] * ((along + qvel[spin[i]]) ** 2 - along**2)
     astate[1] = (energy[0] + energy[1]) - 0.5 * stored
-
-
-@njit(nogil=True, cache=True)
-def _noise(sd, out, ni, nf, draws, walk, held, ring, count):  # type: ignore[no-untyped-def]
-    """One call of ``SensorNoiseModel`` (and its ``SampleHoldDelay``): out = sd with the
-    model's columns replaced, operation for operation as the numpy model does them.
-
-    ni: ncols, n_white, n_walk, n_quantised, timed, ranged, ring length, then the columns,
-    the white, walking and quantised channel indices, each channel's interval and delay;
-    nf: bias, white std, walk std, quantum, low, high (ncols each); draws: the normals of
-    every call, as the model's generator gives them; count[0]: the calls so far."""
-    nc, nw, nk, nq, timed, ranged, length = ni[0], ni[1], ni[2], ni[3], ni[4], ni[5], ni[6]
-    cols = ni[7 : 7 + nc]
-    white = ni[7 + nc : 7 + nc + nw]
-    walking = ni[7 + nc + nw : 7 + nc + nw + nk]
-    quantised = ni[7 + nc + nw + nk : 7 + nc + nw + nk + nq]
-    interval = ni[7 + nc + nw + nk + nq : 7 + 2 * nc + nw + nk + nq]
-    delay = ni[7 + 2 * nc + nw + nk + nq : 7 + 3 * nc + nw + nk + nq]
-    bias, white_std, walk_std = nf[0:nc], nf[nc : 2 * nc], nf[2 * nc : 3 * nc]
-    quantum, low, high = nf[3 * nc : 4 * nc], nf[4 * nc : 5 * nc], nf[5 * nc : 6 * nc]
-    calls = count[0]
-    for j in range(sd.size):
-        out[j] = sd[j]
-    value = np.empty(nc)
-    for c in range(nc):
-        value[c] = sd[cols[c]] + bias[c]
-    if nw or nk:
-        row = draws[calls]
-        if nk and calls > 0:  # walk_0 = 0: increments from the second call on
-            for a in range(nk):
-                walk[walking[a]] += walk_std[walking[a]] * row[nw + a]
-        for c in range(nc):
-            value[c] += walk[c]
-        for a in range(nw):
-            value[white[a]] += white_std[white[a]] * row[a]
-    for a in range(nq):
-        q = quantum[quantised[a]]
-        value[quantised[a]] = q * np.rint(value[quantised[a]] / q)
-    if ranged:
-        for c in range(nc):  # np.clip: maximum then minimum, a NaN stays NaN
-            v = value[c]
-            v = low[c] if v < low[c] else v
-            value[c] = high[c] if v > high[c] else v
-    count[0] = calls + 1
-    if not timed:
-        for c in range(nc):
-            out[cols[c]] = value[c]
-        return
-    if calls == 0:  # the first sample stands in for the past
-        for c in range(nc):
-            held[c] = value[c]
-        for slot in range(length):
-            for c in range(nc):
-                ring[slot * nc + c] = held[c]
-    else:
-        for c in range(nc):
-            if calls % interval[c] == 0:
-                held[c] = value[c]
-    for c in range(nc):
-        ring[(calls % length) * nc + c] = held[c]
-    for c in range(nc):
-        out[cols[c]] = ring[((calls - delay[c]) % length) * nc + c]
 
 
 @njit(nogil=True, cache=True)
