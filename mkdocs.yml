@@ -74,6 +74,7 @@ nav:
       - Numerics and convergence: numerics.md
   - Plants and hardware:
       - Describing your appendages: appendages.md
+      - "Continuous appendages: does the lumped model matter?": continuum.md
       - Actuators and sensors: actuators_sensors.md
       - Six degrees of freedom: six_dof.md
       - Disturbances: disturbances.md
