@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import rerun.chunk as rc
+from blueprint_tree import read_tree
 from conftest import SCENARIOS, png_size
 from figure_checks import assert_panels_apart
 from matplotlib.axes import Axes
@@ -37,6 +38,29 @@ def flight_run(flight: Scenario) -> Trajectory:
     return run_scenario(flight)
 
 
+@pytest.fixture(scope="module")
+def flight_rrd(flight: Scenario, flight_run: Trajectory, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return write_recording(flight_run, flight.plant, tmp_path_factory.mktemp("rrd") / "flight.rrd", scenario=flight)
+
+
+WHEEL_UNITS = {"/plots/wheel/speed": "(rad/s)", "/plots/wheel/momentum": "(N m s)"}
+
+
+def test_wheel_speed_and_momentum_have_plots_of_their_own(flight_rrd: Path) -> None:
+    """Different units, different axes: on one axis the momentum (two orders smaller than the
+    speed) reads as a flat line. Each wheel series has a plot, no plot shows both, and the
+    plot's title names the unit of what it shows."""
+    entities = {c.entity_path for c in rc.RrdReader(flight_rrd).store().stream().to_chunks()}
+    assert set(WHEEL_UNITS) <= entities
+    views = read_tree(flight_rrd).time_series()
+    for entity, unit in WHEEL_UNITS.items():
+        showing = [v for v in views if v.shows(entity)]
+        assert showing, entity
+        for v in showing:
+            assert [e for e in WHEEL_UNITS if v.shows(e)] == [entity], v.name
+            assert unit in v.name and "wheel" in v.name, v.name
+
+
 def _temporal(path: Path, entity: str, column: str) -> tuple[list, list]:
     times, values = [], []
     for chunk in rc.RrdReader(path).store().stream().to_chunks():
@@ -49,9 +73,8 @@ def _temporal(path: Path, entity: str, column: str) -> tuple[list, list]:
     return times, values
 
 
-def test_recording_draws_each_firing_thruster_at_its_nozzle(flight: Scenario, flight_run: Trajectory, tmp_path: Path):
-    traj = flight_run
-    path = write_recording(traj, flight.plant, tmp_path / "flight.rrd", scenario=flight)
+def test_recording_draws_each_firing_thruster_at_its_nozzle(flight_run: Trajectory, flight_rrd: Path):
+    traj, path = flight_run, flight_rrd
     times, origins = _temporal(path, "/world/thrusters", "Arrows2D:origins")
     _, vectors = _temporal(path, "/world/thrusters", "Arrows2D:vectors")
     assert len(times) > 10

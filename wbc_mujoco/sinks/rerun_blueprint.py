@@ -29,6 +29,7 @@ FOV_Y_RAD: Final = math.radians(55.0)  # the 0.46 viewer's vertical field of vie
 SCENE_ASPECT: Final = 0.8  # width / height of the scene view at the default 2 : 3 split
 FRAME_MARGIN: Final = 1.3
 WHOLE_RUN: Final = "whole run"
+WHEEL_PLOTS: Final = (("wheel speed (rad/s)", "plots/wheel/speed"), ("wheel momentum (N m s)", "plots/wheel/momentum"))
 
 
 @dataclass(frozen=True)
@@ -140,7 +141,9 @@ def blueprint(layout: Layout, thrusters: bool = False, wheel: bool = False) -> r
         name=WHOLE_RUN,
     )
     hardware = [_plot("thrust (N): total, undelivered", "plots/thrust", layout)] if thrusters else []
-    hardware += [_plot("wheel: speed (rad/s), momentum (N m s)", "plots/wheel", layout)] if wheel else []
+    # speed and momentum on plots of their own: different units, so different axes (on one
+    # axis the momentum, two orders smaller, reads as a flat line)
+    hardware += [_plot(title, origin, layout) for title, origin in WHEEL_PLOTS] if wheel else []
     tabs = [displacements, forces, waves]
     if hardware:
         tabs.append(rrb.Grid(*hardware, grid_columns=len(hardware), name="actuators"))
