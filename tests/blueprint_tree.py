@@ -4,11 +4,14 @@ plots per tab, titles, what shares an axis) that hold whatever the numbers of th
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
 import rerun.chunk as rc
 
+# a plot title names its quantity, then its unit, within the first 24 characters
+UNIT_FIRST = re.compile(r"^[^(]{1,20} \((m|mm|µm|rad|mrad|N|N m|J)\)")
 TABS_KIND = 1  # ContainerBlueprint:container_kind of rrb.Tabs on the wire
 
 

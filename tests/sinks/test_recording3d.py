@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import rerun.chunk as rc
+from blueprint_tree import UNIT_FIRST, read_tree
 from conftest import SCENARIOS, png_size
 
 from wbc_mujoco.config.scenario import Scenario, load_scenario
@@ -17,10 +18,11 @@ from wbc_mujoco.plants import plant_kind
 from wbc_mujoco.plants.base import PlantKind
 from wbc_mujoco.plants.spacecraft6.figure import spatial_figure
 from wbc_mujoco.plants.spacecraft6.lattice import spacecraft_springs
-from wbc_mujoco.plants.spacecraft6.recording import site_paths, write_recording3d
+from wbc_mujoco.plants.spacecraft6.recording import TITLE_MAX, site_paths, write_recording3d
 from wbc_mujoco.sim.run import run_scenario
 from wbc_mujoco.sim.trajectory import Trajectory
 from wbc_mujoco.sinks.figures import figure_size_px, write_run_figure
+from wbc_mujoco.sinks.rerun_blueprint import MAX_PLOTS_PER_TAB, WHOLE_RUN
 
 FLOAT32_TOL = 1e-6  # scene positions are float32 (~7 digits, |x| < 2 m)
 
@@ -143,3 +145,41 @@ def test_series_round_trip_and_decimation(slew: Scenario, run: Trajectory, tmp_p
 def test_the_figure_of_a_six_dof_run(slew: Scenario, run: Trajectory, tmp_path: Path) -> None:
     path = write_run_figure(slew, run, tmp_path / "slew.png")
     assert png_size(path) == figure_size_px(4)
+
+
+# the unit of every plotted entity of a six-DOF recording, by path prefix (the module docstring's table)
+UNITS = (
+    ("/plots/displacement/", "m"),
+    ("/plots/attitude/", "rad"),
+    ("/plots/deflection/", "m"),
+    ("/plots/force/", "N"),
+    ("/plots/torque/", "N m"),
+    ("/plots/interface/", "N"),
+    ("/plots/interface_moment/", "N m"),
+    ("/plots/waves/r", "rad"),
+    ("/plots/waves/", "m"),
+    ("/plots/energy", "J"),
+)
+
+
+def _unit(entity: str) -> str:
+    return next(unit for prefix, unit in UNITS if entity.startswith(prefix))
+
+
+def test_plots_are_in_tabs_of_at_most_six_with_short_titles_of_one_unit(recorded: Path) -> None:
+    """Like the planar kind: tabs on the manoeuvre and a "whole run" one, each with at most
+    six plots; every title short enough not to be cut, its quantity's unit first, and one
+    unit per plot (two would share one axis)."""
+    tree = read_tree(recorded)
+    tabs = tree.tabs()
+    assert len(tabs) >= 2 and tabs[-1].name == WHOLE_RUN
+    assert all(0 < len(tree.views_under(t)) <= MAX_PLOTS_PER_TAB for t in tabs), [t.name for t in tabs]
+    plotted = {c.entity_path for c in _chunks(recorded) if c.entity_path.startswith("/plots/")}
+    plotted = {e for e in plotted if not any(o != e and o.startswith(e + "/") for o in plotted)}  # leaves
+    in_tabs = [v for t in tabs[:-1] for v in tree.views_under(t)]
+    assert {e for e in plotted if any(v.shows(e) for v in in_tabs)} == plotted  # the manoeuvre tabs show it all
+    for view in tree.time_series():
+        shown = {_unit(e) for e in plotted if view.shows(e)}
+        assert len(shown) == 1, (view.name, shown)
+        assert len(view.name) <= TITLE_MAX and UNIT_FIRST.match(view.name), view.name
+        assert f"({shown.pop()})" in view.name, view.name

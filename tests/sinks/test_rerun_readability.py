@@ -6,7 +6,6 @@ sent after the data, a y-up 3-D scene framed on the run, and a decimated quiet t
 from __future__ import annotations
 
 import math
-import re
 import subprocess
 import sys
 from pathlib import Path
@@ -15,6 +14,7 @@ import numpy as np
 import pytest
 import rerun as rr
 import rerun.chunk as rc
+from blueprint_tree import UNIT_FIRST
 
 from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.plants.planar.rerun_scene import scene_bounds
@@ -26,7 +26,6 @@ from wbc_mujoco.sinks.recording import write_recording
 from wbc_mujoco.sinks.rerun_blueprint import FOV_Y_RAD, SCENE_ASPECT
 
 MIN_MAX = 5  # rr.components.AggregationPolicy.MinMax on the wire
-UNIT_FIRST = re.compile(r"^[^(]{1,20} \((m|mm|µm|rad|mrad|N|N m|J)\)")  # the unit within the first 24 characters
 
 
 @pytest.fixture(scope="module")

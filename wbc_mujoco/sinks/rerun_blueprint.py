@@ -7,7 +7,9 @@ paper's figures: displacements (x, y, theta, the tips' deflection), forces and t
 unit. The plots open on the manoeuvre window (``TimeAxis``
 ``view_range``; a double click returns to it), the fourth tab, "whole run", shows the same
 quantities over the whole run; the time panel, collapsed to its play bar, selects the same window, and
-playback loops over it. The blueprint, selection and streams panels start collapsed.
+playback loops over it. The blueprint, selection and streams panels start collapsed. A
+reaction wheel's speed and momentum have a plot each (different units, different axes).
+The six-DOF kind builds its tabs from ``time_plot`` and ``time_panel`` too.
 """
 
 from __future__ import annotations
@@ -22,13 +24,14 @@ import rerun.blueprint as rrb
 from rerun.blueprint.archetypes import EyeControls3D, LineGrid3D
 from rerun.blueprint.components import Corner2D, LinkAxis
 
-__all__ = ["Layout", "blueprint", "eye_distance"]
+__all__ = ["MAX_PLOTS_PER_TAB", "Layout", "blueprint", "eye_distance", "time_panel", "time_plot"]
 
 TIMELINE: Final = "sim_time"
 FOV_Y_RAD: Final = math.radians(55.0)  # the 0.46 viewer's vertical field of view (measured on its screenshots)
 SCENE_ASPECT: Final = 0.8  # width / height of the scene view at the default 2 : 3 split
 FRAME_MARGIN: Final = 1.3
 WHOLE_RUN: Final = "whole run"
+MAX_PLOTS_PER_TAB: Final = 6  # more, and each plot is too small for its title and legend
 WHEEL_PLOTS: Final = (("wheel speed (rad/s)", "plots/wheel/speed"), ("wheel momentum (N m s)", "plots/wheel/momentum"))
 
 
@@ -71,14 +74,32 @@ def _axis(end_s: float | None) -> rrb.archetypes.TimeAxis | None:
     return rrb.archetypes.TimeAxis(view_range=window, link=LinkAxis.Independent)
 
 
-def _plot(name: str, origin: str, layout: Layout | None, corner: Corner2D = Corner2D.RightTop) -> rrb.TimeSeriesView:
-    """A plot opening on the manoeuvre window (layout None: on the whole run)."""
+def time_plot(
+    name: str,
+    origin: str,
+    window_end_s: float | None,
+    corner: Corner2D = Corner2D.RightTop,
+    contents: list[str] | None = None,
+) -> rrb.TimeSeriesView:
+    """A plot opening on 0..window_end_s (None: on the whole run); contents None: ``$origin/**``."""
     return rrb.TimeSeriesView(
         name=name,
         origin=origin,
         plot_legend=rrb.PlotLegend(corner=corner, visible=True),
-        axis_x=_axis(None if layout is None else layout.window_end_s),
+        axis_x=_axis(window_end_s),
+        **({} if contents is None else {"contents": contents}),  # None here would send an empty query
     )
+
+
+def _plot(name: str, origin: str, layout: Layout | None, corner: Corner2D = Corner2D.RightTop) -> rrb.TimeSeriesView:
+    """A plot opening on the manoeuvre window (layout None: on the whole run)."""
+    return time_plot(name, origin, None if layout is None else layout.window_end_s, corner)
+
+
+def time_panel(window_end_s: float, state: str = "collapsed") -> rrb.TimePanel:
+    """The time panel on the simulation timeline, selecting 0..window_end_s and looping over it."""
+    window = rrb.components.AbsoluteTimeRange(0, round(window_end_s * 1e9))
+    return rrb.TimePanel(timeline=TIMELINE, state=state, time_selection=window, loop_mode="selection")
 
 
 def _corner(rising: bool) -> Corner2D:
@@ -147,7 +168,6 @@ def blueprint(layout: Layout, thrusters: bool = False, wheel: bool = False) -> r
     tabs = [displacements, forces, waves]
     if hardware:
         tabs.append(rrb.Grid(*hardware, grid_columns=len(hardware), name="actuators"))
-    window = rrb.components.AbsoluteTimeRange(0, round(layout.window_end_s * 1e9))
     return rrb.Blueprint(
         rrb.Horizontal(
             scene_view(layout),
@@ -156,7 +176,7 @@ def blueprint(layout: Layout, thrusters: bool = False, wheel: bool = False) -> r
         ),
         rrb.BlueprintPanel(state="collapsed"),
         rrb.SelectionPanel(state="collapsed"),
-        rrb.TimePanel(timeline=TIMELINE, state="collapsed", time_selection=window, loop_mode="selection"),
+        time_panel(layout.window_end_s),
     )
 
 

@@ -22,6 +22,10 @@ Layout (all on the ``sim_time`` timeline; S = scene frames, P = every logged per
     plots/waves/{x,y,z,rx,ry,rz}/{a,b,half_reference}               P  m, rad (Eqs. 2, 11-14)
     plots/energy                                                    P  J
 
+The blueprint (``blueprint3d``) is the planar kind's: the scene beside tabs of plots on the
+manoeuvre window (``sinks/window.py``) and a "whole run" tab, at most six plots a tab, each
+title short and starting with its quantity and unit.
+
 A tip's deflection is its offset from where the rigid spacecraft (the bus pose) would
 carry its rest position, along the bus's z axis. The planar recording is ``recording.py``;
 this one shares its timeline, application id and spring colour rule (a diverging map from
@@ -48,8 +52,10 @@ from wbc_mujoco.plants.spacecraft6 import naming as nm
 from wbc_mujoco.plants.spacecraft6.lattice import site_position, spacecraft_springs
 from wbc_mujoco.plants.spacecraft6.params import Spacecraft6Params
 from wbc_mujoco.sim.trajectory import Trajectory
+from wbc_mujoco.sinks import rerun_blueprint as bp
 from wbc_mujoco.sinks.provenance import flatten, no_nulls, scenario_parameters, versions
 from wbc_mujoco.sinks.recording import APP_ID, DEFAULT_EVERY, TIMELINE
+from wbc_mujoco.sinks.window import manoeuvre_window
 
 __all__ = ["blueprint3d", "site_paths", "tip_deflection", "write_recording3d"]
 
@@ -77,6 +83,7 @@ COLOURS: Final = {
     "energy": (200, 120, 230),
 }
 LOOPS: Final = ("x", "y", "z", "rx", "ry", "rz")
+TITLE_MAX: Final = 24  # characters of a plot title: a quarter of a 1920 px screen holds them untruncated
 
 
 def _colours(tension: np.ndarray, scale: float) -> np.ndarray:
@@ -112,49 +119,54 @@ def tip_deflection(traj: Trajectory, tip: str) -> np.ndarray:
     return np.einsum("ni,ni->n", traj.truth[tip] - rigid, quat_rotate(q, np.array([0.0, 0.0, 1.0])))
 
 
-def _series(name: str, origin: str) -> rrb.TimeSeriesView:
-    return rrb.TimeSeriesView(name=name, origin=origin, plot_legend=rrb.PlotLegend(visible=True))
+def _plots_tab(name: str, *plots: rrb.TimeSeriesView) -> rrb.Grid:
+    return rrb.Grid(*plots, grid_columns=2, name=name)
 
 
-def _waves(name: str, loops: tuple[str, ...]) -> rrb.TimeSeriesView:
-    return rrb.TimeSeriesView(
-        name=name,
-        origin="plots/waves",
-        contents=[f"plots/waves/{loop}/**" for loop in loops],
-        plot_legend=rrb.PlotLegend(visible=True),
+def blueprint3d(window_end_s: float | None = None) -> rrb.Blueprint:
+    """The 3-D scene beside tabs of plots, like the planar kind's (``sinks/rerun_blueprint.py``):
+    displacements and attitude, loads, waves and energy on the manoeuvre window (0..window_end_s;
+    None: the whole run), and a "whole run" tab; at most ``MAX_PLOTS_PER_TAB`` plots a tab, so
+    that each is large enough for its title (at most ``TITLE_MAX`` characters, the quantity
+    and its unit first) and its legend."""
+    w = window_end_s
+    displacements = _plots_tab(
+        "displacements",
+        *(bp.time_plot(f"{a} (m): bus, tips, ref", f"plots/displacement/{a}", w) for a in "xyz"),
+        bp.time_plot("attitude (rad): r, error", "plots/attitude", w),
+        bp.time_plot("deflection (m): tips", "plots/deflection", w),
     )
-
-
-def blueprint3d() -> rrb.Blueprint:
-    """The 3-D scene beside the plots: displacements and attitude, loads, waves."""
+    loads = _plots_tab(
+        "loads",
+        bp.time_plot("f_c (N): input force", "plots/force", w),
+        bp.time_plot("M_c (N m): input torque", "plots/torque", w),
+        bp.time_plot("f_0 (N): interface", "plots/interface", w),
+        bp.time_plot("M_0 (N m): interface", "plots/interface_moment", w),
+    )
+    waves = _plots_tab(
+        "waves and energy",
+        *(
+            bp.time_plot(title, "plots/waves", w, contents=[f"plots/waves/{loop}/**" for loop in loops])
+            for title, loops in (("waves x, y, z (m)", LOOPS[:3]), ("waves rx, ry, rz (rad)", LOOPS[3:]))
+        ),
+        bp.time_plot("energy (J)", "plots/energy", w),
+    )
+    whole = _plots_tab(
+        bp.WHOLE_RUN,
+        *(bp.time_plot(f"{a} (m): bus, tips, ref", f"plots/displacement/{a}", None) for a in "xyz"),
+        bp.time_plot("attitude (rad): r, error", "plots/attitude", None),
+        bp.time_plot("f_c (N): input force", "plots/force", None),
+        bp.time_plot("energy (J)", "plots/energy", None),
+    )
     eye = rrb.EyeControls3D(position=(1.5, -2.4, 1.3), look_target=(0.0, 0.0, 0.0), eye_up=(0.0, 0.0, 1.0))
+    tabs = [displacements, loads, waves] + ([whole] if w is not None else [])
     return rrb.Blueprint(
         rrb.Horizontal(
             rrb.Spatial3DView(name="spacecraft", origin="world", eye_controls=eye),
-            rrb.Vertical(
-                rrb.Horizontal(
-                    *(_series(f"{a} (m): bus, tips, reference", f"plots/displacement/{a}") for a in "xyz"),
-                    _series("attitude (rad): rotation vector, error angle", "plots/attitude"),
-                    name="displacements and attitude",
-                ),
-                rrb.Horizontal(
-                    _series("input force f_c (N)", "plots/force"),
-                    _series("input torque M_c (N m)", "plots/torque"),
-                    _series("interface force f_0 (N)", "plots/interface"),
-                    _series("interface moment M_0 (N m)", "plots/interface_moment"),
-                    name="loads",
-                ),
-                rrb.Horizontal(
-                    _series("tip deflection out of the plane (m)", "plots/deflection"),
-                    _waves("waves x, y, z (m): a, b, r/2", LOOPS[:3]),
-                    _waves("waves rx, ry, rz (rad): a, b, r/2", LOOPS[3:]),
-                    _series("energy (J)", "plots/energy"),
-                    name="deflection, waves and energy",
-                ),
-            ),
+            rrb.Tabs(*tabs, active_tab=0, name="plots"),
             column_shares=[1, 1],
         ),
-        rrb.TimePanel(timeline=TIMELINE, state="expanded"),
+        bp.time_panel(w, state="expanded") if w is not None else rrb.TimePanel(timeline=TIMELINE, state="expanded"),
         collapse_panels=True,  # the 3-D scene needs the room; the side panels open on a click
     )
 
@@ -306,11 +318,12 @@ def write_recording3d(
     series = _rows(n, int(every))
     stride = int(every) * max(1, round(1.0 / (fps * traj.period_s * int(every))))
     frames = _rows(n, stride)
+    window_end_s = manoeuvre_window(traj).end_s
 
     def write(tmp: Path) -> None:
         rec = rr.RecordingStream(APP_ID)
         try:
-            rec.save(tmp, default_blueprint=blueprint3d())
+            rec.save(tmp, default_blueprint=blueprint3d(window_end_s))
             rec.send_recording_name(str(traj.meta.get("scenario", "run")))
             scales = _scene(rec, traj, params, frames)
             _plots(rec, traj, series)
