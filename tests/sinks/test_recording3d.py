@@ -21,6 +21,7 @@ from wbc_mujoco.plants.spacecraft6.lattice import spacecraft_springs
 from wbc_mujoco.plants.spacecraft6.recording import TITLE_MAX, site_paths, write_recording3d
 from wbc_mujoco.sim.run import run_scenario
 from wbc_mujoco.sim.trajectory import Trajectory
+from wbc_mujoco.sinks import palette
 from wbc_mujoco.sinks.figures import figure_size_px, write_run_figure
 from wbc_mujoco.sinks.rerun_blueprint import MAX_PLOTS_PER_TAB, WHOLE_RUN
 
@@ -183,3 +184,29 @@ def test_plots_are_in_tabs_of_at_most_six_with_short_titles_of_one_unit(recorded
         assert len(shown) == 1, (view.name, shown)
         assert len(view.name) <= TITLE_MAX and UNIT_FIRST.match(view.name), view.name
         assert f"({shown.pop()})" in view.name, view.name
+
+
+def _static_colour(path: Path, entity: str, column: str) -> tuple[int, int, int]:
+    for chunk in _chunks(path):
+        batch = chunk.to_record_batch()
+        if chunk.entity_path == entity and "sim_time" not in batch.schema.names and column in batch.schema.names:
+            packed = batch.column(column).to_pylist()[0][0]
+            return packed >> 24 & 255, packed >> 16 & 255, packed >> 8 & 255
+    raise AssertionError(f"no {column} at {entity}")
+
+
+def test_a_quantity_has_the_planar_kinds_colour(recorded: Path) -> None:
+    """One palette across kinds: the bus and each tip the colour of that point everywhere
+    (in every displacement plot and its path, as in the planar recording), not one per axis;
+    a component x, y, z its own colour in every load plot, as the planar f_cx, f_cy."""
+    for point in ("bus", "tip_left", "tip_right"):
+        for a in "xyz":
+            assert _static_colour(recorded, f"/plots/displacement/{a}/{point}", "SeriesLines:colors") == palette.rgb(
+                point
+            )
+        assert _static_colour(recorded, f"/world/paths/{point}", "LineStrips3D:colors") == palette.rgb(point)
+    assert _static_colour(recorded, "/world/bus/box", "Boxes3D:colors") == palette.rgb("bus")
+    for a in "xyz":
+        for entity in (f"/plots/force/f_c{a}", f"/plots/interface/f_0{a}", f"/plots/torque/M_c{a}"):
+            assert _static_colour(recorded, entity, "SeriesLines:colors") == palette.rgb(a)
+    assert _static_colour(recorded, "/plots/displacement/x/reference", "SeriesLines:colors") == palette.rgb("reference")

@@ -3,7 +3,9 @@
 A point keeps its colour everywhere: the bus is blue in the scene (its outline and path),
 in every plot and in every figure; the left tip orange, the right tip green (their two
 outer masses in the scene too). Force components x, y and the torque about z have their
-own three colours, shared by f_c, f_0 and the figures. References are grey.
+own three colours, shared by f_c, f_0 and the figures. References are grey. Both kinds'
+recordings draw from it (the six-DOF one: its bus blue in every displacement plot, not one
+colour per axis; a component x, y, z its own colour, z the palette's ``z``).
 
 The colours are Paul Tol's colour-blind-safe "bright" and "vibrant" sets, chosen to stay
 readable on the Rerun viewer's light (#fafafa) and dark (#0d0d0d) backgrounds and on

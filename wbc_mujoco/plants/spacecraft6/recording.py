@@ -53,6 +53,14 @@ from wbc_mujoco.plants.spacecraft6.lattice import site_position, spacecraft_spri
 from wbc_mujoco.plants.spacecraft6.params import Spacecraft6Params
 from wbc_mujoco.sim.trajectory import Trajectory
 from wbc_mujoco.sinks import rerun_blueprint as bp
+from wbc_mujoco.sinks.palette import (
+    REFERENCE_ALPHA,
+    TENSION_COMPRESSED,
+    TENSION_NEUTRAL,
+    TENSION_STRETCHED,
+    rgb,
+    rgba,
+)
 from wbc_mujoco.sinks.provenance import flatten, no_nulls, scenario_parameters, versions
 from wbc_mujoco.sinks.recording import APP_ID, DEFAULT_EVERY, TIMELINE
 from wbc_mujoco.sinks.window import manoeuvre_window
@@ -65,23 +73,14 @@ LINK_RADIUS_M: Final = 0.008
 PATH_RADIUS_M: Final = 0.003
 ARROW_RADIUS_M: Final = 0.012
 ARROW_PEAK_LENGTH_M: Final = 0.5  # the largest commanded force (and torque) is drawn this long
-NEUTRAL, STRETCHED, COMPRESSED = (150, 150, 150), (230, 40, 40), (40, 110, 235)
-COLOURS: Final = {
-    "bus": (180, 186, 200),
-    "node": (242, 166, 38),
-    "target": (255, 255, 255),
-    "force": (255, 210, 60),
-    "torque": (200, 120, 230),
-    "reference": (160, 160, 160),
-    "tip_left": (64, 140, 242),
-    "tip_right": (242, 120, 38),
-    "x": (230, 80, 80),
-    "y": (80, 190, 100),
-    "z": (120, 140, 255),
-    "a": (242, 166, 38),
-    "b": (64, 140, 242),
-    "energy": (200, 120, 230),
-}
+NEUTRAL, STRETCHED, COMPRESSED = TENSION_NEUTRAL, TENSION_STRETCHED, TENSION_COMPRESSED
+# the six-DOF drawing's things -> their names in the one palette (sinks/palette.py), so that a
+# quantity has the planar kind's colour: the bus blue, the tips orange and green, the x, y
+# and z components their own three, references grey; the torque arrow takes the rotation's colour
+SCENE: Final = {"bus": "bus", "node": "mass", "target": "target", "force": "force", "torque": "theta"}
+WIDTHS: Final = {"bus": 3.0, "tip_left": 2.0, "tip_right": 1.2, "a": 2.5, "b": 1.5}  # the planar plots' widths
+LINE_WIDTH: Final = 1.5
+REFERENCE_WIDTH: Final = 5.0
 LOOPS: Final = ("x", "y", "z", "rx", "ry", "rz")
 TITLE_MAX: Final = 24  # characters of a plot title: a quarter of a 1920 px screen holds them untruncated
 
@@ -177,7 +176,13 @@ def _rows(n: int, stride: int) -> np.ndarray:
 
 
 def _scalars(rec: rr.RecordingStream, path: str, times: np.ndarray, values: np.ndarray, colour: str, name: str) -> None:
-    rec.log(path, rr.SeriesLines(colors=[COLOURS[colour]], names=[name], widths=[1.5]), static=True)
+    reference = colour in ("reference", "half_reference")
+    style = rr.SeriesLines(
+        colors=[rgba(colour, REFERENCE_ALPHA if reference else 255)],
+        names=[name],
+        widths=[REFERENCE_WIDTH if reference else WIDTHS.get(colour, LINE_WIDTH)],
+    )
+    rec.log(path, style, static=True)
     rec.send_columns(
         path, indexes=[rr.TimeColumn(TIMELINE, duration=times)], columns=rr.Scalars.columns(scalars=values)
     )
@@ -197,7 +202,7 @@ def _scene(
         columns=rr.Transform3D.columns(translation=bus[frames, :3], quaternion=bus[frames][:, [4, 5, 6, 3]]),
     )
     half = [params.bus.attach_offset_x_m + BUS_HALF_WIDTH_M, params.bus.bar_height_m / 2.0, BUS_HALF_DEPTH_M]
-    rec.log("world/bus/box", rr.Boxes3D(half_sizes=[half], colors=[COLOURS["bus"]]), static=True)
+    rec.log("world/bus/box", rr.Boxes3D(half_sizes=[half], colors=[rgb(SCENE["bus"])]), static=True)
     sites = site_paths(params, traj, frames)
     springs = spacecraft_springs(params)
     strips = np.stack([np.stack([sites[s.end_a], sites[s.end_b]], axis=1) for s in springs], axis=1)  # (F, S, 2, 3)
@@ -218,20 +223,24 @@ def _scene(
     )
     node_keys = [k for k in sites if k[1] > 0 and k[3] == "upper"]
     links = np.stack([np.stack([sites[k], sites[(*k[:3], "lower")]], axis=1) for k in node_keys], axis=1)
-    rec.log("world/dumbbells", rr.LineStrips3D.from_fields(radii=LINK_RADIUS_M, colors=[COLOURS["node"]]), static=True)
+    rec.log(
+        "world/dumbbells", rr.LineStrips3D.from_fields(radii=LINK_RADIUS_M, colors=[rgb(SCENE["node"])]), static=True
+    )
     rec.send_columns(
         "world/dumbbells",
         indexes=times,
         columns=rr.LineStrips3D.columns(strips=links.reshape(-1, 2, 3)).partition([len(node_keys)] * n_frames),
     )
     points = links.reshape(n_frames, -1, 3)
-    rec.log("world/nodes", rr.Points3D.from_fields(radii=POINT_MASS_RADIUS_M, colors=[COLOURS["node"]]), static=True)
+    rec.log("world/nodes", rr.Points3D.from_fields(radii=POINT_MASS_RADIUS_M, colors=[rgb(SCENE["node"])]), static=True)
     rec.send_columns(
         "world/nodes",
         indexes=times,
         columns=rr.Points3D.columns(positions=points.reshape(-1, 3)).partition([points.shape[1]] * n_frames),
     )
-    rec.log("world/target", rr.Points3D.from_fields(radii=POINT_MASS_RADIUS_M, colors=[COLOURS["target"]]), static=True)
+    rec.log(
+        "world/target", rr.Points3D.from_fields(radii=POINT_MASS_RADIUS_M, colors=[rgb(SCENE["target"])]), static=True
+    )
     rec.send_columns(
         "world/target",
         indexes=times,
@@ -242,7 +251,7 @@ def _scene(
     for name, part in (("force", slice(0, 3)), ("torque", slice(3, 6))):
         peak = float(np.linalg.norm(traj.command[:, part], axis=1).max(initial=0.0)) or 1.0
         scales[f"{name}_arrow_m_per_unit"] = ARROW_PEAK_LENGTH_M / peak
-        rec.log(f"world/{name}", rr.Arrows3D.from_fields(radii=ARROW_RADIUS_M, colors=[COLOURS[name]]), static=True)
+        rec.log(f"world/{name}", rr.Arrows3D.from_fields(radii=ARROW_RADIUS_M, colors=[rgb(SCENE[name])]), static=True)
         rec.send_columns(
             f"world/{name}",
             indexes=times,
@@ -250,9 +259,13 @@ def _scene(
                 origins=bus[frames, :3], vectors=command[:, part] * scales[f"{name}_arrow_m_per_unit"]
             ).partition([1] * n_frames),
         )
-    rec.log("world/paths/bus", rr.LineStrips3D([bus[:, :3]], radii=PATH_RADIUS_M), static=True)
+    rec.log("world/paths/bus", rr.LineStrips3D([bus[:, :3]], radii=PATH_RADIUS_M, colors=[rgb("bus")]), static=True)
     for tip in traj.meta["tips"]:
-        rec.log(f"world/paths/{tip}", rr.LineStrips3D([traj.truth[tip]], radii=PATH_RADIUS_M), static=True)
+        rec.log(
+            f"world/paths/{tip}",
+            rr.LineStrips3D([traj.truth[tip]], radii=PATH_RADIUS_M, colors=[rgb(tip)]),
+            static=True,
+        )
     return scales
 
 
@@ -264,7 +277,7 @@ def _plots(rec: rr.RecordingStream, traj: Trajectory, series: np.ndarray) -> Non
     bus = traj.truth["bus_qpos"]
     for i, a in enumerate("xyz"):
         base = f"plots/displacement/{a}"
-        _scalars(rec, f"{base}/bus", ts, bus[series, i] - bus[0, i], a, "bus")
+        _scalars(rec, f"{base}/bus", ts, bus[series, i] - bus[0, i], "bus", "bus")
         _scalars(rec, f"{base}/reference", ts, traj.reference[series, i], "reference", "reference")
         for tip in tips:
             p = traj.truth[tip][:, i]
@@ -276,7 +289,7 @@ def _plots(rec: rr.RecordingStream, traj: Trajectory, series: np.ndarray) -> Non
         _scalars(rec, f"plots/attitude/r{a}/bus", ts, traj.position[series, 3 + i], a, f"r{a}")
         _scalars(rec, f"plots/attitude/r{a}/reference", ts, traj.reference[series, 3 + i], "reference", f"r{a} ref")
     error = attitude_error_world(quat_exp(traj.reference[series, 3:]), bus[series, 3:7])
-    _scalars(rec, "plots/attitude/error_angle", ts, np.linalg.norm(error, axis=1), "torque", "error angle")
+    _scalars(rec, "plots/attitude/error_angle", ts, np.linalg.norm(error, axis=1), "theta", "error angle")
     for tip in tips:
         _scalars(rec, f"plots/deflection/{tip}", ts, tip_deflection(traj, tip)[series], tip, tip.replace("_", " "))
     if traj.waves is not None:
@@ -284,7 +297,7 @@ def _plots(rec: rr.RecordingStream, traj: Trajectory, series: np.ndarray) -> Non
             for j, leaf in enumerate(("a", "b")):
                 _scalars(rec, f"plots/waves/{loop}/{leaf}", tc, traj.waves[commands, j, i], leaf, f"{leaf} {loop}")
             half = 0.5 * traj.reference[series, i]
-            _scalars(rec, f"plots/waves/{loop}/half_reference", ts, half, "reference", f"r/2 {loop}")
+            _scalars(rec, f"plots/waves/{loop}/half_reference", ts, half, "half_reference", f"r/2 {loop}")
     _scalars(rec, "plots/energy", ts, traj.truth["energy_j"][series], "energy", "energy")
 
 
