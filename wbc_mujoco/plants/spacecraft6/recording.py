@@ -22,6 +22,10 @@ Layout (all on the ``sim_time`` timeline; S = scene frames, P = every logged per
     plots/waves/{x,y,z,rx,ry,rz}/{a,b,half_reference}               P  m, rad (Eqs. 2, 11-14)
     plots/energy                                                    P  J
 
+The blueprint (``blueprint3d``) is the planar kind's: the scene beside tabs of plots on the
+manoeuvre window (``sinks/window.py``) and a "whole run" tab, at most six plots a tab, each
+title short and starting with its quantity and unit.
+
 A tip's deflection is its offset from where the rigid spacecraft (the bus pose) would
 carry its rest position, along the bus's z axis. The planar recording is ``recording.py``;
 this one shares its timeline, application id and spring colour rule (a diverging map from
@@ -48,8 +52,18 @@ from wbc_mujoco.plants.spacecraft6 import naming as nm
 from wbc_mujoco.plants.spacecraft6.lattice import site_position, spacecraft_springs
 from wbc_mujoco.plants.spacecraft6.params import Spacecraft6Params
 from wbc_mujoco.sim.trajectory import Trajectory
+from wbc_mujoco.sinks import rerun_blueprint as bp
+from wbc_mujoco.sinks.palette import (
+    REFERENCE_ALPHA,
+    TENSION_COMPRESSED,
+    TENSION_NEUTRAL,
+    TENSION_STRETCHED,
+    rgb,
+    rgba,
+)
 from wbc_mujoco.sinks.provenance import flatten, no_nulls, scenario_parameters, versions
 from wbc_mujoco.sinks.recording import APP_ID, DEFAULT_EVERY, TIMELINE
+from wbc_mujoco.sinks.window import manoeuvre_window
 
 __all__ = ["blueprint3d", "site_paths", "tip_deflection", "write_recording3d"]
 
@@ -59,24 +73,16 @@ LINK_RADIUS_M: Final = 0.008
 PATH_RADIUS_M: Final = 0.003
 ARROW_RADIUS_M: Final = 0.012
 ARROW_PEAK_LENGTH_M: Final = 0.5  # the largest commanded force (and torque) is drawn this long
-NEUTRAL, STRETCHED, COMPRESSED = (150, 150, 150), (230, 40, 40), (40, 110, 235)
-COLOURS: Final = {
-    "bus": (180, 186, 200),
-    "node": (242, 166, 38),
-    "target": (255, 255, 255),
-    "force": (255, 210, 60),
-    "torque": (200, 120, 230),
-    "reference": (160, 160, 160),
-    "tip_left": (64, 140, 242),
-    "tip_right": (242, 120, 38),
-    "x": (230, 80, 80),
-    "y": (80, 190, 100),
-    "z": (120, 140, 255),
-    "a": (242, 166, 38),
-    "b": (64, 140, 242),
-    "energy": (200, 120, 230),
-}
+NEUTRAL, STRETCHED, COMPRESSED = TENSION_NEUTRAL, TENSION_STRETCHED, TENSION_COMPRESSED
+# the six-DOF drawing's things -> their names in the one palette (sinks/palette.py), so that a
+# quantity has the planar kind's colour: the bus blue, the tips orange and green, the x, y
+# and z components their own three, references grey; the torque arrow takes the rotation's colour
+SCENE: Final = {"bus": "bus", "node": "mass", "target": "target", "force": "force", "torque": "theta"}
+WIDTHS: Final = {"bus": 3.0, "tip_left": 2.0, "tip_right": 1.2, "a": 2.5, "b": 1.5}  # the planar plots' widths
+LINE_WIDTH: Final = 1.5
+REFERENCE_WIDTH: Final = 5.0
 LOOPS: Final = ("x", "y", "z", "rx", "ry", "rz")
+TITLE_MAX: Final = 24  # characters of a plot title: a quarter of a 1920 px screen holds them untruncated
 
 
 def _colours(tension: np.ndarray, scale: float) -> np.ndarray:
@@ -112,49 +118,54 @@ def tip_deflection(traj: Trajectory, tip: str) -> np.ndarray:
     return np.einsum("ni,ni->n", traj.truth[tip] - rigid, quat_rotate(q, np.array([0.0, 0.0, 1.0])))
 
 
-def _series(name: str, origin: str) -> rrb.TimeSeriesView:
-    return rrb.TimeSeriesView(name=name, origin=origin, plot_legend=rrb.PlotLegend(visible=True))
+def _plots_tab(name: str, *plots: rrb.TimeSeriesView) -> rrb.Grid:
+    return rrb.Grid(*plots, grid_columns=2, name=name)
 
 
-def _waves(name: str, loops: tuple[str, ...]) -> rrb.TimeSeriesView:
-    return rrb.TimeSeriesView(
-        name=name,
-        origin="plots/waves",
-        contents=[f"plots/waves/{loop}/**" for loop in loops],
-        plot_legend=rrb.PlotLegend(visible=True),
+def blueprint3d(window_end_s: float | None = None) -> rrb.Blueprint:
+    """The 3-D scene beside tabs of plots, like the planar kind's (``sinks/rerun_blueprint.py``):
+    displacements and attitude, loads, waves and energy on the manoeuvre window (0..window_end_s;
+    None: the whole run), and a "whole run" tab; at most ``MAX_PLOTS_PER_TAB`` plots a tab, so
+    that each is large enough for its title (at most ``TITLE_MAX`` characters, the quantity
+    and its unit first) and its legend."""
+    w = window_end_s
+    displacements = _plots_tab(
+        "displacements",
+        *(bp.time_plot(f"{a} (m): bus, tips, ref", f"plots/displacement/{a}", w) for a in "xyz"),
+        bp.time_plot("attitude (rad): r, error", "plots/attitude", w),
+        bp.time_plot("deflection (m): tips", "plots/deflection", w),
     )
-
-
-def blueprint3d() -> rrb.Blueprint:
-    """The 3-D scene beside the plots: displacements and attitude, loads, waves."""
+    loads = _plots_tab(
+        "loads",
+        bp.time_plot("f_c (N): input force", "plots/force", w),
+        bp.time_plot("M_c (N m): input torque", "plots/torque", w),
+        bp.time_plot("f_0 (N): interface", "plots/interface", w),
+        bp.time_plot("M_0 (N m): interface", "plots/interface_moment", w),
+    )
+    waves = _plots_tab(
+        "waves and energy",
+        *(
+            bp.time_plot(title, "plots/waves", w, contents=[f"plots/waves/{loop}/**" for loop in loops])
+            for title, loops in (("waves x, y, z (m)", LOOPS[:3]), ("waves rx, ry, rz (rad)", LOOPS[3:]))
+        ),
+        bp.time_plot("energy (J)", "plots/energy", w),
+    )
+    whole = _plots_tab(
+        bp.WHOLE_RUN,
+        *(bp.time_plot(f"{a} (m): bus, tips, ref", f"plots/displacement/{a}", None) for a in "xyz"),
+        bp.time_plot("attitude (rad): r, error", "plots/attitude", None),
+        bp.time_plot("f_c (N): input force", "plots/force", None),
+        bp.time_plot("energy (J)", "plots/energy", None),
+    )
     eye = rrb.EyeControls3D(position=(1.5, -2.4, 1.3), look_target=(0.0, 0.0, 0.0), eye_up=(0.0, 0.0, 1.0))
+    tabs = [displacements, loads, waves] + ([whole] if w is not None else [])
     return rrb.Blueprint(
         rrb.Horizontal(
             rrb.Spatial3DView(name="spacecraft", origin="world", eye_controls=eye),
-            rrb.Vertical(
-                rrb.Horizontal(
-                    *(_series(f"{a} (m): bus, tips, reference", f"plots/displacement/{a}") for a in "xyz"),
-                    _series("attitude (rad): rotation vector, error angle", "plots/attitude"),
-                    name="displacements and attitude",
-                ),
-                rrb.Horizontal(
-                    _series("input force f_c (N)", "plots/force"),
-                    _series("input torque M_c (N m)", "plots/torque"),
-                    _series("interface force f_0 (N)", "plots/interface"),
-                    _series("interface moment M_0 (N m)", "plots/interface_moment"),
-                    name="loads",
-                ),
-                rrb.Horizontal(
-                    _series("tip deflection out of the plane (m)", "plots/deflection"),
-                    _waves("waves x, y, z (m): a, b, r/2", LOOPS[:3]),
-                    _waves("waves rx, ry, rz (rad): a, b, r/2", LOOPS[3:]),
-                    _series("energy (J)", "plots/energy"),
-                    name="deflection, waves and energy",
-                ),
-            ),
+            rrb.Tabs(*tabs, active_tab=0, name="plots"),
             column_shares=[1, 1],
         ),
-        rrb.TimePanel(timeline=TIMELINE, state="expanded"),
+        bp.time_panel(w, state="expanded") if w is not None else rrb.TimePanel(timeline=TIMELINE, state="expanded"),
         collapse_panels=True,  # the 3-D scene needs the room; the side panels open on a click
     )
 
@@ -165,7 +176,13 @@ def _rows(n: int, stride: int) -> np.ndarray:
 
 
 def _scalars(rec: rr.RecordingStream, path: str, times: np.ndarray, values: np.ndarray, colour: str, name: str) -> None:
-    rec.log(path, rr.SeriesLines(colors=[COLOURS[colour]], names=[name], widths=[1.5]), static=True)
+    reference = colour in ("reference", "half_reference")
+    style = rr.SeriesLines(
+        colors=[rgba(colour, REFERENCE_ALPHA if reference else 255)],
+        names=[name],
+        widths=[REFERENCE_WIDTH if reference else WIDTHS.get(colour, LINE_WIDTH)],
+    )
+    rec.log(path, style, static=True)
     rec.send_columns(
         path, indexes=[rr.TimeColumn(TIMELINE, duration=times)], columns=rr.Scalars.columns(scalars=values)
     )
@@ -185,7 +202,7 @@ def _scene(
         columns=rr.Transform3D.columns(translation=bus[frames, :3], quaternion=bus[frames][:, [4, 5, 6, 3]]),
     )
     half = [params.bus.attach_offset_x_m + BUS_HALF_WIDTH_M, params.bus.bar_height_m / 2.0, BUS_HALF_DEPTH_M]
-    rec.log("world/bus/box", rr.Boxes3D(half_sizes=[half], colors=[COLOURS["bus"]]), static=True)
+    rec.log("world/bus/box", rr.Boxes3D(half_sizes=[half], colors=[rgb(SCENE["bus"])]), static=True)
     sites = site_paths(params, traj, frames)
     springs = spacecraft_springs(params)
     strips = np.stack([np.stack([sites[s.end_a], sites[s.end_b]], axis=1) for s in springs], axis=1)  # (F, S, 2, 3)
@@ -206,20 +223,24 @@ def _scene(
     )
     node_keys = [k for k in sites if k[1] > 0 and k[3] == "upper"]
     links = np.stack([np.stack([sites[k], sites[(*k[:3], "lower")]], axis=1) for k in node_keys], axis=1)
-    rec.log("world/dumbbells", rr.LineStrips3D.from_fields(radii=LINK_RADIUS_M, colors=[COLOURS["node"]]), static=True)
+    rec.log(
+        "world/dumbbells", rr.LineStrips3D.from_fields(radii=LINK_RADIUS_M, colors=[rgb(SCENE["node"])]), static=True
+    )
     rec.send_columns(
         "world/dumbbells",
         indexes=times,
         columns=rr.LineStrips3D.columns(strips=links.reshape(-1, 2, 3)).partition([len(node_keys)] * n_frames),
     )
     points = links.reshape(n_frames, -1, 3)
-    rec.log("world/nodes", rr.Points3D.from_fields(radii=POINT_MASS_RADIUS_M, colors=[COLOURS["node"]]), static=True)
+    rec.log("world/nodes", rr.Points3D.from_fields(radii=POINT_MASS_RADIUS_M, colors=[rgb(SCENE["node"])]), static=True)
     rec.send_columns(
         "world/nodes",
         indexes=times,
         columns=rr.Points3D.columns(positions=points.reshape(-1, 3)).partition([points.shape[1]] * n_frames),
     )
-    rec.log("world/target", rr.Points3D.from_fields(radii=POINT_MASS_RADIUS_M, colors=[COLOURS["target"]]), static=True)
+    rec.log(
+        "world/target", rr.Points3D.from_fields(radii=POINT_MASS_RADIUS_M, colors=[rgb(SCENE["target"])]), static=True
+    )
     rec.send_columns(
         "world/target",
         indexes=times,
@@ -230,7 +251,7 @@ def _scene(
     for name, part in (("force", slice(0, 3)), ("torque", slice(3, 6))):
         peak = float(np.linalg.norm(traj.command[:, part], axis=1).max(initial=0.0)) or 1.0
         scales[f"{name}_arrow_m_per_unit"] = ARROW_PEAK_LENGTH_M / peak
-        rec.log(f"world/{name}", rr.Arrows3D.from_fields(radii=ARROW_RADIUS_M, colors=[COLOURS[name]]), static=True)
+        rec.log(f"world/{name}", rr.Arrows3D.from_fields(radii=ARROW_RADIUS_M, colors=[rgb(SCENE[name])]), static=True)
         rec.send_columns(
             f"world/{name}",
             indexes=times,
@@ -238,9 +259,13 @@ def _scene(
                 origins=bus[frames, :3], vectors=command[:, part] * scales[f"{name}_arrow_m_per_unit"]
             ).partition([1] * n_frames),
         )
-    rec.log("world/paths/bus", rr.LineStrips3D([bus[:, :3]], radii=PATH_RADIUS_M), static=True)
+    rec.log("world/paths/bus", rr.LineStrips3D([bus[:, :3]], radii=PATH_RADIUS_M, colors=[rgb("bus")]), static=True)
     for tip in traj.meta["tips"]:
-        rec.log(f"world/paths/{tip}", rr.LineStrips3D([traj.truth[tip]], radii=PATH_RADIUS_M), static=True)
+        rec.log(
+            f"world/paths/{tip}",
+            rr.LineStrips3D([traj.truth[tip]], radii=PATH_RADIUS_M, colors=[rgb(tip)]),
+            static=True,
+        )
     return scales
 
 
@@ -252,7 +277,7 @@ def _plots(rec: rr.RecordingStream, traj: Trajectory, series: np.ndarray) -> Non
     bus = traj.truth["bus_qpos"]
     for i, a in enumerate("xyz"):
         base = f"plots/displacement/{a}"
-        _scalars(rec, f"{base}/bus", ts, bus[series, i] - bus[0, i], a, "bus")
+        _scalars(rec, f"{base}/bus", ts, bus[series, i] - bus[0, i], "bus", "bus")
         _scalars(rec, f"{base}/reference", ts, traj.reference[series, i], "reference", "reference")
         for tip in tips:
             p = traj.truth[tip][:, i]
@@ -264,7 +289,7 @@ def _plots(rec: rr.RecordingStream, traj: Trajectory, series: np.ndarray) -> Non
         _scalars(rec, f"plots/attitude/r{a}/bus", ts, traj.position[series, 3 + i], a, f"r{a}")
         _scalars(rec, f"plots/attitude/r{a}/reference", ts, traj.reference[series, 3 + i], "reference", f"r{a} ref")
     error = attitude_error_world(quat_exp(traj.reference[series, 3:]), bus[series, 3:7])
-    _scalars(rec, "plots/attitude/error_angle", ts, np.linalg.norm(error, axis=1), "torque", "error angle")
+    _scalars(rec, "plots/attitude/error_angle", ts, np.linalg.norm(error, axis=1), "theta", "error angle")
     for tip in tips:
         _scalars(rec, f"plots/deflection/{tip}", ts, tip_deflection(traj, tip)[series], tip, tip.replace("_", " "))
     if traj.waves is not None:
@@ -272,7 +297,7 @@ def _plots(rec: rr.RecordingStream, traj: Trajectory, series: np.ndarray) -> Non
             for j, leaf in enumerate(("a", "b")):
                 _scalars(rec, f"plots/waves/{loop}/{leaf}", tc, traj.waves[commands, j, i], leaf, f"{leaf} {loop}")
             half = 0.5 * traj.reference[series, i]
-            _scalars(rec, f"plots/waves/{loop}/half_reference", ts, half, "reference", f"r/2 {loop}")
+            _scalars(rec, f"plots/waves/{loop}/half_reference", ts, half, "half_reference", f"r/2 {loop}")
     _scalars(rec, "plots/energy", ts, traj.truth["energy_j"][series], "energy", "energy")
 
 
@@ -306,11 +331,12 @@ def write_recording3d(
     series = _rows(n, int(every))
     stride = int(every) * max(1, round(1.0 / (fps * traj.period_s * int(every))))
     frames = _rows(n, stride)
+    window_end_s = manoeuvre_window(traj).end_s
 
     def write(tmp: Path) -> None:
         rec = rr.RecordingStream(APP_ID)
         try:
-            rec.save(tmp, default_blueprint=blueprint3d())
+            rec.save(tmp, default_blueprint=blueprint3d(window_end_s))
             rec.send_recording_name(str(traj.meta.get("scenario", "run")))
             scales = _scene(rec, traj, params, frames)
             _plots(rec, traj, series)
