@@ -66,7 +66,7 @@ from wbc_mujoco.analysis.verdict import stability_word
 from wbc_mujoco.config.compare import Compare
 from wbc_mujoco.controllers.time_optimal import rest_to_rest_time_s
 from wbc_mujoco.sim.batch import run_batch
-from wbc_mujoco.sim.run import simulate
+from wbc_mujoco.sim.run import run_scenario
 from wbc_mujoco.sim.trajectory import Trajectory
 from wbc_mujoco.sinks.compare_figure import figure_data
 from wbc_mujoco.studies.pool import default_executor, single_threaded_blas, stop_now
@@ -168,17 +168,7 @@ def run_nominal(compare: Compare, name: str, engine: str = "python") -> dict[str
     the closed loop's (``sim.loop.run_loop``)."""
     scenario = compare.scenario(name)
     controller = scenario.make_controller()
-    traj = simulate(
-        scenario.plant_kind,
-        scenario.plant,
-        controller,
-        scenario.reference,
-        scenario.horizon_s,
-        scenario.simulation,
-        meta={"scenario": scenario.id},
-        engine=engine,
-        disturbances=scenario.disturbances,
-    )
+    traj = run_scenario(scenario, allow_divergence=True, engine=engine, controller=controller)
     stability = analyse(scenario, verdict=False, controller=controller)
     margins = scenario_margins(scenario, controller, modes=False)
     rejected = rejection(scenario, traj) or {}
@@ -203,19 +193,7 @@ def run_robustness(compare: Compare, name: str, runs: Sequence[int], engine: str
     if kind.batches:
         trajectories = run_batch(variants, controller=controller, engine=engine)
     else:
-        trajectories = [
-            simulate(
-                kind,
-                v.plant,
-                controller,
-                v.reference,
-                v.horizon_s,
-                v.simulation,
-                engine=engine,
-                disturbances=v.disturbances,
-            )
-            for v in variants
-        ]
+        trajectories = [run_scenario(v, allow_divergence=True, engine=engine, controller=controller) for v in variants]
     out = []
     for run, variant, traj in zip(runs, variants, trajectories, strict=True):
         stability = analyse(variant, verdict=False, controller=controller)

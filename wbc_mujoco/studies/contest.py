@@ -45,7 +45,7 @@ from wbc_mujoco.analysis import tune as tn
 from wbc_mujoco.analysis.margins import LoopMargins, scenario_margins
 from wbc_mujoco.config.compare import Compare
 from wbc_mujoco.config.scenario import Scenario
-from wbc_mujoco.sim.run import simulate
+from wbc_mujoco.sim.run import run_scenario
 from wbc_mujoco.studies.compare import CompareOutcome, compare_json, run_compare
 from wbc_mujoco.studies.pool import default_executor, single_threaded_blas, stop_now
 
@@ -93,17 +93,7 @@ def _extreme(values: list[float | None], pick: Callable[..., float]) -> float | 
 
 def _fly(scenario: Scenario, engine: str) -> dict[str, Any]:
     """One run at the limits: its settling time and the peak delivered force and torque."""
-    controller = scenario.make_controller()
-    traj = simulate(
-        scenario.plant_kind,
-        scenario.plant,
-        controller,
-        scenario.reference,
-        scenario.horizon_s,
-        scenario.simulation,
-        engine=engine,
-        disturbances=scenario.disturbances,
-    )
+    traj = run_scenario(scenario, allow_divergence=True, engine=engine)
     kind = scenario.plant_kind
     linear = [i for i, axis in enumerate(kind.axes) if axis not in kind.angular_axes]
     angular = [i for i, axis in enumerate(kind.axes) if axis in kind.angular_axes]

@@ -167,37 +167,51 @@ def controller_part(controller: object, layout: ObsLayout) -> tuple[Part, np.nda
 
 
 @njit(nogil=True, cache=True)
-def _force_wbc(t, obs, n, f, i, s, r, u, waves):  # type: ignore[no-untyped-def]
-    # s: int_fc [0, n), int_f0 [n, 2n), f0_prev [2n, 3n), t_prev 3n, called 3n + 1
-    bus_axis, thrust_moment = i[0], i[1]
+def _integrate_loads(t, s, n, load, f0):  # type: ignore[no-untyped-def]
+    """The force WBC's integrals (Eq. 14), its state s: int f_c [0, n), int f_0 [n, 2n), f_0
+    previous [2n, 3n), t previous 3n, called 3n + 1; int f_c dt sums the applied load of
+    each past period (zero-order hold), int f_0 dt is trapezoidal, both zero at the first call."""
     dt = t - s[3 * n]
     called = s[3 * n + 1] != 0.0
     for q in range(n):
-        f0 = obs[2 * n + q]
-        if bus_axis and q == n - 1:
-            f0 = obs[3 * n]  # M0 about the bus centre
         if called:
-            load = obs[n + q]
-            if thrust_moment and q == 2:
-                arm0 = obs[0] - obs[3 * n + 1]
-                arm1 = obs[1] - obs[3 * n + 2]
-                load = load + (arm0 * obs[n + 1] - arm1 * obs[n])
-            s[q] += load * dt
-            s[n + q] += 0.5 * dt * (f0 + s[2 * n + q])
+            s[q] += load[q] * dt
+            s[n + q] += 0.5 * dt * (f0[q] + s[2 * n + q])
         else:
             s[q] = 0.0
             s[n + q] = 0.0
-        s[2 * n + q] = f0
+        s[2 * n + q] = f0[q]
     s[3 * n] = t
     s[3 * n + 1] = 1.0
+
+
+@njit(nogil=True, cache=True)
+def _wave_command(n, q0, r, f, s, u, waves):  # type: ignore[no-untyped-def]
+    """b = (q0 - int f_c / Zc + int f_0 / Z0) / 2, c = r / 2 + b, u = k0 (c - q0) (Eqs. 12-14);
+    f = k0, 1/Zc, 1/Z0 (n each); waves = a, b, c."""
     for q in range(n):
-        q0 = obs[q]
-        b = 0.5 * (q0 - s[q] * f[n + q] + s[n + q] * f[2 * n + q])
+        b = 0.5 * (q0[q] - s[q] * f[n + q] + s[n + q] * f[2 * n + q])
         c = 0.5 * r[q] + b
-        waves[q] = q0 - b
+        waves[q] = q0[q] - b
         waves[n + q] = b
         waves[2 * n + q] = c
-        u[q] = f[q] * (c - q0)
+        u[q] = f[q] * (c - q0[q])
+
+
+@njit(nogil=True, cache=True)
+def _force_wbc(t, obs, n, f, i, s, r, u, waves):  # type: ignore[no-untyped-def]
+    """``ForceWbc.__call__`` on the planar or chain layout."""
+    bus_axis, thrust_moment = i[0], i[1]
+    load, f0 = np.empty(n), np.empty(n)
+    for q in range(n):
+        f0[q] = obs[3 * n] if bus_axis and q == n - 1 else obs[2 * n + q]  # M0 about the bus centre
+        load[q] = obs[n + q]
+        if thrust_moment and q == 2:
+            arm0 = obs[0] - obs[3 * n + 1]
+            arm1 = obs[1] - obs[3 * n + 2]
+            load[q] = load[q] + (arm0 * obs[n + 1] - arm1 * obs[n])
+    _integrate_loads(t, s, n, load, f0)
+    _wave_command(n, obs[:n], r, f, s, u, waves)
 
 
 @njit(nogil=True, cache=True)
@@ -205,40 +219,18 @@ def _force_wbc6(t, obs, f, i, s, r, u, waves):  # type: ignore[no-untyped-def]
     """``ForceWbc6.__call__``; obs is the six-DOF layout (moment about the bus centre at
     18:21, the attitude quaternion at 24:28), s as in ``_force_wbc`` with n = 6."""
     n = 6
-    dt = t - s[3 * n]
-    called = s[3 * n + 1] != 0.0
+    f0 = np.empty(n)
     for q in range(n):
-        f0 = obs[2 * n + q]
-        if i[0] and q >= 3:
-            f0 = obs[18 + q - 3]  # M0 about the bus centre
-        if called:
-            s[q] += obs[n + q] * dt
-            s[n + q] += 0.5 * dt * (f0 + s[2 * n + q])
-        else:
-            s[q] = 0.0
-            s[n + q] = 0.0
-        s[2 * n + q] = f0
-    s[3 * n] = t
-    s[3 * n + 1] = 1.0
+        f0[q] = obs[18 + q - 3] if i[0] and q >= 3 else obs[2 * n + q]  # M0 about the bus centre
+    _integrate_loads(t, s, n, obs[n : 2 * n], f0)
     # the attitude in the chart of the reference: r + log(q q_ref*) (so3.attitude_error_world)
     rw, rx, ry, rz = quat_exp(r[3], r[4], r[5])
     ew, ex, ey, ez = quat_mul_conj(obs[24], obs[25], obs[26], obs[27], rw, rx, ry, rz)
     e0, e1, e2 = quat_log(ew, ex, ey, ez)
-    for q in range(n):
-        if q < 3:
-            q0 = obs[q]
-        elif q == 3:
-            q0 = r[3] + e0
-        elif q == 4:
-            q0 = r[4] + e1
-        else:
-            q0 = r[5] + e2
-        b = 0.5 * (q0 - s[q] * f[n + q] + s[n + q] * f[2 * n + q])
-        c = 0.5 * r[q] + b
-        waves[q] = q0 - b
-        waves[n + q] = b
-        waves[2 * n + q] = c
-        u[q] = f[q] * (c - q0)
+    q0 = np.empty(n)
+    q0[0], q0[1], q0[2] = obs[0], obs[1], obs[2]
+    q0[3], q0[4], q0[5] = r[3] + e0, r[4] + e1, r[5] + e2
+    _wave_command(n, q0, r, f, s, u, waves)
 
 
 @njit(nogil=True, cache=True)
