@@ -84,7 +84,8 @@ class EnergyBalance:
     def excess(self, k: int, command: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(B,) energy created beyond the actuators' work by sample k, and the (B,) bound."""
         if k > self.done:
-            dw = np.einsum("kbi,kbi->kb", command[self.done : k], np.diff(self.lengths[self.done : k + 1], axis=0))
+            lengths = self.lengths[self.done : k + 1]
+            dw = np.einsum("kbi,kbi->kb", command[self.done : k], lengths[1:] - lengths[:-1])  # np.diff's own operation
             self.work += dw.sum(axis=0)
             self.work_abs += np.abs(dw).sum(axis=0)
             self.done = k
@@ -153,6 +154,7 @@ class HealthMonitor:
         self.names = coordinate_names
         nsim = plant.nsim
         self.diverged_index = np.full(nsim, -1)
+        self._clear = np.zeros(nsim, dtype=bool)
         self.reasons = [""] * nsim
         self.quantities = [""] * nsim
         self.balance = EnergyBalance(plant, n_periods + 1) if energy else None
@@ -177,7 +179,9 @@ class HealthMonitor:
         healthy = np.abs(obs.position).max() < self.limit and math.isfinite(obs.interface.sum())
         if healthy and not checked:
             return
-        nonfinite, out_of_range = _divergence(obs, self.limit)
+        # healthy: no reading is non-finite or out of range in any simulation (the fast
+        # path's test is over all of them), only the warnings and the energy can say more
+        nonfinite, out_of_range = (self._clear, self._clear) if healthy else _divergence(obs, self.limit)
         fatal = self.plant.warning_counts()[:, _FATAL_WARNINGS] > 0 if checked else None
         excess = self.balance.excess(k, self.held) if self.balance is not None and checked else None
         bad = nonfinite | out_of_range
@@ -185,6 +189,8 @@ class HealthMonitor:
             bad |= fatal.any(axis=1)
         if excess is not None:
             bad |= excess[0] > excess[1]
+        if not bad.any():
+            return
         for i in np.flatnonzero(bad & (self.diverged_index < 0)):
             self.diverged_index[i] = k
             self.quantities[i], self.reasons[i] = _diagnose(
