@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 from conftest import SCENARIOS, png_size, quick_fig09
 
+from wbc_mujoco.analysis import cache
 from wbc_mujoco.analysis.pointing import SUMMARY_KEYS
 from wbc_mujoco.analysis.settling import SETTLING_FRACTION
 from wbc_mujoco.analysis.stability import analyse
@@ -176,7 +177,9 @@ def test_robustness_flies_the_nominal_design(chain_compare: Compare, chain_outco
 def test_the_planar_batch_is_the_single_runs(tmp_path: Path) -> None:
     """Two dispersed satellites in one Batch, under the nominal notched PD: the rows a single
     run of each gives. The physics is bitwise the single path; the filter's (B, n) products
-    may round differently in a batch (BLAS), so 1e-9 relative."""
+    may round differently in a batch (BLAS), so 1e-9 relative. Each run's growth rate is its
+    variant's own analysis, the model compiled afresh (no cache): bitwise, since the batch's
+    model holding a variant's fields equals that variant's compile in every field."""
     base = quick_fig09(tmp_path)
     path = tmp_path / "c.toml"
     path.write_text(
@@ -191,7 +194,10 @@ def test_the_planar_batch_is_the_single_runs(tmp_path: Path) -> None:
     for run, row in zip((0, 1), rows, strict=True):
         v = spec.variant("pd", run)
         traj = simulate(v.plant_kind, v.plant, nominal, v.reference, v.horizon_s, v.simulation)
-        single = compare_metrics(v.plant_kind, traj, analyse(v, verdict=False, controller=nominal))
+        with cache.disabled():
+            own = analyse(v, verdict=False, controller=nominal)
+        assert own is not None and row["growth_per_s"] == own.max_growth_rate_per_s
+        single = compare_metrics(v.plant_kind, traj, own)
         assert row["stable"] == single["stable"]
         for key in ("settling_time_s", "residual_m"):
             assert (row[key] is None) == (single[key] is None)

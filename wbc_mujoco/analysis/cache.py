@@ -1,12 +1,8 @@
 """What the analyses of one process compute again and again, kept (bounded, least recently used).
 
-* **Compiled models.** Building a model's MJCF (dm_control) costs more than linearising it
-  (0.12 s of Fig. 9's 0.16 s). The MJCF of a kind depends on its parameters only
-  (``PlantKind.build(params)``); the simulation settings enter through
-  ``plants.mjcf.configure`` (step, integrator) after compiling, for every kind. So one
-  compiled model per (kind, parameters) serves every analysis of that plant: each gets a
-  copy (``mj_copyModel``) configured with its own settings (the verdict's half-step loop
-  among them).
+* **Compiled models** (``plants/model_cache.py``, shared with the runs): one compiled model
+  per (kind, parameters) serves every run and analysis of that plant, each a copy
+  configured with its own settings (the verdict's half-step loop among them).
 * **Linearisations.** A plant linearised at a target depends on the kind, its parameters,
   the simulation settings, the target, the FD step and whether the full state is measured,
   never on the controller's gains: ``tune`` bisecting a gain, ``compare`` and the verdict's
@@ -19,71 +15,25 @@ Both caches hold results of pure functions of their keys, so they never change a
 
 from __future__ import annotations
 
-import copy
-from collections import OrderedDict
 from collections.abc import Callable, Hashable, Iterator
 from contextlib import contextmanager
 from typing import Any, Final
 
-import mujoco
 import numpy as np
 
-from wbc_mujoco.config.simulation import SimulationParams
-from wbc_mujoco.plants.mjcf import configure
+from wbc_mujoco.plants.model_cache import MODELS, Lru, compiled, hashable, models
 
 __all__ = ["LINEARISATIONS", "MODELS", "clear", "compiled", "disabled", "linearisation"]
 
-MODELS: Final = 8  # compiled models kept (a sweep's variants give their own)
 LINEARISATIONS: Final = 64  # linearised plants kept (tune: one; a verdict: four)
 
-
-class _Lru:
-    def __init__(self, size: int) -> None:
-        self.size = size
-        self.items: OrderedDict[Hashable, Any] = OrderedDict()
-        self.hits = self.misses = 0
-        self.off = False
-
-    def get(self, key: Hashable, make: Callable[[], Any]) -> Any:
-        if self.off:
-            return make()
-        if key in self.items:
-            self.items.move_to_end(key)
-            self.hits += 1
-            return self.items[key]
-        self.misses += 1
-        value = make()
-        self.items[key] = value
-        if len(self.items) > self.size:
-            self.items.popitem(last=False)
-        return value
-
-
-_models = _Lru(MODELS)
-_linearisations = _Lru(LINEARISATIONS)
-
-
-def _hashable(key: Hashable) -> bool:
-    try:
-        hash(key)
-    except TypeError:
-        return False
-    return True
-
-
-def compiled(kind: Any, params: Any, sim: SimulationParams) -> mujoco.MjModel:
-    """A model of this plant (``kind.compile(params, sim)``) configured with sim: a copy of
-    the one kept, which the caller may change."""
-    key = (type(kind).__qualname__, params)
-    if not _hashable(key):
-        return kind.compile(params, sim)
-    master = _models.get(key, lambda: kind.compile(params, sim))
-    return configure(copy.copy(master), sim)
+_models = models  # the compiled models, kept with the runs' (plants/model_cache.py)
+_linearisations = Lru(LINEARISATIONS)
 
 
 def linearisation(key: Hashable, make: Callable[[], tuple[Any, ...]]) -> tuple[Any, ...]:
     """The linearisation kept under key, or make()'s (its arrays made read-only)."""
-    if not _hashable(key):
+    if not hashable(key):
         return make()
 
     def kept() -> tuple[Any, ...]:

@@ -29,6 +29,7 @@ from typing import Any, Final
 
 import numpy as np
 
+from wbc_mujoco.analysis import cache
 from wbc_mujoco.analysis.linearise import FD_STEP
 from wbc_mujoco.analysis.modes import Mode, modes_of
 from wbc_mujoco.analysis.participation import Participation, mass_at_target, participation
@@ -109,7 +110,7 @@ def predicted_settling_s(mode: Mode | None) -> float:
 
 def structurally_damped(scenario: Scenario) -> bool:
     """The compiled model has damping of its own: on a joint or on a spring (tendon)."""
-    model = scenario.plant_kind.compile(scenario.plant, scenario.simulation)
+    model = cache.compiled(scenario.plant_kind, scenario.plant, scenario.simulation)
     return bool(np.any(model.dof_damping > 0) or np.any(model.tendon_damping > 0))
 
 

@@ -32,6 +32,7 @@ import numpy as np
 from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.controllers.base import Controller
 from wbc_mujoco.errors import ParameterError
+from wbc_mujoco.plants.model_cache import compiled as compiled_model
 from wbc_mujoco.sensing.oracle import is_oracle
 from wbc_mujoco.sim.loop import LoopRecord, Progress, check_engine, run_loop
 from wbc_mujoco.sim.plant import BatchPlant, SinglePlant
@@ -122,7 +123,7 @@ def batch_session(
     base = scenarios[0]
     kind = base.plant_kind
     sim = base.simulation
-    model = kind.compile(base.plant, sim)
+    model = compiled_model(kind, base.plant, sim)
     plant = BatchPlant(model, len(scenarios), nthread)
     set_variant_models(plant.batch, model, [kind.batch_model_fields(model, s.plant) for s in scenarios])
     fields = {name: _field(plant.batch, model, name) for name in ("tendon_stiffness", "tendon_damping")}
@@ -180,7 +181,7 @@ def run_batch(
     meta = run_meta(kind, sim, kind.meta(base.plant, recorded))
     note = ""
     if check_engine(engine) == "compiled":
-        model = kind.compile(base.plant, sim)
+        model = compiled_model(kind, base.plant, sim)
         outcome = _run_compiled(scenarios, model, recorded, max(nthread, 1), progress, controller)
         if not isinstance(outcome, str):
             return [_trajectory(record, tap, 0, s, meta) for s, (record, tap) in zip(scenarios, outcome, strict=True)]

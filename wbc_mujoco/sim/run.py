@@ -13,6 +13,7 @@ from wbc_mujoco.config.simulation import SimulationParams, n_periods
 from wbc_mujoco.controllers.base import Controller
 from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.plants.base import PlantKind
+from wbc_mujoco.plants.model_cache import compiled as compiled_model
 from wbc_mujoco.references import Reference
 from wbc_mujoco.sensing.oracle import is_oracle
 from wbc_mujoco.sim.loop import Progress, run_loop
@@ -109,7 +110,7 @@ def simulate(
     loop calls instead (pacing to the wall clock, a live stream); it must not change commands.
     """
     sim = sim or SimulationParams()
-    model = kind.compile(params, sim)
+    model = compiled_model(kind, params, sim)
     plant = SinglePlant(model)
     session = make_session(
         kind, params, model, plant, horizon_s, sim, oracle=is_oracle(controller), disturbances=disturbances

@@ -62,6 +62,7 @@ from wbc_mujoco.analysis.margins import scenario_margins, worst
 from wbc_mujoco.analysis.pointing import pointing_summary, run_pointing
 from wbc_mujoco.analysis.rejection import rejection
 from wbc_mujoco.analysis.stability import StabilityResult, analyse
+from wbc_mujoco.analysis.variants import variant_analyses
 from wbc_mujoco.analysis.verdict import stability_word
 from wbc_mujoco.config.compare import Compare
 from wbc_mujoco.controllers.time_optimal import rest_to_rest_time_s
@@ -192,11 +193,12 @@ def run_robustness(compare: Compare, name: str, runs: Sequence[int], engine: str
     kind = compare.base.plant_kind
     if kind.batches:
         trajectories = run_batch(variants, controller=controller, engine=engine)
+        stabilities = variant_analyses(variants, controller)
     else:
         trajectories = [run_scenario(v, allow_divergence=True, engine=engine, controller=controller) for v in variants]
+        stabilities = [analyse(v, verdict=False, controller=controller) for v in variants]
     out = []
-    for run, variant, traj in zip(runs, variants, trajectories, strict=True):
-        stability = analyse(variant, verdict=False, controller=controller)
+    for run, variant, traj, stability in zip(runs, variants, trajectories, stabilities, strict=True):
         row = compare_metrics(kind, traj, stability, variant.reference.end_s)
         growth = None if stability is None else stability.max_growth_rate_per_s
         out.append(

@@ -31,13 +31,14 @@ from typing import Any, Final
 
 from wbc_mujoco.analysis.gain_check import check_derived, derived_gains
 from wbc_mujoco.analysis.pointing import SUMMARY_KEYS, pointing_summary, run_pointing
-from wbc_mujoco.analysis.stability import StabilityResult, analyse
+from wbc_mujoco.analysis.stability import StabilityResult
+from wbc_mujoco.analysis.variants import variant_analyses
 from wbc_mujoco.config.parameters import apply_parameters
 from wbc_mujoco.config.scenario import Scenario
 from wbc_mujoco.config.sweep import Sweep
 from wbc_mujoco.errors import ParameterError, ScenarioError
 from wbc_mujoco.io import write_json
-from wbc_mujoco.sim.batch import batch_key, run_batch, variant_model
+from wbc_mujoco.sim.batch import batch_key, run_batch
 from wbc_mujoco.sim.loop import check_engine
 from wbc_mujoco.sim.trajectory import Trajectory
 from wbc_mujoco.studies.pool import default_executor, single_threaded_blas, stop_now
@@ -135,24 +136,6 @@ def _row(
     return row
 
 
-def _analyses(scenarios: list[Scenario]) -> list[StabilityResult | None]:
-    """Each variant's eigen-analysis (variants of one batch), from the batch's compiled
-    model: equal to ``analyse(variant)``, without compiling a model per variant; variants
-    with the same model fields (and target) share one linearisation."""
-    base = scenarios[0]
-    kind = base.plant_kind
-    model = kind.compile(base.plant, base.simulation)
-    shared: dict[Any, Any] = {}
-    out = []
-    for s in scenarios:
-        fields = kind.batch_model_fields(model, s.plant)
-        hardware = repr((getattr(s.plant, "actuators", None), getattr(s.plant, "sensors", None)))
-        key = (tuple((k, v.tobytes()) for k, v in sorted(fields.items())), s.reference.final.tobytes(), hardware)
-        variant = None if key in shared else variant_model(model, fields)
-        out.append(analyse(s, verdict=False, model=variant, shared=shared, key=key))
-    return out
-
-
 def run_chunk_timed(
     sweep: Sweep, runs: Sequence[int], nthread: int = 1, engine: str = "python"
 ) -> tuple[list[dict[str, Any]], dict[str, float]]:
@@ -185,7 +168,7 @@ def run_chunk_timed(
         stabilities: list[StabilityResult | None] = [None] * len(variants)
         if sweep.analysis:
             start = time.perf_counter()
-            stabilities = _analyses(variants)
+            stabilities = variant_analyses(variants)
             timings["analysis_s"] += time.perf_counter() - start
         start = time.perf_counter()
         for run, traj, stability in zip(members, trajectories, stabilities, strict=True):

@@ -80,13 +80,14 @@ def scenario_refusal(scenario: Scenario) -> str | None:
     reason = unavailable()
     if reason is not None:
         return reason
+    from wbc_mujoco.plants.model_cache import compiled as compiled_model
     from wbc_mujoco.sensing.oracle import is_oracle
     from wbc_mujoco.sim.plant import SinglePlant
     from wbc_mujoco.sim.run import make_session
     from wbc_mujoco.sim.taps import tapped
 
     kind = scenario.plant_kind
-    model = kind.compile(scenario.plant, scenario.simulation)
+    model = compiled_model(kind, scenario.plant, scenario.simulation)
     plant = SinglePlant(model)
     controller = scenario.make_controller()
     session = make_session(
