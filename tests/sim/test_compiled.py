@@ -64,7 +64,8 @@ SIX_DOF_WHEELS = "slew_3axis_3d_wheels.toml"  # its reader adds the wheels' torq
 
 
 MOUNTED = "hinged_panels_slew.toml"  # its reader adds the mounts' load cells
-READERS = ["fig09_xy_translation.toml", CHAIN, "fig01_ideal_actuator.toml", SIX_DOF, SIX_DOF_WHEELS, MOUNTED]
+MOUNTED6 = "modal_array_slew_3d.toml"  # the six-DOF reader with the mounts' load cells
+READERS = ["fig09_xy_translation.toml", CHAIN, "fig01_ideal_actuator.toml", SIX_DOF, SIX_DOF_WHEELS, MOUNTED, MOUNTED6]
 
 
 @pytest.mark.parametrize("name", READERS)

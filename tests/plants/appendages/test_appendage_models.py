@@ -9,6 +9,7 @@ import math
 import mujoco
 import numpy as np
 import pytest
+from appendage_reference import clamped_plate_hz, hub_and_plate_hz
 
 from wbc_mujoco.analysis.structure_modes import structure_modes
 from wbc_mujoco.plants.appendages.beam import BEAM_DEFAULT_SEGMENTS, BeamParams, add_beam
@@ -79,8 +80,7 @@ def test_a_clamped_hinged_panel_swings_at_sqrt_k_over_i_hinge() -> None:
     p = HingedPanelsParams("right", panels=1, panel_mass_kg=6.0, panel_length_m=1.5, hinge_stiffness_nm_per_rad=40.0)
     result = structure_modes(_model(lambda r, b, q: add_hinged_panels(r, b, q, 0.3), p), clamped=True)
     (mode,) = result.modes
-    i_hinge = 6.0 * 1.5**2 / 3
-    assert mode.frequency_hz == pytest.approx(math.sqrt(40.0 / i_hinge) / (2 * math.pi), rel=REL)
+    assert mode.frequency_hz == pytest.approx(clamped_plate_hz(6.0, 1.5, 40.0), rel=REL)
     assert mode.shape == "bending in-plane" and mode.panels == ("right",)
 
 
@@ -88,20 +88,10 @@ def test_a_free_hub_plus_panel_matches_the_coupled_linear_model() -> None:
     m, length, k, r = 6.0, 1.5, 40.0, 0.3
     p = HingedPanelsParams("right", panels=1, panel_mass_kg=m, panel_length_m=length, hinge_stiffness_nm_per_rad=k)
     result = structure_modes(_model(lambda rt, b, q: add_hinged_panels(rt, b, q, r), p), clamped=False)
-    # (y, theta, phi): the panel's centre at y + (r + L/2) theta + (L/2) phi, turned theta + phi
-    i_c, a, h = m * length**2 / 12, r + length / 2, length / 2
-    mass = np.array(
-        [
-            [BUS_MASS_KG + m, m * a, m * h],
-            [m * a, BUS_INERTIA_KGM2 + m * a * a + i_c, m * a * h + i_c],
-            [m * h, m * a * h + i_c, m * h * h + i_c],
-        ]
-    )
-    # only phi is sprung: w^2 = k / (the Schur complement of the rigid block on phi)
-    schur = mass[2, 2] - mass[2, :2] @ np.linalg.solve(mass[:2, :2], mass[:2, 2])
     (mode,) = result.modes
     assert len(result.rigid_hz) == 3
-    assert mode.frequency_hz == pytest.approx(math.sqrt(k / schur) / (2 * math.pi), rel=REL)
+    expected = hub_and_plate_hz(BUS_MASS_KG, BUS_INERTIA_KGM2, m, length, k, r)
+    assert mode.frequency_hz == pytest.approx(expected, rel=REL)
 
 
 def test_the_root_load_cell_is_the_wrench_the_bus_puts_on_the_panels() -> None:

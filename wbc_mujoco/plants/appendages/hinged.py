@@ -4,11 +4,15 @@
                        panel_width_m=1.0, hinge_stiffness_nm_per_rad=40.0,
                        hinge_damping_nms_per_rad=0.1)
 
-Each plate is a body on a hinge about z at its inner edge (the first at the bus, at x =
+Each plate is a body on a hinge at its inner edge (the first at the bus, at x =
 +-attach_x_m; the next at the previous plate's outer edge) with MuJoCo's joint ``stiffness``
-and ``damping``: Basilisk's ``hingedRigidBodyStateEffector``, in the plane. A plate is a thin
-uniform rectangle: inertia about its centre m L^2 / 12 in the plane (about z), so a clamped
-single plate swings at sqrt(k / I_hinge), I_hinge = m L^2 / 3. The interface load is a
+and ``damping``: Basilisk's ``hingedRigidBodyStateEffector``. The hinge line runs across the
+plate, along its width: ``hinge_axis`` ``z`` (the default: the planar kind's, the plate
+standing in the x-z plane and swinging in the spacecraft's plane) or ``y`` (the plate lying
+in the x-y plane, flapping out of it: a deployable array on a six-DOF bus, whose panels lie
+in that plane; the six-DOF table's default). A plate is a thin uniform rectangle: inertia
+about its centre m L^2 / 12 about the hinge axis, so a clamped single plate swings at
+sqrt(k / I_hinge), I_hinge = m L^2 / 3, whichever the axis. The interface load is a
 6-axis load cell (``force``/``torque`` sensors) at the root hinge's site: the wrench the bus
 exerts on the first plate, the hinge spring's torque included (MuJoCo reports both the
 constraint force and the joint's passive torque there; tests/plants/appendages checks it
@@ -26,9 +30,18 @@ from wbc_mujoco.errors import Problems
 if TYPE_CHECKING:
     from dm_control import mjcf
 
-__all__ = ["PANEL_THICKNESS_M", "HingedPanelsParams", "add_hinged_panels", "hinge_joint", "panel_body", "root_site"]
+__all__ = [
+    "HINGE_AXES",
+    "PANEL_THICKNESS_M",
+    "HingedPanelsParams",
+    "add_hinged_panels",
+    "hinge_joint",
+    "panel_body",
+    "root_site",
+]
 
 SIDES: Final = ("left", "right")
+HINGE_AXES: Final = {"z": (0, 0, 1), "y": (0, 1, 0)}
 PANEL_THICKNESS_M: Final = 0.02  # drawing only: the inertia is a thin plate's
 RGBA: Final = (0.2, 0.3, 0.7, 1.0)
 
@@ -44,6 +57,7 @@ class HingedPanelsParams:
     panel_width_m: float = 1.0
     hinge_stiffness_nm_per_rad: float = 40.0
     hinge_damping_nms_per_rad: float = 0.0
+    hinge_axis: str = "z"
 
     def __post_init__(self) -> None:
         p = Problems()
@@ -52,19 +66,26 @@ class HingedPanelsParams:
         for name in ("panel_mass_kg", "panel_length_m", "panel_width_m", "hinge_stiffness_nm_per_rad"):
             p.check(check_positive, name, getattr(self, name))
         p.check(check_non_negative, "hinge_damping_nms_per_rad", self.hinge_damping_nms_per_rad)
+        p.check(check_choice, "hinge_axis", self.hinge_axis, tuple(HINGE_AXES))
         p.raise_if_any()
 
     @property
     def inertia_centre_kgm2(self) -> tuple[float, float, float]:
-        """A thin plate's principal inertia about its centre: x along it, y its normal (the plate
-        stands in the x-z plane, its width out of the spacecraft's plane), z the hinge axis."""
+        """A thin plate's principal inertia (x, y, z) about its centre: x along it, its width
+        along the hinge axis (m L^2 / 12 about it), the third axis its normal."""
         m, length, width = self.panel_mass_kg, self.panel_length_m, self.panel_width_m
-        return m * width**2 / 12, m * (length**2 + width**2) / 12, m * length**2 / 12
+        normal = m * (length**2 + width**2) / 12
+        if self.hinge_axis == "y":
+            return m * width**2 / 12, m * length**2 / 12, normal
+        return m * width**2 / 12, normal, m * length**2 / 12
 
     @property
-    def in_plane_inertia_kgm2(self) -> float:
-        """About the hinge axis (z) through the plate's centre: m L^2 / 12 (a thin bar in the plane)."""
-        return self.panel_mass_kg * self.panel_length_m**2 / 12
+    def plate_half_size_m(self) -> tuple[float, float, float]:
+        """The drawn box's half sizes (x, y, z): its width along the hinge axis."""
+        thin, width = PANEL_THICKNESS_M / 2, self.panel_width_m / 2
+        return (
+            (self.panel_length_m / 2, width, thin) if self.hinge_axis == "y" else (self.panel_length_m / 2, thin, width)
+        )
 
 
 def panel_body(side: str, j: int) -> str:
@@ -102,7 +123,7 @@ def add_hinged_panels(
             "joint",
             name=hinge_joint(params.side, j),
             type="hinge",
-            axis=[0, 0, 1],
+            axis=list(HINGE_AXES[params.hinge_axis]),
             stiffness=params.hinge_stiffness_nm_per_rad,
             damping=params.hinge_damping_nms_per_rad,
         )
@@ -111,7 +132,7 @@ def add_hinged_panels(
             "geom",
             name=f"{panel_body(params.side, j)}_geom",
             type="box",
-            size=[length / 2, PANEL_THICKNESS_M / 2, params.panel_width_m / 2],
+            size=list(params.plate_half_size_m),
             pos=[length / 2, 0, 0],
             contype=0,
             conaffinity=0,

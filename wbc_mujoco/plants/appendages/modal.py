@@ -6,9 +6,9 @@
 
 This is the equivalent mechanical model an FEM tool's modal effective masses define: each
 mode is a body of its effective mass on a slide along its direction (of its effective
-inertia on a hinge, for ``rz``), on a spring k = m_eff w^2 with a damper c = 2 zeta m_eff w,
-all at the interface point; what no mode
-carries (the residual mass and inertia) is a rigid body fixed to the bus there. With the bus
+inertia on a hinge, for ``rx``, ``ry``, ``rz``; a planar bus takes ``rz`` only), on a
+spring k = m_eff w^2 with a damper c = 2 zeta m_eff w, all at the interface point; what no
+mode carries (the residual mass and inertia) is a rigid body fixed to the bus there. With the bus
 clamped each spring-mass is a mode of exactly the given frequency and damping, and loads the
 interface with exactly its effective mass along its direction (``wbc-mujoco modes
 --clamped``); free-floating, the modes couple through the bus. Each modal body carries a
@@ -30,8 +30,17 @@ if TYPE_CHECKING:
 
 __all__ = ["DIRECTIONS", "ModalAppendageParams", "ModeData", "add_modal_appendage", "mode_body"]
 
-DIRECTIONS: Final = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0), "rz": (0.0, 0.0, 1.0)}
-ROTATIONS: Final = ("rz",)  # a mode about z: a hinge, its effective_mass_kg an inertia [kg m^2]
+DIRECTIONS: Final = {
+    "x": (1.0, 0.0, 0.0),
+    "y": (0.0, 1.0, 0.0),
+    "z": (0.0, 0.0, 1.0),
+    "rx": (1.0, 0.0, 0.0),
+    "ry": (0.0, 1.0, 0.0),
+    "rz": (0.0, 0.0, 1.0),
+}
+# a mode about an axis: a hinge, its effective_mass_kg an inertia [kg m^2]; rx and ry only on a
+# six-DOF bus (a planar bus turns about z alone: ``structures.parse_structure`` refuses them)
+ROTATIONS: Final = ("rx", "ry", "rz")
 SIDES: Final = ("left", "right")
 MAX_MODES: Final = 50
 
@@ -39,7 +48,7 @@ MAX_MODES: Final = 50
 @dataclass(frozen=True)
 class ModeData:
     """One interface mode: frequency [Hz], damping ratio, effective mass [kg] (an effective
-    inertia [kg m^2] for ``rz``, a rotation about the interface's z axis), direction."""
+    inertia [kg m^2] for ``rx``, ``ry``, ``rz``, a rotation about an interface axis), direction."""
 
     frequency_hz: float
     damping_ratio: float
@@ -112,8 +121,9 @@ def add_modal_appendage(
             stiffness=mode.stiffness_n_per_m,
             damping=mode.damping_ns_per_m,
         )
-        if rotation:  # a token mass on the axis, the effective inertia about it (only z turns)
-            inertia = [mode.effective_mass_kg / 2, mode.effective_mass_kg / 2, mode.effective_mass_kg]  # a disc
+        if rotation:  # a token mass on the axis, the effective inertia about it (a disc normal to it)
+            inertia = [mode.effective_mass_kg / 2] * 3
+            inertia[DIRECTIONS[mode.direction].index(1.0)] = mode.effective_mass_kg
             body.add("inertial", pos=[0, 0, 0], mass=POINT_MASS_INERTIA_KGM2, diaginertia=inertia)
         else:
             body.add("inertial", pos=[0, 0, 0], mass=mode.effective_mass_kg, diaginertia=[POINT_MASS_INERTIA_KGM2] * 3)

@@ -16,8 +16,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
-from wbc_mujoco.plants.appendages.structures import mount_body, mount_sensors
-from wbc_mujoco.plants.mjcf import sensor_slice
+from wbc_mujoco.plants.appendages.mounts import mount_layout, mounted_sides
 from wbc_mujoco.plants.planar import naming as nm
 from wbc_mujoco.plants.planar.sensors import SpacecraftSensors
 from wbc_mujoco.sensing.observation import Observation
@@ -27,7 +26,7 @@ __all__ = ["MountedSensors", "has_mounts"]
 
 def has_mounts(model: mujoco.MjModel) -> bool:
     """Whether a planar model carries an appendage on a mount (a non-lattice model)."""
-    return any(mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, mount_sensors(s)[0]) >= 0 for s in nm.SIDES)
+    return bool(mounted_sides(model, nm.SIDES))
 
 
 class MountedSensors(SpacecraftSensors):
@@ -35,13 +34,11 @@ class MountedSensors(SpacecraftSensors):
 
     def __init__(self, model: mujoco.MjModel) -> None:
         super().__init__(model)
-        sides = [s for s in nm.SIDES if mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, mount_sensors(s)[0]) >= 0]
-        self.mounts = tuple(sides)
-        force = [sensor_slice(model, mount_sensors(s)[0]).start for s in sides]
-        torque = [sensor_slice(model, mount_sensors(s)[1]).start for s in sides]
+        self.mounts = mounted_sides(model, nm.SIDES)
+        force, torque, at = mount_layout(model, self.mounts)
         self._mount_force = np.array([[f, f + 1] for f in force], dtype=int).reshape(-1, 2)
         self._mount_torque = np.array([t + 2 for t in torque], dtype=int)
-        self._mount_at = np.array([model.body(mount_body(s)).pos[:2] for s in sides], dtype=float).reshape(-1, 2)
+        self._mount_at = np.ascontiguousarray(at[:, :2])
 
     def read(self, sensordata: np.ndarray) -> Observation:
         obs = super().read(sensordata)

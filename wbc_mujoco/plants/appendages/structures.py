@@ -54,6 +54,10 @@ __all__ = [
 
 Structure = HingedPanelsParams | BeamParams | ModalAppendageParams
 MODELS: Final = {"hinged": HingedPanelsParams, "beam": BeamParams, "modal": ModalAppendageParams}
+# what a six-DOF bus's table defaults to where it differs from the planar one: a deployable
+# array's hinge line across it, along y, its panels lying in the x-y plane (``hinged.py``)
+SPATIAL_DEFAULTS: Final = {"hinged": {"hinge_axis": "y"}}
+PLANAR_MODAL_DIRECTIONS: Final = ("x", "y", "z", "rz")
 
 
 def mount_body(side: str) -> str:
@@ -69,17 +73,38 @@ def tip_body(side: str) -> str:
     return f"{side}_tip"
 
 
-def parse_structure(raw: dict[str, Any], where: str) -> Structure:
-    """The appendage of a panel table whose ``model`` is not ``lattice`` (problems under where)."""
+def parse_structure(raw: dict[str, Any], where: str, *, spatial: bool = False) -> Structure:
+    """The appendage of a panel table whose ``model`` is not ``lattice`` (problems under where),
+    for a six-DOF bus (``spatial``: its defaults, ``SPATIAL_DEFAULTS``) or a planar one (which
+    refuses what turns out of its plane by name)."""
     model = raw["model"]
     if model not in MODELS:
         allowed = ", ".join(["lattice", *MODELS])
         raise ParameterError(f"{where}.model", model, f"must be one of {allowed}")
     cls = MODELS[model]
-    body = {k: v for k, v in raw.items() if k != "model"}
-    if cls is ModalAppendageParams:
-        return _modal(body, where)
-    return construct(cls, body, where, fields(cls))
+    body = {**(SPATIAL_DEFAULTS.get(model, {}) if spatial else {}), **{k: v for k, v in raw.items() if k != "model"}}
+    out = _modal(body, where) if cls is ModalAppendageParams else construct(cls, body, where, fields(cls))
+    if not spatial:
+        _check_planar(out, where)
+    return out
+
+
+def _check_planar(s: Structure, where: str) -> None:
+    """A planar bus's appendage moves in its plane: hinges about z, modes along x, y, z or about z."""
+    if isinstance(s, HingedPanelsParams) and s.hinge_axis != "z":
+        raise ParameterError(f"{where}.hinge_axis", s.hinge_axis, "must be z on a planar bus (its plane's normal)")
+    if isinstance(s, ModalAppendageParams):
+        bad = [
+            ParameterError(
+                f"{where}.modes[{i}].direction",
+                m.direction,
+                f"must be one of {', '.join(PLANAR_MODAL_DIRECTIONS)} on a planar bus",
+            )
+            for i, m in enumerate(s.modes)
+            if m.direction not in PLANAR_MODAL_DIRECTIONS
+        ]
+        if bad:
+            raise ParameterError.several(bad)
 
 
 def _modal(raw: dict[str, Any], where: str) -> ModalAppendageParams:

@@ -32,7 +32,7 @@ def structure(sc: Spacecraft6Params) -> tuple[Any, ...]:
         fields = {k: v for k, v in dataclasses.asdict(panel).items() if k not in PANEL_MODEL_FIELDS}
         fields["web_y_n_per_m"] = panel.web_y_n_per_m > 0.0
         panels.append(tuple(sorted(fields.items())))
-    return sc.name, tuple(sorted(bus.items())), tuple(panels)
+    return sc.name, tuple(sorted(bus.items())), tuple(panels), sc.structures  # the other models: whole
 
 
 def model_fields(model: mujoco.MjModel, params: Spacecraft6Params) -> dict[str, np.ndarray]:

@@ -21,7 +21,10 @@ ctrlrange repeats the torque limit, with a tachometer (jointvel) and the motor's
 actuatorfrc. The bus body keeps m0 and the tensor I0 less the rotors' (the scenario's
 figures are the whole bus's, its wheels included).
 
-Sensors (all at the bus; nothing measures the panels beyond their root springs):
+Hinged panels, beams and modal data (``params.structures``) sit on mounts fixed to the bus
+at x = +-attach_offset_x_m, each with a 6-axis load cell (``plants/appendages/structures.py``).
+
+Sensors (all at the bus; nothing measures the panels beyond their root springs and mounts):
     bus_pos, bus_quat          framepos / framequat of the bus centre (world frame).
     applied_{actuator}         actuatorfrc of each motor.
     system_com                 subtreecom of the world: an oracle.
@@ -42,6 +45,7 @@ from dm_control import mjcf
 from wbc_mujoco.actuators.thrusters import ThrusterSet, box_thrusters
 from wbc_mujoco.actuators.wheel import WheelParams
 from wbc_mujoco.actuators.wheel_set import rotors_inertia, wheel_axes
+from wbc_mujoco.plants.appendages.structures import add_structure
 from wbc_mujoco.plants.mjcf import (
     BUS_HALF_DEPTH_M,
     BUS_HALF_WIDTH_M,
@@ -204,6 +208,8 @@ def build_spacecraft6(params: Spacecraft6Params) -> mjcf.RootElement:
     springs = spacecraft_springs(params)
     for spring in springs:
         _add_spring(root, spring)
+    for structure in params.structures:  # hinged panels, beams, modal data on their mounts
+        add_structure(root, bus, structure, params.bus.attach_offset_x_m)
     for actuator, gear in zip(nm.ACTUATORS, ACTUATOR_GEARS, strict=True):
         root.actuator.add("motor", name=actuator, site=nm.BUS_CENTRE_SITE, refsite=nm.WORLD_SITE, gear=list(gear))
     thrusters = thruster_set6(params)

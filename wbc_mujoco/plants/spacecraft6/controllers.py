@@ -38,6 +38,7 @@ from wbc_mujoco.controllers.rigid_pd import RigidPdGains
 from wbc_mujoco.controllers.rigid_pd6 import RigidPd6
 from wbc_mujoco.errors import Problems
 from wbc_mujoco.plants import fixed_free
+from wbc_mujoco.plants.appendages.structures import first_mode_rad_s
 from wbc_mujoco.plants.mjcf import compile_model
 from wbc_mujoco.plants.planar.controllers import first_panel_mode_rad_s
 from wbc_mujoco.plants.planar.lattice import mass_properties
@@ -79,14 +80,13 @@ def rigid_mass_properties(plant: Spacecraft6Params) -> tuple[float, tuple[float,
 
 
 def _in_plane_first_mode_rad_s(plant: Spacecraft6Params) -> float:
-    """The lowest in-plane panel mode by the planar rule's fixed-free chain (inf: no panel)."""
-    return min(
-        (
-            fixed_free.first_mode_rad_s(min(a.kx_n_per_m, a.ky_n_per_m, a.kd_n_per_m), a.mass_kg, a.segments)
-            for a in plant.panels
-        ),
-        default=math.inf,
-    )
+    """The lowest in-plane panel mode by the planar rule's fixed-free chain, and the other
+    appendage models' own estimates (``structures.first_mode_rad_s``) (inf: none)."""
+    lattices = [
+        fixed_free.first_mode_rad_s(min(a.kx_n_per_m, a.ky_n_per_m, a.kd_n_per_m), a.mass_kg, a.segments)
+        for a in plant.panels
+    ]
+    return min([*lattices, *(first_mode_rad_s(s) for s in plant.structures)], default=math.inf)
 
 
 def derived_loop_gains(plant: Spacecraft6Params) -> dict[str, float]:

@@ -32,6 +32,7 @@ from wbc_mujoco.config.simulation import SimulationParams
 from wbc_mujoco.controllers.linear import PoseLayout
 from wbc_mujoco.controllers.rigid_pd import RigidBody
 from wbc_mujoco.errors import ParameterError
+from wbc_mujoco.plants.appendages.spatial_sensors import Mounted6Sensors, has_mounts6
 from wbc_mujoco.plants.base import Channel, PlantKind
 from wbc_mujoco.plants.hardware import check_timing, sensor_noise_model
 from wbc_mujoco.plants.mjcf import compile_model, configure
@@ -44,7 +45,7 @@ from wbc_mujoco.plants.spacecraft6.params import Spacecraft6Params
 from wbc_mujoco.plants.spacecraft6.sensors import Spacecraft6Sensors
 from wbc_mujoco.plants.spacecraft6.table import EXTRA_TABLES
 from wbc_mujoco.plants.spacecraft6.targets import target_qpos
-from wbc_mujoco.plants.spacecraft6.truth import node_names, spacecraft6_truth, tip_nodes
+from wbc_mujoco.plants.spacecraft6.truth import point_names, spacecraft6_truth, tip_nodes
 from wbc_mujoco.sensing.noise import SensorNoiseModel
 from wbc_mujoco.sim.trajectory import Trajectory
 
@@ -110,7 +111,8 @@ class Spacecraft6(PlantKind):
         return configure(compile_model(build_spacecraft6(params)), sim)
 
     def reader(self, model: mujoco.MjModel) -> Spacecraft6Sensors:
-        return Spacecraft6Sensors(model)
+        """The root springs' load cells, and the mounts' where an appendage sits on one."""
+        return Mounted6Sensors(model) if has_mounts6(model) else Spacecraft6Sensors(model)
 
     def actuator(self, params: Spacecraft6Params) -> ActuatorModel:
         """The scenario's actuators (``[actuators]``): the ideal motors by default, else
@@ -167,13 +169,13 @@ class Spacecraft6(PlantKind):
     def disturbance_targets(self, params: Spacecraft6Params) -> dict[str, str]:
         """``bus``, each tip (its outer column's top node) and every node by name."""
         tips = {tip: nodes[0] for tip, nodes in tip_nodes(params).items()}
-        return {"bus": nm.BUS_BODY, **tips, **{n: n for n in node_names(params)}}
+        return {"bus": nm.BUS_BODY, **tips, **{n: n for n in point_names(params)}}
 
     def meta(self, params: Spacecraft6Params, masses: list[str] | None = None) -> dict[str, Any]:
         out = {
             "kind": self.name,
             "model": params.name,
-            "node_names": node_names(params) if masses is None else masses,
+            "node_names": point_names(params) if masses is None else masses,
             "tips": tip_nodes(params),
         }
         thrusters = thruster_set6(params)
@@ -232,13 +234,13 @@ class Spacecraft6(PlantKind):
 
     def batch_reader(self, model: mujoco.MjModel, fields: dict[str, np.ndarray]) -> Spacecraft6Sensors:
         """The reader with each simulation's own load-cell calibration (its root springs)."""
-        reader = Spacecraft6Sensors(model)
+        reader = self.reader(model)
         reader.calibrate(fields["tendon_stiffness"], fields["tendon_damping"])
         return reader
 
     def recorded_masses(self, params: Spacecraft6Params, every_mass: bool) -> list[str]:
         """The nodes a batch records: every one, or only the tips' (all the metrics need)."""
-        return node_names(params) if every_mass else [n for nodes in tip_nodes(params).values() for n in nodes]
+        return point_names(params) if every_mass else [n for nodes in tip_nodes(params).values() for n in nodes]
 
 
 KIND: Final = Spacecraft6()

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Final
+from typing import Any, Final
 
 import numpy as np
 
@@ -234,7 +234,10 @@ class Spacecraft6Params:
     Attributes:
         name: model name (the file ``models/{name}.xml``).
         bus: the rigid bus.
-        panels: the panels, at most one per side (stored left first).
+        panels: the lattice panels, at most one per side (stored left first).
+        structures: the other appendage models (hinged panels, beams, modal data:
+            ``plants/appendages/structures.py``, each on a mount with a 6-axis load cell), at
+            most one appendage per side in all.
         actuators: what moves the bus (``[actuators]``; default: ideal world-axis motors):
             saturated motors, body-fixed thrusters (``forces = "thrusters"``; twelve box
             jets by default) and a reaction-wheel set for the torque (``torque =
@@ -245,6 +248,7 @@ class Spacecraft6Params:
     name: str = "table1_6dof"
     bus: Bus6Params = field(default_factory=Bus6Params)
     panels: tuple[Panel6Params, ...] = field(default_factory=_table1_panels)
+    structures: tuple[Any, ...] = ()
     actuators: ActuatorsParams = field(default_factory=ActuatorsParams)
     sensors: SensorsParams = field(default_factory=SensorsParams)
 
@@ -256,7 +260,7 @@ class Spacecraft6Params:
         if not isinstance(self.panels, (tuple, list)) or not all(isinstance(a, Panel6Params) for a in self.panels):
             p.add(ParameterError("panels", self.panels, "must be a sequence of Panel6Params"))
             p.raise_if_any()
-        sides = [a.side for a in self.panels]
+        sides = [a.side for a in self.panels] + [s.side for s in self.structures]
         if len(set(sides)) != len(sides):
             p.add(ParameterError("panels", sides, "at most one panel per side"))
         if not isinstance(self.actuators, ActuatorsParams):

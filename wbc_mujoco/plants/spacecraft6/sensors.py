@@ -122,15 +122,19 @@ class Spacecraft6Sensors(Reader):
         self.stiffness = np.array(tendon_stiffness[:, self._tendon_ids])
         self.damping = np.array(tendon_damping[:, self._tendon_ids])
 
-    def read(self, sensordata: np.ndarray) -> Observation:
-        """Typed observation from a (B, nsensordata) array."""
+    def local_load(self, sensordata: np.ndarray) -> np.ndarray:
+        """(B, 6) f0 and M0 about the bus centre, in bus axes, from the root springs."""
         length = sensordata[:, self._length]
         tension = self.stiffness * (length - self.rest_length) + self.damping * sensordata[:, self._rate]
         far_end = sensordata[:, self._vector]  # (B, n, 3)
         forces = far_end * (-tension / length)[:, :, None]  # on each far end, bus axes
-        # (B, 6): f0, M0 about the bus centre. einsum, not BLAS: each row is then bitwise
-        # the same whatever the batch size (a matmul's blocking depends on it)
-        local = np.einsum("bk,kj->bj", forces.reshape(len(forces), -1), self._resultant)
+        # einsum, not BLAS: each row is then bitwise the same whatever the batch size (a
+        # matmul's blocking depends on it)
+        return np.einsum("bk,kj->bj", forces.reshape(len(forces), -1), self._resultant)
+
+    def read(self, sensordata: np.ndarray) -> Observation:
+        """Typed observation from a (B, nsensordata) array."""
+        local = self.local_load(sensordata)
         quaternion = sensordata[:, self._quat]
         norm = np.linalg.norm(quaternion, axis=1, keepdims=True)
         if (np.abs(norm - 1.0) > QUAT_UNIT_TOLERANCE).any():  # a star tracker's noisy reading
@@ -155,16 +159,24 @@ class Spacecraft6Sensors(Reader):
     def compiled(self) -> tuple[Any, Any]:
         """The compiled form (``sim/compiled/readers._read_spacecraft6``): the reader's own
         lookups and calibration, as it reads with them."""
-        from wbc_mujoco.sim.compiled.parts import SPACECRAFT6_READER, ObsLayout, Part, Refusal, single_calibration
+        from wbc_mujoco.sim.compiled.parts import Refusal
 
         if type(self) is not Spacecraft6Sensors:
             raise Refusal(f"the reader {type(self).__name__} has no compiled form")
+        return self._compiled_with(np.zeros((0, 6), dtype=int), np.zeros((0, 6)))
+
+    def _compiled_with(self, mounts: np.ndarray, mount_resultant: np.ndarray) -> tuple[Any, Any]:
+        """The compiled part, with the mounts' load cells (m, 6) gathers and their (6m, 6)
+        resultant appended (none: the lattice alone)."""
+        from wbc_mujoco.sim.compiled.parts import SPACECRAFT6_READER, ObsLayout, Part, single_calibration
+
         n, nw = len(self.root_springs), len(self._wheel_torque)
         stiffness = single_calibration(self.stiffness, "stiffness")
         damping = single_calibration(self.damping, "damping")
         rest = single_calibration(self.rest_length, "rest length")
         gather = [self._pos, self._quat, self._applied, self._com, self._length, self._rate]
-        gather += [self._vector.reshape(-1), self._wheel_torque]
+        gather += [self._vector.reshape(-1), self._wheel_torque, [len(mounts)], mounts.reshape(-1)]
         f = [[QUAT_UNIT_TOLERANCE], stiffness, damping, rest, self._resultant.reshape(-1), self.wheel_axes.reshape(-1)]
+        f.append(mount_resultant.reshape(-1))
         i = np.concatenate([[n, nw], *(np.asarray(a, dtype=np.int64).reshape(-1) for a in gather)])
         return Part.of(SPACECRAFT6_READER, np.concatenate(f), i), ObsLayout(6, 3, True, nmoment=3, nattitude=4)

@@ -2,7 +2,10 @@
 
     [spacecraft6]            name = "table1_6dof"
     [spacecraft6.bus]        Bus6Params fields (inertia_kgm2: a 3x3 array of arrays)
-    [[spacecraft6.panels]]   Panel6Params fields, one table per panel (side = ...)
+    [[spacecraft6.panels]]   Panel6Params fields, one table per panel (side = ...); or, with
+                             ``model = "hinged" | "beam" | "modal"``, another appendage model
+                             (``plants/appendages/structures.py``, its six-DOF defaults: a
+                             hinged array flaps about y; not swept by name)
     [actuators], [sensors]   as for a planar spacecraft (``plants/hardware_table.py``); the
                              jets of an explicit thruster set are (x, y, z)
 
@@ -19,6 +22,7 @@ from typing import Any, Final
 from wbc_mujoco.config.schema import construct, fields, replace_within, table, unknown_keys
 from wbc_mujoco.errors import ParameterError, Problems
 from wbc_mujoco.plants import hardware_table
+from wbc_mujoco.plants.appendages.structures import parse_structure
 from wbc_mujoco.plants.spacecraft6 import naming as nm
 from wbc_mujoco.plants.spacecraft6.naming import SIDES
 from wbc_mujoco.plants.spacecraft6.params import Bus6Params, Panel6Params, Spacecraft6Params
@@ -56,6 +60,7 @@ def parse_spacecraft6(doc: dict[str, Any], extra: dict[str, Any] | None = None) 
     bus = problems.attempt(lambda: construct(Bus6Params, table(doc, "bus", TABLE), f"{TABLE}.bus", fields(Bus6Params)))
     raw = doc.get("panels")
     panels: list[Panel6Params | None]
+    structures: list[Any] = []
     if raw is None:
         panels = [Panel6Params(side="left"), Panel6Params(side="right")]
     elif not isinstance(raw, list) or not raw or not all(isinstance(a, dict) for a in raw):
@@ -65,11 +70,22 @@ def parse_spacecraft6(doc: dict[str, Any], extra: dict[str, Any] | None = None) 
         panels = [
             problems.attempt(lambda a=a, i=i: construct(Panel6Params, a, _panel_path(a, i), fields(Panel6Params)))
             for i, a in enumerate(raw)
+            if a.get("model", "lattice") == "lattice"
+        ]
+        structures = [
+            problems.attempt(lambda a=a, i=i: parse_structure(a, _panel_path(a, i), spatial=True))
+            for i, a in enumerate(raw)
+            if a.get("model", "lattice") != "lattice"
         ]
     name = doc.get("name", "table1_6dof")
     problems.raise_if_any()
     try:
-        sc = Spacecraft6Params(name=name, bus=bus, panels=tuple(a for a in panels if a is not None))  # type: ignore[arg-type]
+        sc = Spacecraft6Params(
+            name=name,
+            bus=bus,  # type: ignore[arg-type]
+            panels=tuple(a for a in panels if a is not None),
+            structures=tuple(s for s in structures if s is not None),
+        )
     except ParameterError as err:
         raise err.within(TABLE) from None
     try:

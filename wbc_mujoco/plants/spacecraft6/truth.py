@@ -15,22 +15,32 @@ from collections.abc import Callable
 import mujoco
 import numpy as np
 
+from wbc_mujoco.plants.appendages.structures import point_bodies, tip_bodies
 from wbc_mujoco.plants.base import Channel
 from wbc_mujoco.plants.spacecraft6 import naming as nm
 from wbc_mujoco.plants.spacecraft6.params import Spacecraft6Params
 
-__all__ = ["node_names", "spacecraft6_truth", "tip_nodes"]
+__all__ = ["node_names", "point_names", "spacecraft6_truth", "tip_nodes"]
 
 
 def node_names(params: Spacecraft6Params) -> list[str]:
-    """Every node body: side by side, column by column, top row first."""
+    """Every lattice node body (each on its free joint): side by side, column by column, top row first."""
     return [nm.node_body(a.side, j, row) for a in params.panels for j in range(1, a.segments + 1) for row in nm.ROWS]
+
+
+def point_names(params: Spacecraft6Params) -> list[str]:
+    """The bodies recorded as points: the lattice nodes, then each other appendage's tip (or
+    modal bodies: ``structures.point_bodies``)."""
+    return node_names(params) + [name for s in params.structures for name in point_bodies(s)]
 
 
 def tip_nodes(params: Spacecraft6Params) -> dict[str, list[str]]:
     """The nodes of each panel's outermost column; the tip is their mean (both rows, and
-    both layers, since a dumbbell's centre is the mean of its two sites)."""
-    return {f"tip_{a.side}": [nm.node_body(a.side, a.segments, row) for row in nm.ROWS] for a in params.panels}
+    both layers, since a dumbbell's centre is the mean of its two sites); another
+    appendage's tip body (the mean of its modal bodies)."""
+    tips = {f"tip_{a.side}": [nm.node_body(a.side, a.segments, row) for row in nm.ROWS] for a in params.panels}
+    tips.update({f"tip_{s.side}": tip_bodies(s) for s in params.structures})
+    return dict(sorted(tips.items(), key=lambda kv: kv[0] != "tip_left"))
 
 
 def spacecraft6_truth(
@@ -60,11 +70,17 @@ def spacecraft6_truth(
     bus_joint = model.joint(nm.BUS_JOINT)
     bus_q = np.arange(bus_joint.qposadr[0], bus_joint.qposadr[0] + 7)
     bus_v = np.arange(bus_joint.dofadr[0], bus_joint.dofadr[0] + 6)
-    node_ids = np.array([model.body(n).id for n in (node_names(params) if nodes is None else nodes)], dtype=int)
+    node_ids = np.array([model.body(n).id for n in (point_names(params) if nodes is None else nodes)], dtype=int)
     tips = {k: np.array([model.body(n).id for n in v], dtype=int) for k, v in tip_nodes(params).items()}
     moving = np.arange(1, model.nbody)
-    free = model.jnt_type[model.body_jntadr[moving]] == mujoco.mjtJoint.mjJNT_FREE
-    rotors = moving[~free]  # reaction wheels: hinges inside the bus (its frame's velocity, plus spin)
+    jointed = model.body_jntadr[moving] >= 0  # a mount or a tip has no joint (-1 would wrap around)
+    free = jointed & (model.jnt_type[model.body_jntadr[moving]] == mujoco.mjtJoint.mjJNT_FREE)
+    wheels = {nm.wheel_rotor(k) for k in range(model.nbody)}
+    rotors = np.array([b for b in moving if model.body(b).name in wheels], dtype=int)
+    # reaction wheels: hinges inside the bus (its frame's velocity, plus spin); the mounted
+    # appendages' bodies (hinges, slides: params.structures) are not summed in the momenta
+    if momenta and params.structures:
+        raise ValueError("momenta: the mounted appendages' bodies are not summed (lattice panels and wheels only)")
     bodies = np.concatenate([moving[free], rotors])  # the free bodies, then the rotors
     carrier = np.concatenate([moving[free], np.full(rotors.size, model.body(nm.BUS_BODY).id)])
     dof = model.jnt_dofadr[model.body_jntadr[carrier]]
@@ -120,6 +136,6 @@ def spacecraft6_truth(
     }
     if momenta:
         channels.update(linear_momentum=linear_momentum, angular_momentum=angular_momentum)
-    for name, (top, bottom) in tips.items():  # the two nodes of the outer column
-        channels[name] = lambda top=top, bottom=bottom: 0.5 * (xpos[:, top] + xpos[:, bottom])
+    for name, ids in tips.items():  # the two nodes of the outer column, or a tip body
+        channels[name] = lambda ids=ids: xpos[:, ids].mean(axis=1)  # (a + b) / 2: exactly 0.5 (a + b)
     return channels

@@ -115,10 +115,12 @@ def _read_chain(sd: np.ndarray, f: np.ndarray, i: np.ndarray, obs: np.ndarray) -
 def _read_spacecraft6(sd: np.ndarray, f: np.ndarray, i: np.ndarray, obs: np.ndarray) -> None:
     """``Spacecraft6Sensors.read`` (its ``compiled`` gives the layout of i and f)."""
     n, nw, unit_tolerance = i[0], i[1], f[0]
-    g = i[2:]  # pos 0:3, quat 3:7, applied 7:13, com 13:16, then length, rate, vector, wheels
+    g = i[2:]  # pos 0:3, quat 3:7, applied 7:13, com 13:16, then length, rate, vector, wheels, mounts
     stiffness, damping, rest = f[1 : 1 + n], f[1 + n : 1 + 2 * n], f[1 + 2 * n : 1 + 3 * n]
     resultant = f[1 + 3 * n : 1 + 3 * n + 18 * n]  # (3n, 6) row-major
-    axes = f[1 + 21 * n :]  # (nw, 3) row-major
+    axes = f[1 + 21 * n : 1 + 21 * n + 3 * nw]  # (nw, 3) row-major
+    m = g[16 + 5 * n + nw]  # mounts (plants/appendages/spatial_sensors.py): force, torque each
+    mounts, mount_resultant = g[17 + 5 * n + nw :], f[1 + 21 * n + 3 * nw :]  # (m, 6); (6m, 6) row-major
     local = np.zeros(6)
     for j in range(n):
         length = sd[g[16 + j]]
@@ -129,6 +131,14 @@ def _read_spacecraft6(sd: np.ndarray, f: np.ndarray, i: np.ndarray, obs: np.ndar
             row = 6 * (3 * j + a)
             for c in range(6):
                 local[c] += force * resultant[row + c]
+    if m:  # the springs' sum plus the mounts' sum, as the Python reader adds them
+        extra = np.zeros(6)
+        for k in range(6 * m):
+            value = sd[mounts[k]]
+            for c in range(6):
+                extra[c] += value * mount_resultant[6 * k + c]
+        for c in range(6):
+            local[c] += extra[c]
     w, x, y, z = sd[g[3]], sd[g[4]], sd[g[5]], sd[g[6]]
     norm = np.sqrt(w * w + x * x + y * y + z * z)
     if abs(norm - 1.0) > unit_tolerance:  # a star tracker's noisy reading
