@@ -7,6 +7,7 @@ are refused by name on a planar bus."""
 from __future__ import annotations
 
 import json
+import math
 
 import mujoco
 import numpy as np
@@ -19,6 +20,7 @@ from wbc_mujoco.cli import main
 from wbc_mujoco.config.scenario import load_scenario
 from wbc_mujoco.controllers.so3 import quat_rotate
 from wbc_mujoco.errors import ParameterError
+from wbc_mujoco.plants.appendages.beam import BEAM_DEFAULT_SEGMENTS, EULER_BERNOULLI_BETA_L, BeamParams
 from wbc_mujoco.plants.appendages.hinged import HingedPanelsParams
 from wbc_mujoco.plants.appendages.modal import ModalAppendageParams, ModeData
 from wbc_mujoco.plants.appendages.structures import parse_structure
@@ -172,3 +174,50 @@ def test_the_modal_scenario_s_modes_command_returns_its_data(tmp_path, capsys) -
     expected = {"x": 16.0, "y": 14.0, "z": 14.0, "rx": 4.0, "ry": 40.0 + 14.0 * r2, "rz": 14.0 * r2}
     assert sums == pytest.approx(expected, rel=REL)
     assert "bus clamped: 10 flexible modes" in capsys.readouterr().out
+
+
+def _beam(segments: int, side: str = "right", width_m: float = 0.02, thickness_m: float = 0.01) -> BeamParams:
+    """A slender aluminium bar (L / w = 100), axially rigid, bending in both planes."""
+    return BeamParams(
+        side, 70e9, 2.0, width_m, thickness_m, density_kg_m3=2700.0, segments=segments, axial=False, bending="both"
+    )
+
+
+def _beam_errors(segments: int) -> tuple[np.ndarray, np.ndarray]:
+    """The relative errors of the first three clamped bending modes against Euler-Bernoulli,
+    in the plane (about z) and out of it (about y)."""
+    p = _beam(segments)
+    result = structure_modes(_model(p), clamped=True)
+    errors = []
+    for shape, out in (("bending in-plane", False), ("bending out-of-plane", True)):
+        modes = [m for m in result.modes if m.shape == shape][:3]
+        errors.append(
+            [m.frequency_hz * 2 * math.pi / p.bending_rad_s(k + 1, out_of_plane=out) - 1 for k, m in enumerate(modes)]
+        )
+    return np.array(errors[0]), np.array(errors[1])
+
+
+def test_a_six_dof_beam_converges_to_euler_bernoulli_in_both_planes() -> None:
+    """The Hencky chain's error falls as 1 / n^2 in each plane (halving the segments'
+    length quarters it, as in the plane); at the default segment count the two planes differ
+    only by the sections' rotary inertia, the Rayleigh correction of mode k, at most
+    (beta_k / L)^2 (w^2 - t^2) / 12 (for a pinned bar exactly 1 - 1 / sqrt(1 + x) <= x / 2)."""
+    coarse_in, coarse_out = _beam_errors(BEAM_DEFAULT_SEGMENTS // 2)
+    fine_in, fine_out = _beam_errors(BEAM_DEFAULT_SEGMENTS)
+    assert np.all(fine_in < 0) and np.all(fine_out < 0)  # a chain of rigid segments is softer
+    for coarse, fine in ((coarse_in, fine_in), (coarse_out, fine_out)):
+        assert np.all((3.5 < coarse / fine) & (coarse / fine < 4.5))
+    p = _beam(BEAM_DEFAULT_SEGMENTS)
+    rayleigh = (np.array(EULER_BERNOULLI_BETA_L) / p.length_m) ** 2 * (p.width_m**2 - p.thickness_m**2) / 12
+    assert np.all(np.abs(fine_out - fine_in) <= rayleigh)
+
+
+def test_a_square_beam_bends_alike_in_both_planes() -> None:
+    """w = t: the two planes are one problem turned by 90 degrees, every bending mode a pair."""
+    p = _beam(BEAM_DEFAULT_SEGMENTS // 2, width_m=0.01, thickness_m=0.01)
+    frequencies = sorted(m.frequency_hz for m in structure_modes(_model(p), clamped=True).modes)
+    assert frequencies[0::2] == pytest.approx(frequencies[1::2], rel=REL)
+
+
+def test_the_mounted_load_cells_give_newton_euler_on_the_bus_beam() -> None:
+    _newton_on_the_bus(_model(_beam(4, "left"), _modal("right")), seed=11)

@@ -17,13 +17,18 @@ sqrt(EI / (rho A L^4))) and to the fixed-free rod's ((2k - 1) pi / 2 sqrt(E / rh
 O(1 / n^2); docs/appendages.md gives the table.
 
 The beam lies along x (``right``: +x; ``left``: -x) in the spacecraft's plane; ``thickness_m``
-is its depth in the plane (y), ``width_m`` out of it (z): in-plane bending uses
-I = width thickness^3 / 12. Each segment carries its rotary inertia m (d^2 + t^2) / 12 (the
-beam is Euler-Bernoulli only as t / L -> 0). ``axial = false`` leaves the slides out (an
-axially rigid beam): the axial springs EA / d are stiff (a 2 m aluminium strip in 16
-segments: w_max ~ 1e5 rad/s), beyond what RK4 at 1 ms integrates. ``damping_ratio`` makes each joint's damping
-beta times its stiffness, beta = 2 zeta / w_1 (w_1 the Euler-Bernoulli first bending
-frequency): stiffness-proportional damping, zeta on the first mode, rising with frequency.
+is its depth in the plane (y), ``width_m`` out of it (z): in-plane bending (about z) uses
+I = width thickness^3 / 12. ``bending = "both"`` (a six-DOF bus's default) adds a hinge about
+y at each joint, out-of-plane bending with I = thickness width^3 / 12 (the same Hencky
+chain, its springs from that I); torsion stays rigid (no shear modulus is given). Each
+segment carries its rotary inertia m (d^2 + t^2) / 12 about z, m (d^2 + w^2) / 12 about y
+(the beam is Euler-Bernoulli only as t / L, w / L -> 0). ``axial = false`` leaves the
+slides out (an axially rigid beam): the axial springs EA / d are stiff (a 2 m aluminium
+strip in 16 segments: w_max ~ 1e5 rad/s), beyond what RK4 at 1 ms integrates.
+``damping_ratio`` makes each joint's damping beta times its stiffness, beta = 2 zeta / w_1
+(w_1 the Euler-Bernoulli first bending frequency of the joint's plane; the axial slides
+take the in-plane one's): stiffness-proportional damping, zeta on each plane's first mode,
+rising with frequency.
 
 A 6-axis load cell (``force`` and ``torque`` sensors) sits at the root site of the first
 segment: the interface wrench with the bus, what a spacecraft would fit. Nothing else of
@@ -54,6 +59,7 @@ __all__ = ["BEAM_DEFAULT_SEGMENTS", "EULER_BERNOULLI_BETA_L", "BeamParams", "add
 BEAM_DEFAULT_SEGMENTS: Final = 16  # first three clamped modes within 0.2, 0.7, 1.1 % (docs/appendages.md)
 EULER_BERNOULLI_BETA_L: Final = (1.8751040687, 4.6940911330, 7.8547574382)
 SIDES: Final = ("left", "right")
+BENDING: Final = ("in-plane", "both")  # the planes a beam bends in: about z, or about z and y
 ROOT_FACTOR: Final = 2.0  # Hencky: the clamped root joint's springs are twice the others
 RGBA: Final = (0.55, 0.55, 0.85, 1.0)
 
@@ -72,6 +78,7 @@ class BeamParams:
     segments: int = BEAM_DEFAULT_SEGMENTS
     damping_ratio: float = 0.0
     axial: bool = True
+    bending: str = "in-plane"
 
     def __post_init__(self) -> None:
         p = Problems()
@@ -81,6 +88,7 @@ class BeamParams:
         p.check(check_count, "segments", self.segments, 1, MAX_SEGMENTS)
         p.check(check_non_negative, "damping_ratio", self.damping_ratio)
         p.check(check_bool, "axial", self.axial)
+        p.check(check_choice, "bending", self.bending, BENDING)
         if (self.density_kg_m3 is None) == (self.mass_kg is None):
             p.add(ParameterError("density_kg_m3", self.density_kg_m3, "give either density_kg_m3 or mass_kg"))
         for name in ("density_kg_m3", "mass_kg"):
@@ -98,6 +106,11 @@ class BeamParams:
         return self.width_m * self.thickness_m**3 / 12.0
 
     @property
+    def second_moment_out_of_plane_m4(self) -> float:
+        """I of out-of-plane bending (about y): thickness width^3 / 12."""
+        return self.thickness_m * self.width_m**3 / 12.0
+
+    @property
     def total_mass_kg(self) -> float:
         if self.mass_kg is not None:
             return self.mass_kg
@@ -108,10 +121,11 @@ class BeamParams:
     def line_density_kg_m(self) -> float:
         return self.total_mass_kg / self.length_m
 
-    def bending_rad_s(self, mode: int = 1) -> float:
-        """The Euler-Bernoulli cantilever's k-th bending frequency (k = 1, 2, 3)."""
+    def bending_rad_s(self, mode: int = 1, *, out_of_plane: bool = False) -> float:
+        """The Euler-Bernoulli cantilever's k-th bending frequency (k = 1, 2, 3), in the plane
+        (about z) or out of it (about y)."""
         bl = EULER_BERNOULLI_BETA_L[mode - 1]
-        ei = self.youngs_modulus_pa * self.second_moment_m4
+        ei = self.youngs_modulus_pa * (self.second_moment_out_of_plane_m4 if out_of_plane else self.second_moment_m4)
         return bl**2 * math.sqrt(ei / (self.line_density_kg_m * self.length_m**4))
 
     def axial_rad_s(self, mode: int = 1) -> float:
@@ -139,6 +153,13 @@ def add_beam(
     kb = params.youngs_modulus_pa * params.second_moment_m4 / d
     ka = params.youngs_modulus_pa * params.area_m2 / d
     beta = 2 * params.damping_ratio / params.bending_rad_s(1)
+    joints = [("slide", "axial", [1, 0, 0], ka, beta)] if params.axial else []
+    joints.append(("hinge", "bend", [0, 0, 1], kb, beta))
+    if params.bending == "both":  # out of the plane: about y, its own I and its own first mode's beta
+        ky = params.youngs_modulus_pa * params.second_moment_out_of_plane_m4 / d
+        joints.append(
+            ("hinge", "flap", [0, 1, 0], ky, 2 * params.damping_ratio / params.bending_rad_s(1, out_of_plane=True))
+        )
     t, w = params.thickness_m, params.width_m
     inertia = [m * (w * w + t * t) / 12, m * (d * d + w * w) / 12, m * (d * d + t * t) / 12]
     sign = 1.0 if params.side == "right" else -1.0
@@ -149,15 +170,14 @@ def add_beam(
         body = parent.add("body", name=beam_body(params.side, j), pos=pos)
         if j == 1 and sign < 0:
             body.quat = [0.0, 0.0, 0.0, 1.0]  # the left beam points along -x
-        joints = (("slide", [1, 0, 0], ka), ("hinge", [0, 0, 1], kb)) if params.axial else (("hinge", [0, 0, 1], kb),)
-        for kind, axis, k in joints:
+        for kind, suffix, axis, k, b in joints:
             body.add(
                 "joint",
-                name=f"{beam_body(params.side, j)}_{'axial' if kind == 'slide' else 'bend'}",
+                name=f"{beam_body(params.side, j)}_{suffix}",
                 type=kind,
                 axis=axis,
                 stiffness=factor * k,
-                damping=beta * factor * k,
+                damping=b * factor * k,
             )
         body.add("inertial", pos=[d / 2, 0.0, 0.0], mass=m, diaginertia=inertia)
         body.add(

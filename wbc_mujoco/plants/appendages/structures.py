@@ -55,8 +55,9 @@ __all__ = [
 Structure = HingedPanelsParams | BeamParams | ModalAppendageParams
 MODELS: Final = {"hinged": HingedPanelsParams, "beam": BeamParams, "modal": ModalAppendageParams}
 # what a six-DOF bus's table defaults to where it differs from the planar one: a deployable
-# array's hinge line across it, along y, its panels lying in the x-y plane (``hinged.py``)
-SPATIAL_DEFAULTS: Final = {"hinged": {"hinge_axis": "y"}}
+# array's hinge line across it, along y, its panels lying in the x-y plane (``hinged.py``);
+# a beam bending in both planes (``beam.py``)
+SPATIAL_DEFAULTS: Final = {"hinged": {"hinge_axis": "y"}, "beam": {"bending": "both"}}
 PLANAR_MODAL_DIRECTIONS: Final = ("x", "y", "z", "rz")
 
 
@@ -93,6 +94,8 @@ def _check_planar(s: Structure, where: str) -> None:
     """A planar bus's appendage moves in its plane: hinges about z, modes along x, y, z or about z."""
     if isinstance(s, HingedPanelsParams) and s.hinge_axis != "z":
         raise ParameterError(f"{where}.hinge_axis", s.hinge_axis, "must be z on a planar bus (its plane's normal)")
+    if isinstance(s, BeamParams) and s.bending != "in-plane":
+        raise ParameterError(f"{where}.bending", s.bending, "must be in-plane on a planar bus")
     if isinstance(s, ModalAppendageParams):
         bad = [
             ParameterError(
