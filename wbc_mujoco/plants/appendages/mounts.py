@@ -12,12 +12,19 @@ import numpy as np
 from wbc_mujoco.plants.appendages.structures import mount_body, mount_sensors
 from wbc_mujoco.plants.mjcf import sensor_slice
 
-__all__ = ["mount_layout", "mounted_sides"]
+__all__ = ["SIDES", "has_mounts", "mount_layout", "mounted_sides"]
+
+SIDES = ("left", "right")  # both kinds' sides
 
 
 def mounted_sides(model: mujoco.MjModel, sides: Sequence[str]) -> tuple[str, ...]:
     """The sides (in the order given) whose appendage sits on a mount with a load cell."""
     return tuple(s for s in sides if mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, mount_sensors(s)[0]) >= 0)
+
+
+def has_mounts(model: mujoco.MjModel) -> bool:
+    """Whether a model carries an appendage on a mount (a non-lattice model), either kind."""
+    return bool(mounted_sides(model, SIDES))
 
 
 def mount_layout(model: mujoco.MjModel, sides: Sequence[str]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

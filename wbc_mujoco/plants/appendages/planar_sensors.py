@@ -16,17 +16,12 @@ from typing import Any
 import mujoco
 import numpy as np
 
-from wbc_mujoco.plants.appendages.mounts import mount_layout, mounted_sides
+from wbc_mujoco.plants.appendages.mounts import has_mounts, mount_layout, mounted_sides
 from wbc_mujoco.plants.planar import naming as nm
 from wbc_mujoco.plants.planar.sensors import SpacecraftSensors
 from wbc_mujoco.sensing.observation import Observation
 
 __all__ = ["MountedSensors", "has_mounts"]
-
-
-def has_mounts(model: mujoco.MjModel) -> bool:
-    """Whether a planar model carries an appendage on a mount (a non-lattice model)."""
-    return bool(mounted_sides(model, nm.SIDES))
 
 
 class MountedSensors(SpacecraftSensors):

@@ -20,12 +20,7 @@ from wbc_mujoco.plants.appendages.mounts import mount_layout, mounted_sides
 from wbc_mujoco.plants.spacecraft6 import naming as nm
 from wbc_mujoco.plants.spacecraft6.sensors import Spacecraft6Sensors
 
-__all__ = ["Mounted6Sensors", "has_mounts6"]
-
-
-def has_mounts6(model: mujoco.MjModel) -> bool:
-    """Whether a six-DOF model carries an appendage on a mount (a non-lattice model)."""
-    return bool(mounted_sides(model, nm.SIDES))
+__all__ = ["Mounted6Sensors"]
 
 
 class Mounted6Sensors(Spacecraft6Sensors):

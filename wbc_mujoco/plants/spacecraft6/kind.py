@@ -32,7 +32,8 @@ from wbc_mujoco.config.simulation import SimulationParams
 from wbc_mujoco.controllers.linear import PoseLayout
 from wbc_mujoco.controllers.rigid_pd import RigidBody
 from wbc_mujoco.errors import ParameterError
-from wbc_mujoco.plants.appendages.spatial_sensors import Mounted6Sensors, has_mounts6
+from wbc_mujoco.plants.appendages.mounts import has_mounts
+from wbc_mujoco.plants.appendages.spatial_sensors import Mounted6Sensors
 from wbc_mujoco.plants.base import Channel, PlantKind
 from wbc_mujoco.plants.hardware import check_timing, sensor_noise_model
 from wbc_mujoco.plants.mjcf import compile_model, configure
@@ -112,7 +113,7 @@ class Spacecraft6(PlantKind):
 
     def reader(self, model: mujoco.MjModel) -> Spacecraft6Sensors:
         """The root springs' load cells, and the mounts' where an appendage sits on one."""
-        return Mounted6Sensors(model) if has_mounts6(model) else Spacecraft6Sensors(model)
+        return Mounted6Sensors(model) if has_mounts(model) else Spacecraft6Sensors(model)
 
     def actuator(self, params: Spacecraft6Params) -> ActuatorModel:
         """The scenario's actuators (``[actuators]``): the ideal motors by default, else
