@@ -6,8 +6,9 @@ output column is a weighted sum of elements of the MjData fields a channel may r
 (``TRUTH_FIELDS``), found once, before the run, by probing the channels themselves:
 
 * markers: a distinct value is written into every element of those fields and each
-  channel called once; an output that is one of the markers is that element (a gather,
-  weight 1, most channels);
+  channel called once; an output that is one of the markers, and under the same markers
+  shuffled among the elements still that element's, is that element (a gather, weight 1,
+  most channels: a mean of neighbours is the middle one's marker, but not when shuffled);
 * the other channels are probed linearly: with every field zero the channel must give
   zero, then each field that moves the output when all its elements are one is probed
   element by element (a one there, zeros elsewhere) for its weights (the tip, the mean of
@@ -44,6 +45,7 @@ ACTUATOR_STATE: Final = len(TRUTH_FIELDS)  # the kernel's field of a compiled ac
 # (terms - 1) eps of the sum of |terms|; a product or a square is off by the markers' size
 ROUNDING: Final = 64 * float(np.finfo(float).eps)
 _SPACING = 2.0**24  # marker of element j of field f: (f + 1) 2^24 + j + 1/4, exact in a double
+_SHUFFLE_SEED = 20261222  # any fixed seed: the probe is deterministic
 _MAX_TERMS = 64  # more terms than this in one column is not a gather-like channel
 Terms = list[tuple[int, int, float]]  # one column's (field code, element, weight)
 
@@ -132,12 +134,19 @@ def probe_truth(
     flats = [getattr(data, name).reshape(-1) for name in TRUTH_FIELDS]
     markers = [(code + 1) * _SPACING + np.arange(flat.size) + 0.25 for code, flat in enumerate(flats)]
     lookup = {float(v): (code, j) for code, m in enumerate(markers) for j, v in enumerate(m)}
+    # the same values shuffled: a mean of neighbours' markers is the middle one's marker (the
+    # six-DOF modal tip, the mean of five consecutive bodies, read as the third body); under
+    # the shuffled markers it is not, while a gather reads its own element's again
+    shuffle = np.random.default_rng(_SHUFFLE_SEED)
+    shuffled = [(code + 1) * _SPACING + shuffle.permutation(flat.size) + 0.25 for code, flat in enumerate(flats)]
 
-    def set_markers() -> None:
-        for flat, m in zip(flats, markers, strict=True):
+    def set_markers(values: list[np.ndarray] = markers) -> None:
+        for flat, m in zip(flats, values, strict=True):
             flat[:] = m
 
     try:
+        set_markers(shuffled)
+        again_shuffled = {name: _output(name, channel).reshape(-1).copy() for name, channel in channels.items()}
         set_markers()
         outputs = {name: _output(name, channel) for name, channel in channels.items()}
         columns: list[Terms] = []
@@ -154,7 +163,11 @@ def probe_truth(
                 continue
             values = out.reshape(-1)
             hits = [lookup.get(float(v)) for v in values]
-            if all(h is not None for h in hits):
+            gather = all(h is not None for h in hits) and all(
+                h is not None and float(v) == float(shuffled[h[0]][h[1]])
+                for h, v in zip(hits, again_shuffled[name], strict=True)
+            )
+            if gather:
                 cols = [[(h[0], h[1], 1.0)] for h in hits if h is not None]
             else:
                 for flat in flats:
