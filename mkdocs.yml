@@ -93,6 +93,7 @@ nav:
   - Development:
       - Architecture: architecture.md
       - Combinations: combinations.md
+      - Appendage combinations: appendage_combinations.md
       - Layout: layout.md
       - Dependencies: dependencies.md
   - API reference:

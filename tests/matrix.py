@@ -36,7 +36,7 @@ from wbc_mujoco.sim.trajectory import Trajectory
 __all__ = ["ACTUATORS", "CONTROLLERS", "ENGINES", "KINDS", "SENSORS", "SINKS", "Row", "render", "run_matrix"]
 
 HORIZON_S: Final = 0.2
-_SIM: Final = """
+SIM: Final = """
 horizon_s = 0.2
 [simulation]
 timestep_s = 0.001
@@ -115,11 +115,11 @@ class Row:
 
 def scenario_text(kind: str, actuators: str, sensors: str, controller: str) -> str:
     """The scenario file of one cell."""
-    text = _SIM + KINDS[kind] + ACTUATORS[actuators] + SENSORS[sensors] + f"[controller]\n{CONTROLLERS[controller]}\n"
-    return _merge_tables(text)
+    text = SIM + KINDS[kind] + ACTUATORS[actuators] + SENSORS[sensors] + f"[controller]\n{CONTROLLERS[controller]}\n"
+    return merge_tables(text)
 
 
-def _merge_tables(text: str) -> str:
+def merge_tables(text: str) -> str:
     """Fragments may open a table twice (``[chain]`` of the kind and of the kinematic
     actuator): join a repeated table's lines under its first header."""
     blocks: dict[str, list[str]] = {}
@@ -299,21 +299,21 @@ def render(rows: tuple[Row, ...]) -> str:
     ]
     for r in flying:
         assert r.engines is not None and r.sinks is not None
-        cells = [_cell(r.engines[e]) for e in ENGINES] + [_cell(r.sinks[s]) for s in SINKS]
+        cells = [cell_text(r.engines[e]) for e in ENGINES] + [cell_text(r.sinks[s]) for s in SINKS]
         lines.append(f"| {r.kind} | {r.actuators} | {r.sensors} | {r.controller} | " + " | ".join(cells) + " |")
     lines += ["", f"## Not applicable ({len(rows) - len(flying)}), with the refusal's own message", ""]
     lines += ["| kind | actuators | sensors | controller | why not |", "|---|---|---|---|---|"]
     for r in rows:
         if r.refused:
-            lines.append(f"| {r.kind} | {r.actuators} | {r.sensors} | {r.controller} | {_escape(r.refused)} |")
+            lines.append(f"| {r.kind} | {r.actuators} | {r.sensors} | {r.controller} | {escape(r.refused)} |")
     return "\n".join(lines) + "\n"
 
 
-def _cell(text: str) -> str:
-    return "ok" if text == "ok" else ('"' if text.startswith("as ") else _escape(text))
+def cell_text(text: str) -> str:
+    return "ok" if text == "ok" else ('"' if text.startswith("as ") else escape(text))
 
 
-def _escape(text: str) -> str:
+def escape(text: str) -> str:
     return text.replace("|", "\\|").replace("\n", " ")
 
 

@@ -22,6 +22,7 @@ from typing import Any, Final
 from wbc_mujoco.config.schema import construct, fields, replace_within, table, unknown_keys
 from wbc_mujoco.errors import ParameterError, Problems
 from wbc_mujoco.plants import hardware_table
+from wbc_mujoco.plants.appendages.lattice_fit import PHYSICAL_KEYS
 from wbc_mujoco.plants.appendages.structures import parse_structure
 from wbc_mujoco.plants.spacecraft6 import naming as nm
 from wbc_mujoco.plants.spacecraft6.naming import SIDES
@@ -41,6 +42,20 @@ __all__ = [
 TABLE: Final = "spacecraft6"
 EXTRA_TABLES: Final = hardware_table.TABLES  # the [actuators] and [sensors] tables
 BUS_SWEEP_FIELDS: Final = ("mass_kg", "bar_height_m", "attach_offset_x_m")
+
+
+def _lattice_panel(raw: dict[str, Any], where: str) -> Panel6Params:
+    """A lattice panel of its springs; one given by its physical data is refused in one line
+    (the fit is the planar lattice's: the six-DOF panel's webs and thickness have none)."""
+    physical = [key for key in PHYSICAL_KEYS if key in raw]
+    if physical:
+        raise ParameterError(
+            f"{where}.{physical[0]}",
+            raw[physical[0]],
+            "a panel by its physical data is fitted for the planar kind only (a six-DOF panel's webs "
+            'and thickness have no fit): give its springs, or its modes (model = "modal")',
+        )
+    return construct(Panel6Params, raw, where, fields(Panel6Params))
 
 
 def _panel_path(raw: dict[str, Any], index: int) -> str:
@@ -68,7 +83,7 @@ def parse_spacecraft6(doc: dict[str, Any], extra: dict[str, Any] | None = None) 
         panels = []
     else:
         panels = [
-            problems.attempt(lambda a=a, i=i: construct(Panel6Params, a, _panel_path(a, i), fields(Panel6Params)))
+            problems.attempt(lambda a=a, i=i: _lattice_panel(a, _panel_path(a, i)))
             for i, a in enumerate(raw)
             if a.get("model", "lattice") == "lattice"
         ]
