@@ -75,8 +75,8 @@ def _temporal(path: Path, entity: str, column: str) -> tuple[list, list]:
 
 def test_recording_draws_each_firing_thruster_at_its_nozzle(flight_run: Trajectory, flight_rrd: Path):
     traj, path = flight_run, flight_rrd
-    times, origins = _temporal(path, "/world/thrusters", "Arrows2D:origins")
-    _, vectors = _temporal(path, "/world/thrusters", "Arrows2D:vectors")
+    times, origins = _temporal(path, "/world/thrusters", "Arrows3D:origins")
+    _, vectors = _temporal(path, "/world/thrusters", "Arrows3D:vectors")
     assert len(times) > 10
     meta = traj.meta["thrusters"]
     fired_frames = 0
@@ -90,8 +90,8 @@ def test_recording_draws_each_firing_thruster_at_its_nozzle(flight_run: Trajecto
         for i, o, v in zip(firing, frame_origins, frame_vectors, strict=True):
             px, py = meta[i]["position_m"]
             ux, uy = meta[i]["direction"]
-            np.testing.assert_allclose(o, [x + c * px - s * py, y + s * px + c * py], atol=FLOAT32_TOL)
-            plume = -np.array([c * ux - s * uy, s * ux + c * uy]) * thrust[i] * THRUST_ARROW_M_PER_N
+            np.testing.assert_allclose(o, [x + c * px - s * py, y + s * px + c * py, 0.0], atol=FLOAT32_TOL)
+            plume = -np.array([c * ux - s * uy, s * ux + c * uy, 0.0]) * thrust[i] * THRUST_ARROW_M_PER_N
             np.testing.assert_allclose(v, plume, atol=FLOAT32_TOL)
     assert fired_frames > 5
     t_speed, speed = _temporal(path, "/plots/wheel/speed", "Scalars:scalars")

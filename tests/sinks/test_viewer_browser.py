@@ -1,58 +1,93 @@
-"""The recording in the real Rerun web viewer (headless Chromium, tools/view_rrd.py).
+"""One recording of every kind in the real Rerun web viewer (headless Chromium, tools/view_rrd.py).
 
+The kinds and their scenarios are ``tools/view_kinds.py``'s (planar, thrusters, reaction
+wheel, saturated motors, noisy sensors, six-DOF bare and on thrusters and wheels, hinged,
+beam and modal appendages), each on a short horizon: its manoeuvre and a quiet tail.
 Skipped where there is no Chromium, no Python Playwright (``pip install -e ".[browser]"``)
-or no rerun CLI. It asserts what only the viewer can say: the file loads with no warning
-or error about the recording (``Timeline "sim_time" not found`` among them), every view
-of the blueprint is there, visible and without a report, playback starts on the
-manoeuvre window, and the scene's part of the picture is not blank.
+or no rerun CLI. Each recording is opened once (one browser at a time: the module is one
+xdist group). It asserts what only the viewer can say: the file loads with no warning or
+error about the recording in the console and no view reporting one (a 2-D part under the
+3-D scene: "2D visualizers require a pinhole ancestor"), every view of the blueprint read
+back from the file is there and visible, playback starts inside the manoeuvre window, and
+the scene's part of the picture is not blank.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import sys
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import ROOT, run
+from blueprint_tree import read_tree
+from conftest import ROOT
 
-from wbc_mujoco.config.scenario import Scenario
-from wbc_mujoco.sinks.recording import write_recording
+from wbc_mujoco.sinks.window import manoeuvre_window
 
 sys.path.insert(0, str(ROOT / "tools"))
+import view_kinds  # noqa: E402
 import view_rrd  # noqa: E402
 
-HORIZON_S = 6.0  # the Fig. 9 manoeuvre (ramps of 1 and 2 s) and a little quiet tail
-EXPECTED_VIEWS = 19  # the scene and 4 + 4 + 4 + 6 plots in four tabs
+pytestmark = [pytest.mark.xdist_group("browser")]
+KINDS = {k.name: k for k in view_kinds.KINDS}
+SIZE = (1600, 900)
+SCENE = (slice(60, 780), slice(0, 560))  # inside the scene view: the left third of the layout, below the top bar
+
+
+@dataclass(frozen=True)
+class Look:
+    kind: view_kinds.Kind
+    rrd: Path
+    window_end_s: float
+    report: view_rrd.ViewerReport
 
 
 @pytest.fixture(scope="module")
-def report(fig09: Scenario, tmp_path_factory: pytest.TempPathFactory) -> view_rrd.ViewerReport:
+def look(tmp_path_factory: pytest.TempPathFactory) -> Callable[[str], Look]:
     missing = view_rrd.browser_missing()
     if missing:
         pytest.skip(missing)
     out = tmp_path_factory.mktemp("viewer")
-    scenario = dataclasses.replace(fig09, horizon_s=HORIZON_S)
-    rrd = write_recording(run(scenario), scenario.plant, out / "fig09.rrd", scenario=scenario)
-    return view_rrd.look(rrd, out / "fig09.png", size=(1600, 900))
+    seen: dict[str, Look] = {}
+
+    def get(name: str) -> Look:
+        if name not in seen:
+            kind = KINDS[name]
+            rrd, traj, _ = view_kinds.record(kind, out)
+            report = view_rrd.look(rrd, out / f"{name}.png", size=SIZE)
+            seen[name] = Look(kind, rrd, manoeuvre_window(traj).end_s, report)
+        return seen[name]
+
+    return get
 
 
-def test_the_viewer_loads_the_recording_without_a_problem(report: view_rrd.ViewerReport) -> None:
-    assert report.problems == []
-    assert report.viewer_version.startswith("0.46")
-    assert report.timeline["name"] == "sim_time" and report.timeline["end_s"] == pytest.approx(HORIZON_S)
+@pytest.mark.parametrize("name", KINDS)
+def test_the_viewer_opens_the_recording_without_a_problem(look: Callable[[str], Look], name: str) -> None:
+    seen = look(name)
+    assert view_kinds.faults(seen.report) == []
+    assert seen.report.viewer_version.startswith("0.46")
+    assert seen.report.timeline["name"] == "sim_time"
+    assert seen.report.timeline["end_s"] == pytest.approx(seen.kind.horizon_s)
 
 
-def test_every_view_of_the_blueprint_is_drawn(report: view_rrd.ViewerReport) -> None:
-    assert len(report.views) == EXPECTED_VIEWS
-    assert all(v["visible"] and not v["reports"] for v in report.views), report.views
-    assert sum(v["class"] == "3D" and v["origin"] == "/world" for v in report.views) == 1
+@pytest.mark.parametrize("name", KINDS)
+def test_every_view_of_the_blueprint_is_drawn(look: Callable[[str], Look], name: str) -> None:
+    seen = look(name)
+    written = sorted(v.name for v in read_tree(seen.rrd).views.values())
+    assert sorted(v["name"] for v in seen.report.views) == written
+    assert all(v["visible"] and not v["reports"] for v in seen.report.views), seen.report.views
+    assert sum(v["class"] == "3D" and v["origin"] == "/world" for v in seen.report.views) == 1
 
 
-def test_playback_loops_over_the_manoeuvre_and_the_scene_is_drawn(report: view_rrd.ViewerReport) -> None:
-    assert report.play_state in ("playing", "following")
+@pytest.mark.parametrize("name", KINDS)
+def test_playback_starts_on_the_manoeuvre_and_the_scene_is_drawn(look: Callable[[str], Look], name: str) -> None:
+    seen = look(name)
+    assert seen.report.play_state in ("playing", "following")
+    assert seen.report.cursor_s is not None and 0.0 <= seen.report.cursor_s <= seen.window_end_s
     from PIL import Image
 
-    picture = np.asarray(Image.open(report.screenshot).convert("L"), dtype=float)
-    scene = picture[60:800, :600]  # the left column of the layout (2 of 5 of 1600 px)
-    assert scene.std() > 10.0  # drawn lines and points, not an empty background
+    picture = np.asarray(Image.open(seen.report.screenshot).convert("L"), dtype=float)
+    assert picture.shape == (SIZE[1], SIZE[0])
+    assert picture[SCENE].std() > 10.0  # drawn lines and points, not an empty background

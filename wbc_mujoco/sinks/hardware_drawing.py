@@ -3,9 +3,12 @@ thruster as an arrow at its site (the recording's scene), the thrust and the whe
 and momentum (recording plots; the figures' thrust panel, one line per force direction, and
 wheel panel, speed and momentum on two labelled axes).
 
-    world/thrusters              S  Arrows2D: every thruster firing in that frame, from its
-                                    nozzle along its plume (opposite its force), as long as
-                                    its period-average thrust (THRUST_ARROW_M_PER_N)
+    world/thrusters              S  Arrows3D in the plane z = 0: every thruster firing in that
+                                    frame, from its nozzle along its plume (opposite its
+                                    force), as long as its period-average thrust
+                                    (THRUST_ARROW_M_PER_N). Not Arrows2D: the scene is a 3-D
+                                    view (y up), where the 0.46 viewer refuses 2-D parts with
+                                    "2D visualizers require a pinhole ancestor"
     plots/thrust/{total,undelivered}   P  N: the summed true thrust; |force| the allocation
                                           could not deliver
     plots/wheel/{speed,momentum}       P  rad/s, N m s
@@ -65,6 +68,11 @@ def thruster_arrows(traj: Trajectory, rows: np.ndarray) -> tuple[np.ndarray, np.
     return origin[firing], vectors[firing], firing.sum(axis=1).tolist()
 
 
+def _in_plane(xy: np.ndarray) -> np.ndarray:
+    """(M, 2) -> (M, 3) points of the plane z = 0."""
+    return np.column_stack([xy, np.zeros(len(xy))])
+
+
 def send_hardware(rec: Any, traj: Trajectory, frames: np.ndarray, series: np.ndarray, timeline: str) -> None:
     """Log the thruster arrows (scene frames) and the thrust and wheel series (every logged period)."""
     import rerun as rr
@@ -81,11 +89,11 @@ def send_hardware(rec: Any, traj: Trajectory, frames: np.ndarray, series: np.nda
 
     if thrusters:
         origins, vectors, counts = thruster_arrows(traj, frames)
-        rec.log("world/thrusters", rr.Arrows2D.from_fields(radii=0.008, colors=[THRUSTER_COLOUR]), static=True)
+        rec.log("world/thrusters", rr.Arrows3D.from_fields(radii=0.008, colors=[THRUSTER_COLOUR]), static=True)
         rec.send_columns(
             "world/thrusters",
             indexes=[rr.TimeColumn(timeline, duration=traj.time_s[frames])],
-            columns=rr.Arrows2D.columns(origins=origins, vectors=vectors).partition(counts),
+            columns=rr.Arrows3D.columns(origins=_in_plane(origins), vectors=_in_plane(vectors)).partition(counts),
         )
         scalars(
             "plots/thrust/total", series, traj.truth["thrust_n"][series].sum(axis=1), THRUST_SERIES["total"], "total"

@@ -24,13 +24,14 @@ import rerun.blueprint as rrb
 from rerun.blueprint.archetypes import EyeControls3D, LineGrid3D
 from rerun.blueprint.components import Corner2D, LinkAxis
 
-__all__ = ["MAX_PLOTS_PER_TAB", "Layout", "blueprint", "eye_distance", "time_panel", "time_plot"]
+__all__ = ["MAX_PLOTS_PER_TAB", "Layout", "blueprint", "eye_distance", "tick_end", "time_panel", "time_plot"]
 
 TIMELINE: Final = "sim_time"
 FOV_Y_RAD: Final = math.radians(55.0)  # the 0.46 viewer's vertical field of view (measured on its screenshots)
 SCENE_ASPECT: Final = 0.8  # width / height of the scene view at the default 2 : 3 split
 FRAME_MARGIN: Final = 1.3
 WHOLE_RUN: Final = "whole run"
+TICKS_PER_DECADE: Final = 6  # labelled 1-s ticks fit a ~400 px plot up to 0..6 s (10 s, 100 s: alike)
 MAX_PLOTS_PER_TAB: Final = 6  # more, and each plot is too small for its title and legend
 WHEEL_PLOTS: Final = (("wheel speed (rad/s)", "plots/wheel/speed"), ("wheel momentum (N m s)", "plots/wheel/momentum"))
 
@@ -63,13 +64,31 @@ def eye_distance(half_extent: tuple[float, float], aspect: float = SCENE_ASPECT)
     return FRAME_MARGIN * half_h / math.tan(FOV_Y_RAD / 2)
 
 
+def tick_end(end_s: float) -> float:
+    """Where a time axis showing 0..end_s should end so that it has labelled ticks.
+
+    The 0.46 viewer labels a time axis at powers of ten only (1 s, 10 s, ...), and a label
+    only where they are at least ~60 px apart: a ~400 px plot of 0..8 s showed nothing but
+    "+0s" (seen in the browser on fig09_thrusters). A span of more than six of its decade
+    is widened to just past the next decade (0..8 s -> 0..10.4 s: "+0s" and "+10s"); one
+    ending near a label is widened by 0.15 of the decade, so the last label is not cut
+    ("+40s" read "+4" at the right edge)."""
+    decade = 10.0 ** math.floor(math.log10(end_s))
+    multiple = end_s / decade
+    if multiple > TICKS_PER_DECADE:
+        return 10.4 * decade
+    return max(end_s, (math.floor(multiple) + 0.15) * decade)
+
+
 def _axis(end_s: float | None) -> rrb.archetypes.TimeAxis | None:
-    """The time axis opening on 0..end_s (None: the whole run). Independent: a view linked to
-    the global axis (LinkAxis.LinkToGlobal) ignores its own view_range in 0.46."""
+    """The time axis opening on 0..end_s (None: the whole run), widened to ``tick_end``.
+    Independent: a view linked to the global axis (LinkAxis.LinkToGlobal) ignores its own
+    view_range in 0.46."""
     if end_s is None:
         return None
     window = rr.TimeRange(
-        start=rrb.TimeRangeBoundary.absolute(seconds=0.0), end=rrb.TimeRangeBoundary.absolute(seconds=end_s)
+        start=rrb.TimeRangeBoundary.absolute(seconds=0.0),
+        end=rrb.TimeRangeBoundary.absolute(seconds=tick_end(end_s)),
     )
     return rrb.archetypes.TimeAxis(view_range=window, link=LinkAxis.Independent)
 

@@ -90,6 +90,8 @@ def spring_tensions(params: SpacecraftParams, traj: Trajectory, rows: np.ndarray
     """(F, S, 2, 2) spring end points and (F, S) elastic tensions k (L - L0) at samples rows (N)."""
     nodes = _node_paths(params, traj, rows)
     springs = spacecraft_springs(params)
+    if not springs:  # panels on hinges (plants/appendages/hinged.py): no lattice springs to draw
+        return np.zeros((len(rows), 0, 2, 2)), np.zeros((len(rows), 0))
     strips = np.stack([np.stack([nodes[sp.node_a], nodes[sp.node_b]], axis=1) for sp in springs], axis=1)
     length = np.linalg.norm(strips[:, :, 1] - strips[:, :, 0], axis=-1)
     rest = np.array([math.dist(node_position(params, *sp.node_a), node_position(params, *sp.node_b)) for sp in springs])
@@ -194,17 +196,18 @@ def log_scene(rec: rr.RecordingStream, traj: Trajectory, params: SpacecraftParam
     scale = tension_scale(tension, scene.in_window)
     n_springs = tension.shape[1]
     per_frame = [n_springs] * n_frames
-    rec.log("world/springs", rr.LineStrips3D.from_fields(radii=SPRING_RADIUS_M), static=True)
-    rec.send_columns(
-        "world/springs",
-        indexes=times,
-        columns=[
-            *rr.LineStrips3D.columns(
-                strips=_flat(strips).reshape(-1, 2, 3), colors=tension_colours(tension, scale).reshape(-1, 3)
-            ).partition(per_frame),
-            *rr.AnyValues.columns(tension_n=tension.reshape(-1)).partition(per_frame),
-        ],
-    )
+    if n_springs:
+        rec.log("world/springs", rr.LineStrips3D.from_fields(radii=SPRING_RADIUS_M), static=True)
+        rec.send_columns(
+            "world/springs",
+            indexes=times,
+            columns=[
+                *rr.LineStrips3D.columns(
+                    strips=_flat(strips).reshape(-1, 2, 3), colors=tension_colours(tension, scale).reshape(-1, 3)
+                ).partition(per_frame),
+                *rr.AnyValues.columns(tension_n=tension.reshape(-1)).partition(per_frame),
+            ],
+        )
     masses = traj.truth["mass_xy"][frames]
     radii, colours = _mass_style(params, traj)
     rec.log("world/masses", rr.Points3D.from_fields(radii=radii, colors=colours), static=True)

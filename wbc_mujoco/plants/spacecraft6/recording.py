@@ -118,11 +118,30 @@ def tip_deflection(traj: Trajectory, tip: str) -> np.ndarray:
     return np.einsum("ni,ni->n", traj.truth[tip] - rigid, quat_rotate(q, np.array([0.0, 0.0, 1.0])))
 
 
+EYE_DIRECTION: Final = np.array([1.5, -2.4, 1.3])  # from the look target: ahead, to the right, above
+
+
 def _plots_tab(name: str, *plots: rrb.TimeSeriesView) -> rrb.Grid:
     return rrb.Grid(*plots, grid_columns=2, name=name)
 
 
-def blueprint3d(window_end_s: float | None = None) -> rrb.Blueprint:
+def _eye(bounds: tuple[np.ndarray, np.ndarray] | None) -> rrb.EyeControls3D:
+    """An eye looking at the centre of bounds (lo, hi corners of every node over the run)
+    from EYE_DIRECTION, far enough that the sphere holding them fits the vertical field of
+    view (None: at the origin, as before any run). The origin alone left half of a long
+    truss out of the picture (seen in the browser on fig09_3d)."""
+    if bounds is None:
+        return rrb.EyeControls3D(position=EYE_DIRECTION.tolist(), look_target=(0.0, 0.0, 0.0), eye_up=(0.0, 0.0, 1.0))
+    lo, hi = (np.asarray(b, dtype=float) for b in bounds)
+    centre, radius = (lo + hi) / 2, max(float(np.linalg.norm(hi - lo)) / 2, 0.1)
+    distance = bp.FRAME_MARGIN * radius / math.sin(bp.FOV_Y_RAD / 2)
+    position = centre + distance * EYE_DIRECTION / np.linalg.norm(EYE_DIRECTION)
+    return rrb.EyeControls3D(position=position.tolist(), look_target=centre.tolist(), eye_up=(0.0, 0.0, 1.0))
+
+
+def blueprint3d(
+    window_end_s: float | None = None, bounds: tuple[np.ndarray, np.ndarray] | None = None
+) -> rrb.Blueprint:
     """The 3-D scene beside tabs of plots, like the planar kind's (``sinks/rerun_blueprint.py``):
     displacements and attitude, loads, waves and energy on the manoeuvre window (0..window_end_s;
     None: the whole run), and a "whole run" tab; at most ``MAX_PLOTS_PER_TAB`` plots a tab, so
@@ -157,7 +176,7 @@ def blueprint3d(window_end_s: float | None = None) -> rrb.Blueprint:
         bp.time_plot("f_c (N): input force", "plots/force", None),
         bp.time_plot("energy (J)", "plots/energy", None),
     )
-    eye = rrb.EyeControls3D(position=(1.5, -2.4, 1.3), look_target=(0.0, 0.0, 0.0), eye_up=(0.0, 0.0, 1.0))
+    eye = _eye(bounds)
     tabs = [displacements, loads, waves] + ([whole] if w is not None else [])
     return rrb.Blueprint(
         rrb.Horizontal(
@@ -165,7 +184,7 @@ def blueprint3d(window_end_s: float | None = None) -> rrb.Blueprint:
             rrb.Tabs(*tabs, active_tab=0, name="plots"),
             column_shares=[1, 1],
         ),
-        bp.time_panel(w, state="expanded") if w is not None else rrb.TimePanel(timeline=TIMELINE, state="expanded"),
+        bp.time_panel(w) if w is not None else rrb.TimePanel(timeline=TIMELINE, state="collapsed"),
         collapse_panels=True,  # the 3-D scene needs the room; the side panels open on a click
     )
 
@@ -336,7 +355,8 @@ def write_recording3d(
     def write(tmp: Path) -> None:
         rec = rr.RecordingStream(APP_ID)
         try:
-            rec.save(tmp, default_blueprint=blueprint3d(window_end_s))
+            nodes = traj.truth["node_xyz"].reshape(-1, 3)
+            rec.save(tmp, default_blueprint=blueprint3d(window_end_s, (nodes.min(axis=0), nodes.max(axis=0))))
             rec.send_recording_name(str(traj.meta.get("scenario", "run")))
             scales = _scene(rec, traj, params, frames)
             _plots(rec, traj, series)
