@@ -33,6 +33,7 @@ import view_rrd  # noqa: E402
 pytestmark = [pytest.mark.xdist_group("browser")]
 KINDS = {k.name: k for k in view_kinds.KINDS}
 SIZE = (1600, 900)
+LOAD_TIMEOUT_S = 300.0  # ~60 s on 2 cores shared with three browsers; 120 s was once too few there
 SCENE = (slice(60, 780), slice(0, 560))  # inside the scene view: the left third of the layout, below the top bar
 
 
@@ -56,7 +57,7 @@ def look(tmp_path_factory: pytest.TempPathFactory) -> Callable[[str], Look]:
         if name not in seen:
             kind = KINDS[name]
             rrd, traj, _ = view_kinds.record(kind, out)
-            report = view_rrd.look(rrd, out / f"{name}.png", size=SIZE)
+            report = view_rrd.look(rrd, out / f"{name}.png", size=SIZE, timeout_s=LOAD_TIMEOUT_S)
             seen[name] = Look(kind, rrd, manoeuvre_window(traj).end_s, report)
         return seen[name]
 

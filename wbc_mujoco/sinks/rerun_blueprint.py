@@ -99,13 +99,16 @@ def time_plot(
     window_end_s: float | None,
     corner: Corner2D = Corner2D.RightTop,
     contents: list[str] | None = None,
+    y_range: tuple[float, float] | None = None,
 ) -> rrb.TimeSeriesView:
-    """A plot opening on 0..window_end_s (None: on the whole run); contents None: ``$origin/**``."""
+    """A plot opening on 0..window_end_s (None: on the whole run); contents None: ``$origin/**``;
+    y_range: a fixed value axis (None: the viewer fits it to the data)."""
     return rrb.TimeSeriesView(
         name=name,
         origin=origin,
         plot_legend=rrb.PlotLegend(corner=corner, visible=True),
         axis_x=_axis(window_end_s),
+        **({} if y_range is None else {"axis_y": rrb.archetypes.ScalarAxis(range=y_range)}),
         **({} if contents is None else {"contents": contents}),  # None here would send an empty query
     )
 

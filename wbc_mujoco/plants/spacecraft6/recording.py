@@ -22,7 +22,7 @@ Layout (all on the ``sim_time`` timeline; S = scene frames, P = every logged per
     plots/waves/{x,y,z,rx,ry,rz}/{a,b,half_reference}               P  m, rad (Eqs. 2, 11-14)
     plots/energy                                                    P  J
 
-The blueprint (``blueprint3d``) is the planar kind's: the scene beside tabs of plots on the
+The blueprint (``blueprint3d.py``) is the planar kind's: the scene beside tabs of plots on the
 manoeuvre window (``sinks/window.py``) and a "whole run" tab, at most six plots a tab, each
 title short and starting with its quantity and unit.
 
@@ -40,7 +40,6 @@ from typing import Any, Final
 
 import numpy as np
 import rerun as rr
-import rerun.blueprint as rrb
 
 from wbc_mujoco.config.checks import POINT_MASS_RADIUS_M
 from wbc_mujoco.controllers.so3 import attitude_error_world, quat_exp, quat_rotate
@@ -49,10 +48,10 @@ from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.io import atomic_write
 from wbc_mujoco.plants.mjcf import BUS_HALF_DEPTH_M, BUS_HALF_WIDTH_M
 from wbc_mujoco.plants.spacecraft6 import naming as nm
+from wbc_mujoco.plants.spacecraft6.blueprint3d import LOOPS, ROUND_OFF_M, blueprint3d
 from wbc_mujoco.plants.spacecraft6.lattice import site_position, spacecraft_springs
 from wbc_mujoco.plants.spacecraft6.params import Spacecraft6Params
 from wbc_mujoco.sim.trajectory import Trajectory
-from wbc_mujoco.sinks import rerun_blueprint as bp
 from wbc_mujoco.sinks.palette import (
     REFERENCE_ALPHA,
     TENSION_COMPRESSED,
@@ -65,7 +64,7 @@ from wbc_mujoco.sinks.provenance import flatten, no_nulls, scenario_parameters, 
 from wbc_mujoco.sinks.recording import APP_ID, DEFAULT_EVERY, TIMELINE
 from wbc_mujoco.sinks.window import manoeuvre_window
 
-__all__ = ["blueprint3d", "site_paths", "tip_deflection", "write_recording3d"]
+__all__ = ["blueprint3d", "round_off_plots", "site_paths", "tip_deflection", "write_recording3d"]
 
 DEFAULT_FPS: Final = 50.0
 SPRING_RADIUS_M: Final = 0.006
@@ -81,7 +80,6 @@ SCENE: Final = {"bus": "bus", "node": "mass", "target": "target", "force": "forc
 WIDTHS: Final = {"bus": 3.0, "tip_left": 2.0, "tip_right": 1.2, "a": 2.5, "b": 1.5}  # the planar plots' widths
 LINE_WIDTH: Final = 1.5
 REFERENCE_WIDTH: Final = 5.0
-LOOPS: Final = ("x", "y", "z", "rx", "ry", "rz")
 TITLE_MAX: Final = 24  # characters of a plot title: a quarter of a 1920 px screen holds them untruncated
 
 
@@ -118,75 +116,22 @@ def tip_deflection(traj: Trajectory, tip: str) -> np.ndarray:
     return np.einsum("ni,ni->n", traj.truth[tip] - rigid, quat_rotate(q, np.array([0.0, 0.0, 1.0])))
 
 
-EYE_DIRECTION: Final = np.array([1.5, -2.4, 1.3])  # from the look target: ahead, to the right, above
-
-
-def _plots_tab(name: str, *plots: rrb.TimeSeriesView) -> rrb.Grid:
-    return rrb.Grid(*plots, grid_columns=2, name=name)
-
-
-def _eye(bounds: tuple[np.ndarray, np.ndarray] | None) -> rrb.EyeControls3D:
-    """An eye looking at the centre of bounds (lo, hi corners of every node over the run)
-    from EYE_DIRECTION, far enough that the sphere holding them fits the vertical field of
-    view (None: at the origin, as before any run). The origin alone left half of a long
-    truss out of the picture (seen in the browser on fig09_3d)."""
-    if bounds is None:
-        return rrb.EyeControls3D(position=EYE_DIRECTION.tolist(), look_target=(0.0, 0.0, 0.0), eye_up=(0.0, 0.0, 1.0))
-    lo, hi = (np.asarray(b, dtype=float) for b in bounds)
-    centre, radius = (lo + hi) / 2, max(float(np.linalg.norm(hi - lo)) / 2, 0.1)
-    distance = bp.FRAME_MARGIN * radius / math.sin(bp.FOV_Y_RAD / 2)
-    position = centre + distance * EYE_DIRECTION / np.linalg.norm(EYE_DIRECTION)
-    return rrb.EyeControls3D(position=position.tolist(), look_target=centre.tolist(), eye_up=(0.0, 0.0, 1.0))
-
-
-def blueprint3d(
-    window_end_s: float | None = None, bounds: tuple[np.ndarray, np.ndarray] | None = None
-) -> rrb.Blueprint:
-    """The 3-D scene beside tabs of plots, like the planar kind's (``sinks/rerun_blueprint.py``):
-    displacements and attitude, loads, waves and energy on the manoeuvre window (0..window_end_s;
-    None: the whole run), and a "whole run" tab; at most ``MAX_PLOTS_PER_TAB`` plots a tab, so
-    that each is large enough for its title (at most ``TITLE_MAX`` characters, the quantity
-    and its unit first) and its legend."""
-    w = window_end_s
-    displacements = _plots_tab(
-        "displacements",
-        *(bp.time_plot(f"{a} (m): bus, tips, ref", f"plots/displacement/{a}", w) for a in "xyz"),
-        bp.time_plot("attitude (rad): r, error", "plots/attitude", w),
-        bp.time_plot("deflection (m): tips", "plots/deflection", w),
-    )
-    loads = _plots_tab(
-        "loads",
-        bp.time_plot("f_c (N): input force", "plots/force", w),
-        bp.time_plot("M_c (N m): input torque", "plots/torque", w),
-        bp.time_plot("f_0 (N): interface", "plots/interface", w),
-        bp.time_plot("M_0 (N m): interface", "plots/interface_moment", w),
-    )
-    waves = _plots_tab(
-        "waves and energy",
-        *(
-            bp.time_plot(title, "plots/waves", w, contents=[f"plots/waves/{loop}/**" for loop in loops])
-            for title, loops in (("waves x, y, z (m)", LOOPS[:3]), ("waves rx, ry, rz (rad)", LOOPS[3:]))
-        ),
-        bp.time_plot("energy (J)", "plots/energy", w),
-    )
-    whole = _plots_tab(
-        bp.WHOLE_RUN,
-        *(bp.time_plot(f"{a} (m): bus, tips, ref", f"plots/displacement/{a}", None) for a in "xyz"),
-        bp.time_plot("attitude (rad): r, error", "plots/attitude", None),
-        bp.time_plot("f_c (N): input force", "plots/force", None),
-        bp.time_plot("energy (J)", "plots/energy", None),
-    )
-    eye = _eye(bounds)
-    tabs = [displacements, loads, waves] + ([whole] if w is not None else [])
-    return rrb.Blueprint(
-        rrb.Horizontal(
-            rrb.Spatial3DView(name="spacecraft", origin="world", eye_controls=eye),
-            rrb.Tabs(*tabs, active_tab=0, name="plots"),
-            column_shares=[1, 1],
-        ),
-        bp.time_panel(w) if w is not None else rrb.TimePanel(timeline=TIMELINE, state="collapsed"),
-        collapse_panels=True,  # the 3-D scene needs the room; the side panels open on a click
-    )
+def round_off_plots(traj: Trajectory) -> set[str]:
+    """The displacement and deflection plots whose every series moves less than
+    ROUND_OFF_M over the whole run (z of an in-plane manoeuvre, ~1e-15 m): the blueprint
+    floors their axes to +-FLOOR_M, so round-off reads as zero instead of full-height noise."""
+    bus = traj.truth["bus_qpos"]
+    tips = list(traj.meta["tips"])
+    spans = {}
+    for i, a in enumerate("xyz"):
+        moved = [
+            bus[:, i] - bus[0, i],
+            traj.reference[:, i],
+            *(traj.truth[tip][:, i] - traj.truth[tip][0, i] for tip in tips),
+        ]
+        spans[f"plots/displacement/{a}"] = max(float(np.ptp(v)) for v in moved)
+    spans["plots/deflection"] = max((float(np.ptp(tip_deflection(traj, tip))) for tip in tips), default=0.0)
+    return {origin for origin, span in spans.items() if span < ROUND_OFF_M}
 
 
 def _rows(n: int, stride: int) -> np.ndarray:
@@ -356,7 +301,8 @@ def write_recording3d(
         rec = rr.RecordingStream(APP_ID)
         try:
             nodes = traj.truth["node_xyz"].reshape(-1, 3)
-            rec.save(tmp, default_blueprint=blueprint3d(window_end_s, (nodes.min(axis=0), nodes.max(axis=0))))
+            bounds = (nodes.min(axis=0), nodes.max(axis=0))
+            rec.save(tmp, default_blueprint=blueprint3d(window_end_s, bounds, round_off_plots(traj)))
             rec.send_recording_name(str(traj.meta.get("scenario", "run")))
             scales = _scene(rec, traj, params, frames)
             _plots(rec, traj, series)
