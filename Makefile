@@ -6,7 +6,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 export MUJOCO_GL ?= disable
 
-.PHONY: run demo test test-fast docs lint format models bench step-cost bench-logging bench-hardware oracle-worth socket-cost montecarlo convergence accuracy lock clean browser viewer-picture
+.PHONY: run demo test test-fast docs lint format models bench step-cost bench-logging bench-hardware oracle-worth socket-cost montecarlo convergence accuracy lock clean browser browser-check viewer-picture
 
 # constraints.txt pins every package to the versions the suite was last run with (see
 # docs/dependencies.md), so a fresh install next month gets the same, working set.
@@ -56,6 +56,9 @@ CHROMIUM ?= /usr/bin/chromium
 browser: $(STAMP)  ## Python Playwright for tools/view_rrd.py (the browser itself: apt-get install chromium)
 	@test -x $(CHROMIUM) || { echo "no Chromium at $(CHROMIUM): apt-get install chromium (or make CHROMIUM=/path ...)"; exit 2; }
 	$(BIN)/python -m pip install --quiet -c constraints.txt -e ".[browser]"
+
+browser-check: browser  ## one recording of every kind in the real web viewer: sizes, load times, faults -> out/viewer/ (exit 1 on any)
+	OPENBLAS_NUM_THREADS=1 CHROMIUM=$(CHROMIUM) $(BIN)/python tools/view_kinds.py out/viewer $(if $(FULL),--full)
 
 viewer-picture: browser  ## the README's and docs' pictures of the recordings, from the real web viewer -> docs/rerun_fig09.png, docs/rerun_fig11.png
 	mkdir -p out
