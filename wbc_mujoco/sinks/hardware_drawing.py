@@ -21,7 +21,7 @@ from typing import Any, Final
 import numpy as np
 
 from wbc_mujoco.sim.trajectory import Trajectory
-from wbc_mujoco.sinks.palette import hex_colour
+from wbc_mujoco.sinks.palette import hex_colour, rgb
 
 __all__ = [
     "THRUST_ARROW_M_PER_N",
@@ -30,6 +30,7 @@ __all__ = [
     "send_hardware",
     "thrust_panel",
     "thruster_arrows",
+    "thruster_arrows3d",
     "wheel_panel",
 ]
 
@@ -69,8 +70,25 @@ def thruster_arrows(traj: Trajectory, rows: np.ndarray) -> tuple[np.ndarray, np.
 
 
 def _in_plane(xy: np.ndarray) -> np.ndarray:
-    """(M, 2) -> (M, 3) points of the plane z = 0."""
-    return np.column_stack([xy, np.zeros(len(xy))])
+    """(M, 2) -> (M, 3) points of the plane z = 0; (M, 3) as they are."""
+    return xy if xy.shape[1] == 3 else np.column_stack([xy, np.zeros(len(xy))])
+
+
+def thruster_arrows3d(traj: Trajectory, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray, list[int]]:
+    """``thruster_arrows`` of a six-DOF run: (M, 3) origins and vectors, the bus pose
+    (position, quaternion w x y z) carrying each nozzle and plume."""
+    from wbc_mujoco.controllers.so3 import quat_rotate
+
+    meta = traj.meta["thrusters"]
+    position = np.array([t["position_m"] for t in meta])  # (n, 3) bus frame
+    direction = np.array([t["direction"] for t in meta])
+    bus = traj.truth["bus_qpos"][rows]
+    q = np.repeat(bus[:, None, 3:7], len(meta), axis=1)  # (F, n, 4)
+    thrust = traj.truth["thrust_n"][rows]
+    origin = bus[:, None, :3] + quat_rotate(q, position)
+    vectors = -quat_rotate(q, direction) * (thrust * THRUST_ARROW_M_PER_N)[..., None]
+    firing = thrust > 0
+    return origin[firing], vectors[firing], firing.sum(axis=1).tolist()
 
 
 def send_hardware(rec: Any, traj: Trajectory, frames: np.ndarray, series: np.ndarray, timeline: str) -> None:
@@ -88,7 +106,8 @@ def send_hardware(rec: Any, traj: Trajectory, frames: np.ndarray, series: np.nda
         )
 
     if thrusters:
-        origins, vectors, counts = thruster_arrows(traj, frames)
+        three_d = len(traj.meta["thrusters"][0]["position_m"]) == 3
+        origins, vectors, counts = (thruster_arrows3d if three_d else thruster_arrows)(traj, frames)
         rec.log("world/thrusters", rr.Arrows3D.from_fields(radii=0.008, colors=[THRUSTER_COLOUR]), static=True)
         rec.send_columns(
             "world/thrusters",
@@ -98,11 +117,17 @@ def send_hardware(rec: Any, traj: Trajectory, frames: np.ndarray, series: np.nda
         scalars(
             "plots/thrust/total", series, traj.truth["thrust_n"][series].sum(axis=1), THRUST_SERIES["total"], "total"
         )
-        undelivered = np.linalg.norm(traj.truth["thrust_undelivered"][series, :2], axis=1)
+        undelivered = np.linalg.norm(traj.truth["thrust_undelivered"][series, : 3 if three_d else 2], axis=1)
         scalars("plots/thrust/undelivered", series, undelivered, THRUST_SERIES["undelivered"], "undelivered")
     if wheel:
         for leaf, channel in (("speed", "wheel_speed_rad_s"), ("momentum", "wheel_momentum_nms")):
-            scalars(f"plots/wheel/{leaf}", series, traj.truth[channel][series], WHEEL_SERIES[leaf], leaf)
+            values = np.asarray(traj.truth[channel])[series].reshape(len(series), -1)
+            if values.shape[1] == 1:
+                scalars(f"plots/wheel/{leaf}", series, values[:, 0], WHEEL_SERIES[leaf], leaf)
+                continue
+            for i in range(values.shape[1]):  # a set: a series a wheel, in the figures' colours
+                colour = rgb(WHEEL_COLOURS[i % len(WHEEL_COLOURS)])
+                scalars(f"plots/wheel/{leaf}/w{i + 1}", series, values[:, i], colour, f"{leaf} {i + 1}")
 
 
 def jet_groups(thrusters: list[dict[str, Any]]) -> list[tuple[str, list[int]]]:

@@ -24,7 +24,16 @@ import rerun.blueprint as rrb
 from rerun.blueprint.archetypes import EyeControls3D, LineGrid3D
 from rerun.blueprint.components import Corner2D, LinkAxis
 
-__all__ = ["MAX_PLOTS_PER_TAB", "Layout", "blueprint", "eye_distance", "tick_end", "time_panel", "time_plot"]
+__all__ = [
+    "MAX_PLOTS_PER_TAB",
+    "Layout",
+    "actuators_tab",
+    "blueprint",
+    "eye_distance",
+    "tick_end",
+    "time_panel",
+    "time_plot",
+]
 
 TIMELINE: Final = "sim_time"
 FOV_Y_RAD: Final = math.radians(55.0)  # the 0.46 viewer's vertical field of view (measured on its screenshots)
@@ -124,6 +133,15 @@ def time_panel(window_end_s: float, state: str = "collapsed") -> rrb.TimePanel:
     return rrb.TimePanel(timeline=TIMELINE, state=state, time_selection=window, loop_mode="selection")
 
 
+def actuators_tab(window_end_s: float, thrusters: bool, wheel: bool) -> rrb.Grid | None:
+    """The "actuators" tab of a run with thrusters or wheels (None: with neither): the thrust,
+    and the wheels' speed and momentum on plots of their own: different units, so different
+    axes (on one axis the momentum, two orders smaller, reads as a flat line)."""
+    plots = [time_plot("thrust (N): total, undelivered", "plots/thrust", window_end_s)] if thrusters else []
+    plots += [time_plot(title, origin, window_end_s) for title, origin in WHEEL_PLOTS] if wheel else []
+    return rrb.Grid(*plots, grid_columns=len(plots), name="actuators") if plots else None
+
+
 def _corner(rising: bool) -> Corner2D:
     return Corner2D.RightBottom if rising else Corner2D.RightTop
 
@@ -183,13 +201,10 @@ def blueprint(layout: Layout, thrusters: bool = False, wheel: bool = False) -> r
         grid_columns=2,
         name=WHOLE_RUN,
     )
-    hardware = [_plot("thrust (N): total, undelivered", "plots/thrust", layout)] if thrusters else []
-    # speed and momentum on plots of their own: different units, so different axes (on one
-    # axis the momentum, two orders smaller, reads as a flat line)
-    hardware += [_plot(title, origin, layout) for title, origin in WHEEL_PLOTS] if wheel else []
     tabs = [displacements, forces, waves]
-    if hardware:
-        tabs.append(rrb.Grid(*hardware, grid_columns=len(hardware), name="actuators"))
+    hardware = actuators_tab(layout.window_end_s, thrusters, wheel)
+    if hardware is not None:
+        tabs.append(hardware)
     return rrb.Blueprint(
         rrb.Horizontal(
             scene_view(layout),

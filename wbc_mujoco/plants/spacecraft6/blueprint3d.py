@@ -44,6 +44,7 @@ def blueprint3d(
     window_end_s: float | None = None,
     bounds: tuple[np.ndarray, np.ndarray] | None = None,
     flat: set[str] = frozenset(),  # type: ignore[assignment]
+    hardware_kinds: tuple[bool, bool] = (False, False),
 ) -> rrb.Blueprint:
     """The 3-D scene beside tabs of plots, like the planar kind's (``sinks/rerun_blueprint.py``):
     displacements and attitude, loads, waves and energy on the manoeuvre window (0..window_end_s;
@@ -90,7 +91,9 @@ def blueprint3d(
         bp.time_plot("energy (J)", "plots/energy", None),
     )
     eye = _eye(bounds)
-    tabs = [displacements, loads, waves] + ([whole] if w is not None else [])
+    hardware = bp.actuators_tab(w, *hardware_kinds) if w is not None else None
+    tabs = [displacements, loads, waves] + ([hardware] if hardware is not None else [])
+    tabs += [whole] if w is not None else []
     return rrb.Blueprint(
         rrb.Horizontal(
             rrb.Spatial3DView(name="spacecraft", origin="world", eye_controls=eye),

@@ -52,6 +52,7 @@ from wbc_mujoco.plants.spacecraft6.blueprint3d import LOOPS, ROUND_OFF_M, bluepr
 from wbc_mujoco.plants.spacecraft6.lattice import site_position, spacecraft_springs
 from wbc_mujoco.plants.spacecraft6.params import Spacecraft6Params
 from wbc_mujoco.sim.trajectory import Trajectory
+from wbc_mujoco.sinks.hardware_drawing import has_hardware, send_hardware
 from wbc_mujoco.sinks.palette import (
     REFERENCE_ALPHA,
     TENSION_COMPRESSED,
@@ -302,10 +303,14 @@ def write_recording3d(
         try:
             nodes = traj.truth["node_xyz"].reshape(-1, 3)
             bounds = (nodes.min(axis=0), nodes.max(axis=0))
-            rec.save(tmp, default_blueprint=blueprint3d(window_end_s, bounds, round_off_plots(traj)))
+            rec.save(
+                tmp, default_blueprint=blueprint3d(window_end_s, bounds, round_off_plots(traj), has_hardware(traj))
+            )
             rec.send_recording_name(str(traj.meta.get("scenario", "run")))
             scales = _scene(rec, traj, params, frames)
             _plots(rec, traj, series)
+            if any(has_hardware(traj)):
+                send_hardware(rec, traj, frames, series, TIMELINE)
             rec.send_property("versions", rr.AnyValues(**versions()))
             run = {k: v for k, v in traj.meta.items() if k not in ("node_names", "tips")}
             run.update(diverged_at_s=traj.diverged_at_s, divergence_reason=traj.divergence_reason)
