@@ -23,7 +23,7 @@ from wbc_mujoco.sim.trajectory import Trajectory
 from wbc_mujoco.sinks import palette
 from wbc_mujoco.sinks.figures import POINT_STYLE
 from wbc_mujoco.sinks.recording import write_recording
-from wbc_mujoco.sinks.rerun_blueprint import FOV_Y_RAD, SCENE_ASPECT
+from wbc_mujoco.sinks.rerun_blueprint import FOV_Y_RAD, SCENE_ASPECT, TICKS_PER_DECADE, tick_end
 
 MIN_MAX = 5  # rr.components.AggregationPolicy.MinMax on the wire
 
@@ -148,8 +148,12 @@ def test_plots_open_on_the_manoeuvre_and_the_tail_is_decimated(
     assert window < t[-1] / 4  # Fig. 9 is quiet long before its 40 s
     views = _views(whole)
     ranges = [v["view_range"] for v in views.values() if v["class"] == "TimeSeries"]
-    assert {r["end"] for r in ranges if r} == {round(window * 1e9)} and {r["start"] for r in ranges if r} == {0}
-    assert sum(r is None for r in ranges) == 6  # the whole-run tab
+    assert {r["start"] for r in ranges} == {0}
+    # the manoeuvre tabs on the window; the whole-run tab (six plots) on the whole run, a
+    # little past it so that its last time label ("+40s") is not cut at the edge
+    ends = sorted(r["end"] * 1e-9 for r in ranges)
+    assert ends[:-6] == pytest.approx([tick_end(window)] * (len(ranges) - 6), abs=1e-9)
+    assert ends[-6:] == pytest.approx([tick_end(t[-1])] * 6) and t[-1] < tick_end(t[-1]) < 1.05 * t[-1]
     panel = _blueprint(whole)["/time_panel"][0]
     assert panel["TimePanelBlueprint:time_selection"][0][0] == {"min": 0, "max": round(window * 1e9)}
 
@@ -236,3 +240,22 @@ def test_the_scene_looks_down_z_with_y_up_and_holds_the_run(
     seen_half_h = position[2] * math.tan(FOV_Y_RAD / 2)  # what the vertical field of view holds at z = 0
     assert seen_half_h >= (hi[1] - lo[1]) / 2 and SCENE_ASPECT * seen_half_h >= (hi[0] - lo[0]) / 2
     assert np.all(np.abs(target[:2] - (lo + hi) / 2) < 1e-5)
+
+
+@pytest.mark.parametrize("end_s", [0.3, 1.0, 4.8, 6.0, 6.5, 8.0, 9.99, 10.0, 12.0, 40.0, 45.0, 70.0, 100.0, 1000.0])
+def test_a_time_axis_ends_where_the_viewer_labels_it(end_s: float) -> None:
+    """The 0.46 viewer labels time at powers of ten, only where labels are ~60 px apart: a
+    ~400 px plot labels at most TICKS_PER_DECADE + 1 of a step (seen: 0..8 s showed "+0s"
+    alone). The axis keeps all of 0..end_s and has 2 to 7 labels of one power of ten, the
+    last inside the right edge (seen: "+40s" cut to "+4")."""
+    end = tick_end(end_s)
+    assert end_s <= end <= max(1.5 * end_s, 10.4 * 10 ** math.floor(math.log10(end_s)))
+
+    def labels(step: float) -> int:
+        return math.floor(end / step + 1e-9) + 1
+
+    steps = [10.0**k for k in range(-2, 5) if 2 <= labels(10.0**k) <= TICKS_PER_DECADE + 1]
+    assert steps, end  # some power of ten gives 2 to 7 labels (0 included)
+    step = steps[-1]
+    # half a "+10s" label is ~4 % of a ~400 px plot: the 0..10.4 s axis showed it whole
+    assert end - step * (labels(step) - 1) >= 0.04 * step - 1e-9

@@ -57,6 +57,8 @@ class Layout:
         units: plot title units by group: ``theta``, ``deflection``.
         rising: per axis x, y, theta: whether its reference ends above where it starts
             (the legend then goes to the bottom right, off the rise).
+        run_end_s: the last sample's time: the "whole run" tab opens on 0..this. Left to
+            the viewer, a 0..80 s wheel run's tab opened on -15..45 s.
     """
 
     window_end_s: float
@@ -65,6 +67,7 @@ class Layout:
     grid_m: float
     units: dict[str, str]
     rising: tuple[bool, bool, bool]
+    run_end_s: float | None = None  # the whole run's end (None: the viewer fits the whole-run tab)
 
 
 def eye_distance(half_extent: tuple[float, float], aspect: float = SCENE_ASPECT) -> float:
@@ -86,7 +89,7 @@ def tick_end(end_s: float) -> float:
     multiple = end_s / decade
     if multiple > TICKS_PER_DECADE:
         return 10.4 * decade
-    return max(end_s, (math.floor(multiple) + 0.15) * decade)
+    return max(end_s, (math.floor(multiple + 1e-9) + 0.15) * decade)
 
 
 def _axis(end_s: float | None) -> rrb.archetypes.TimeAxis | None:
@@ -122,9 +125,11 @@ def time_plot(
     )
 
 
-def _plot(name: str, origin: str, layout: Layout | None, corner: Corner2D = Corner2D.RightTop) -> rrb.TimeSeriesView:
-    """A plot opening on the manoeuvre window (layout None: on the whole run)."""
-    return time_plot(name, origin, None if layout is None else layout.window_end_s, corner)
+def _plot(
+    name: str, origin: str, layout: Layout, corner: Corner2D = Corner2D.RightTop, whole: bool = False
+) -> rrb.TimeSeriesView:
+    """A plot opening on the manoeuvre window (whole: on the whole run)."""
+    return time_plot(name, origin, layout.run_end_s if whole else layout.window_end_s, corner)
 
 
 def time_panel(window_end_s: float, state: str = "collapsed") -> rrb.TimePanel:
@@ -192,12 +197,12 @@ def blueprint(layout: Layout, thrusters: bool = False, wheel: bool = False) -> r
         name="waves and energy",
     )
     whole = rrb.Grid(
-        _plot("x (m): bus, tips, reference", "plots/displacement/x", None, _corner(rx)),
-        _plot("y (m): bus, tips, reference", "plots/displacement/y", None, _corner(ry)),
-        _plot(f"θ ({theta}): bus, reference", "plots/displacement/theta", None, _corner(rt)),
-        _plot(f"tip deflection ({deflection}) from the bus", "plots/deflection", None),
-        _plot("f_c (N): input force", "plots/force", None),
-        _plot("energy (J)", "plots/energy", None),
+        _plot("x (m): bus, tips, reference", "plots/displacement/x", layout, _corner(rx), whole=True),
+        _plot("y (m): bus, tips, reference", "plots/displacement/y", layout, _corner(ry), whole=True),
+        _plot(f"θ ({theta}): bus, reference", "plots/displacement/theta", layout, _corner(rt), whole=True),
+        _plot(f"tip deflection ({deflection}) from the bus", "plots/deflection", layout, whole=True),
+        _plot("f_c (N): input force", "plots/force", layout, whole=True),
+        _plot("energy (J)", "plots/energy", layout, whole=True),
         grid_columns=2,
         name=WHOLE_RUN,
     )

@@ -155,6 +155,7 @@ def blueprint_layout(traj: Trajectory, params: SpacecraftParams, window: Window)
         grid_m=bp.grid_spacing(half),
         units={"theta": theta_unit, "deflection": bend_unit},
         rising=tuple(bool(ref[-1, i] >= ref[0, i]) for i in range(3)),  # type: ignore[arg-type]
+        run_end_s=float(traj.time_s[-1]),
     )
     return layout, {"theta": theta_factor, "deflection": bend_factor}
 

@@ -45,6 +45,7 @@ def blueprint3d(
     bounds: tuple[np.ndarray, np.ndarray] | None = None,
     flat: set[str] = frozenset(),  # type: ignore[assignment]
     hardware_kinds: tuple[bool, bool] = (False, False),
+    run_end_s: float | None = None,
 ) -> rrb.Blueprint:
     """The 3-D scene beside tabs of plots, like the planar kind's (``sinks/rerun_blueprint.py``):
     displacements and attitude, loads, waves and energy on the manoeuvre window (0..window_end_s;
@@ -83,12 +84,12 @@ def blueprint3d(
     whole = _plots_tab(
         bp.WHOLE_RUN,
         *(
-            bp.time_plot(f"{a} (m): bus, tips, ref", o, None, y_range=floored(o))
+            bp.time_plot(f"{a} (m): bus, tips, ref", o, run_end_s, y_range=floored(o))
             for a, o in ((a, f"plots/displacement/{a}") for a in "xyz")
         ),
-        bp.time_plot("attitude (rad): r, error", "plots/attitude", None),
-        bp.time_plot("f_c (N): input force", "plots/force", None),
-        bp.time_plot("energy (J)", "plots/energy", None),
+        bp.time_plot("attitude (rad): r, error", "plots/attitude", run_end_s),
+        bp.time_plot("f_c (N): input force", "plots/force", run_end_s),
+        bp.time_plot("energy (J)", "plots/energy", run_end_s),
     )
     eye = _eye(bounds)
     hardware = bp.actuators_tab(w, *hardware_kinds) if w is not None else None

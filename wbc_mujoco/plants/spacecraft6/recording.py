@@ -304,7 +304,10 @@ def write_recording3d(
             nodes = traj.truth["node_xyz"].reshape(-1, 3)
             bounds = (nodes.min(axis=0), nodes.max(axis=0))
             rec.save(
-                tmp, default_blueprint=blueprint3d(window_end_s, bounds, round_off_plots(traj), has_hardware(traj))
+                tmp,
+                default_blueprint=blueprint3d(
+                    window_end_s, bounds, round_off_plots(traj), has_hardware(traj), float(traj.time_s[-1])
+                ),
             )
             rec.send_recording_name(str(traj.meta.get("scenario", "run")))
             scales = _scene(rec, traj, params, frames)
