@@ -160,6 +160,33 @@ class SceneFrame:
     in_window: np.ndarray  # (F,) bool: frame inside the manoeuvre window
 
 
+def _log_chords(
+    rec: rr.RecordingStream, traj: Trajectory, params: SpacecraftParams, frames: np.ndarray, times: list
+) -> None:
+    """world/panels: for a spacecraft whose panels have no lattice (a beam, hinged panels),
+    each panel drawn as a line from its root on the bus edge (on the tip's side, at the
+    tip's starting height in the bus frame) to its tip, carried by the bus pose: without
+    it the scene showed a bus and two dots."""
+    bus = traj.truth["bus_qpos"]
+    tips = np.stack([traj.truth["mass_xy"][:, idx].mean(axis=1) for idx in traj.meta["tips"].values()], axis=1)
+    c0, s0 = np.cos(bus[0, 2]), np.sin(bus[0, 2])
+    rel = tips[0] - bus[0, :2]
+    start = np.column_stack([c0 * rel[:, 0] + s0 * rel[:, 1], -s0 * rel[:, 0] + c0 * rel[:, 1]])  # bus frame
+    root = np.column_stack([np.sign(start[:, 0]) * params.bus.half_extent_m[0], start[:, 1]])
+    b = bus[frames]
+    c, s = np.cos(b[:, 2])[:, None], np.sin(b[:, 2])[:, None]
+    world = np.stack([b[:, :1] + c * root[:, 0] - s * root[:, 1], b[:, 1:2] + s * root[:, 0] + c * root[:, 1]], -1)
+    strips = np.stack([world, tips[frames]], axis=2)  # (F, T, 2, 2)
+    rec.log("world/panels", rr.LineStrips3D.from_fields(radii=SPRING_RADIUS_M, colors=[rgb("mass")]), static=True)
+    rec.send_columns(
+        "world/panels",
+        indexes=times,
+        columns=rr.LineStrips3D.columns(strips=_flat(strips).reshape(-1, 2, 3)).partition(
+            [strips.shape[1]] * len(frames)
+        ),
+    )
+
+
 def log_scene(rec: rr.RecordingStream, traj: Trajectory, params: SpacecraftParams, scene: SceneFrame) -> dict:
     """Send the scene; returns the drawing constants for the recording's properties."""
     frames = scene.frames
@@ -196,7 +223,9 @@ def log_scene(rec: rr.RecordingStream, traj: Trajectory, params: SpacecraftParam
     scale = tension_scale(tension, scene.in_window)
     n_springs = tension.shape[1]
     per_frame = [n_springs] * n_frames
-    if n_springs:
+    if not n_springs:  # a beam or hinged panels: only the tips are recorded; each panel its chord
+        _log_chords(rec, traj, params, frames, times)
+    else:
         rec.log("world/springs", rr.LineStrips3D.from_fields(radii=SPRING_RADIUS_M), static=True)
         rec.send_columns(
             "world/springs",
