@@ -4,6 +4,7 @@ trajectory and with MuJoCo's own spring forces on the bus; the figure of the sam
 from __future__ import annotations
 
 import dataclasses
+import math
 from pathlib import Path
 
 import numpy as np
@@ -24,6 +25,7 @@ from wbc_mujoco.sim.trajectory import Trajectory
 from wbc_mujoco.sinks import palette
 from wbc_mujoco.sinks.figures import figure_size_px, write_run_figure
 from wbc_mujoco.sinks.rerun_blueprint import MAX_PLOTS_PER_TAB, WHOLE_RUN
+from wbc_mujoco.sinks.window import manoeuvre_window
 
 FLOAT32_TOL = 1e-6  # scene positions are float32 (~7 digits, |x| < 2 m)
 
@@ -210,3 +212,28 @@ def test_a_quantity_has_the_planar_kinds_colour(recorded: Path) -> None:
         for entity in (f"/plots/force/f_c{a}", f"/plots/interface/f_0{a}", f"/plots/torque/M_c{a}"):
             assert _static_colour(recorded, entity, "SeriesLines:colors") == palette.rgb(a)
     assert _static_colour(recorded, "/plots/displacement/x/reference", "SeriesLines:colors") == palette.rgb("reference")
+
+
+@pytest.mark.slow
+def test_the_quiet_tail_is_thinned_like_the_planar_kinds(tmp_path: Path) -> None:
+    """After the manoeuvre window a six-DOF recording keeps, of each bin of 50 periods, the
+    smallest and the largest sample of a series, and 10 scene frames a second (40 s of
+    fig09_3d were 50 MB with every period of everything)."""
+    scenario = dataclasses.replace(load_scenario(SCENARIOS / "fig09_3d.toml"), horizon_s=12.0)
+    traj = run_scenario(scenario)
+    path = write_recording3d(traj, scenario.plant, tmp_path / "tail.rrd")
+    end = manoeuvre_window(traj).end_s
+    assert end < 8.0  # a quiet tail of 4 s or more
+    times, values = _columns(path, "/plots/displacement/x/bus", "Scalars:scalars")
+    k = _samples(times, traj)
+    x = traj.truth["bus_qpos"][:, 0] - traj.truth["bus_qpos"][0, 0]
+    np.testing.assert_array_equal(np.ravel(values), x[k])
+    inside, start = k[times <= end + 1e-9], int(np.searchsorted(traj.time_s, end, side="right"))
+    np.testing.assert_array_equal(inside, np.arange(len(inside)))  # every period in the window
+    for b in range(start, len(x), 50):  # each tail bin: its extremes are kept
+        chunk = x[b : b + 50]
+        assert chunk.min() in x[k[(k >= b) & (k < b + 50)]] and chunk.max() in x[k[(k >= b) & (k < b + 50)]]
+    assert np.sum(k >= start) <= 2 * math.ceil((len(x) - start) / 50) + 2
+    frames, _ = _columns(path, "/world/bus", "Transform3D:translation")
+    quiet = frames[frames > end + 0.1]
+    assert len(quiet) > 20 and np.all(np.diff(quiet) > 0.099)  # 10 frames a second after the window

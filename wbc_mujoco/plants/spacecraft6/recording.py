@@ -35,6 +35,7 @@ grey through red for tension and blue for compression, scaled by the largest |T|
 from __future__ import annotations
 
 import math
+from functools import partial
 from pathlib import Path
 from typing import Any, Final
 
@@ -62,8 +63,8 @@ from wbc_mujoco.sinks.palette import (
     rgba,
 )
 from wbc_mujoco.sinks.provenance import flatten, no_nulls, scenario_parameters, versions
-from wbc_mujoco.sinks.recording import APP_ID, DEFAULT_EVERY, TIMELINE
-from wbc_mujoco.sinks.window import manoeuvre_window
+from wbc_mujoco.sinks.recording import APP_ID, DEFAULT_EVERY, DEFAULT_TAIL_BIN, DEFAULT_TAIL_FPS, TIMELINE
+from wbc_mujoco.sinks.window import envelope_rows, manoeuvre_window
 
 __all__ = ["blueprint3d", "round_off_plots", "site_paths", "tip_deflection", "write_recording3d"]
 
@@ -140,7 +141,20 @@ def _rows(n: int, stride: int) -> np.ndarray:
     return rows if rows[-1] == n - 1 else np.append(rows, n - 1)
 
 
-def _scalars(rec: rr.RecordingStream, path: str, times: np.ndarray, values: np.ndarray, colour: str, name: str) -> None:
+def _scalars_of(
+    rec: rr.RecordingStream,
+    path: str,
+    times: np.ndarray,
+    values: np.ndarray,
+    colour: str,
+    name: str,
+    tail: tuple[float, int] = (math.inf, 1),
+) -> None:
+    """One series; tail (t, bin): after t, each bin of that many logged samples keeps only
+    its smallest and its largest (``sinks/window.envelope_rows``, as the planar kind)."""
+    start = int(np.searchsorted(times, tail[0], side="right"))
+    rows = envelope_rows(values, start, tail[1], np.arange(start))
+    times, values = times[rows], values[rows]
     reference = colour in ("reference", "half_reference")
     style = rr.SeriesLines(
         colors=[rgba(colour, REFERENCE_ALPHA if reference else 255)],
@@ -234,7 +248,8 @@ def _scene(
     return scales
 
 
-def _plots(rec: rr.RecordingStream, traj: Trajectory, series: np.ndarray) -> None:
+def _plots(rec: rr.RecordingStream, traj: Trajectory, series: np.ndarray, tail: tuple[float, int]) -> None:
+    _scalars = partial(_scalars_of, tail=tail)
     t = traj.time_s
     ts, commands = t[series], series[series < len(traj.command)]
     tc = t[commands]
@@ -282,7 +297,9 @@ def write_recording3d(
         params: the spacecraft it ran (connectivity, rest lengths, thickness).
         path: destination ``.rrd`` file.
         fps: frames per second of simulated time in the 3-D scene.
-        every: log every every-th control period (1: all of them), scene and series alike.
+        every: log every every-th control period (1: all of them), scene and series alike;
+            after the manoeuvre window the scene has DEFAULT_TAIL_FPS frames a second and each
+            series keeps the extremes of each bin of DEFAULT_TAIL_BIN periods.
         scenario: the ``Scenario`` it came from, for the recording's properties (optional).
     """
     check_supported("rerun-sdk")
@@ -294,9 +311,15 @@ def write_recording3d(
         raise ParameterError("traj", "no node_xyz", "needs every node recorded (a single run's truth channels)")
     n = len(traj.time_s)
     series = _rows(n, int(every))
-    stride = int(every) * max(1, round(1.0 / (fps * traj.period_s * int(every))))
-    frames = _rows(n, stride)
     window_end_s = manoeuvre_window(traj).end_s
+    # the planar kind's thinning of the quiet tail after the window: the scene at DEFAULT_TAIL_FPS,
+    # each bin of DEFAULT_TAIL_BIN periods of a series its extremes (40 s of fig09_3d: 50 MB before)
+    t = traj.time_s
+    stride = int(every) * max(1, round(1.0 / (fps * traj.period_s * int(every))))
+    tail_stride = int(every) * max(stride, round(1.0 / (DEFAULT_TAIL_FPS * traj.period_s * int(every))))
+    head, quiet = _rows(n, stride), _rows(n, tail_stride)
+    frames = np.unique(np.concatenate([head[t[head] <= window_end_s], quiet[t[quiet] > window_end_s]]))
+    tail = (window_end_s, max(1, math.ceil(DEFAULT_TAIL_BIN / int(every))))
 
     def write(tmp: Path) -> None:
         rec = rr.RecordingStream(APP_ID)
@@ -311,7 +334,7 @@ def write_recording3d(
             )
             rec.send_recording_name(str(traj.meta.get("scenario", "run")))
             scales = _scene(rec, traj, params, frames)
-            _plots(rec, traj, series)
+            _plots(rec, traj, series, tail)
             if any(has_hardware(traj)):
                 send_hardware(rec, traj, frames, series, TIMELINE)
             rec.send_property("versions", rr.AnyValues(**versions()))
