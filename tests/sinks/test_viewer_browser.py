@@ -35,6 +35,8 @@ KINDS = {k.name: k for k in view_kinds.KINDS}
 SIZE = (1600, 900)
 LOAD_TIMEOUT_S = 300.0  # ~60 s on 2 cores shared with three browsers; 120 s was once too few there
 SCENE = (slice(60, 780), slice(0, 560))  # inside the scene view: the left third of the layout, below the top bar
+INK = 200  # grey level (0-255) darker than the light theme's grid lines
+DRAWN_PX = 600  # how many pixels of the scene darker than INK make it "drawn"
 
 
 @dataclass(frozen=True)
@@ -91,4 +93,7 @@ def test_playback_starts_on_the_manoeuvre_and_the_scene_is_drawn(look: Callable[
 
     picture = np.asarray(Image.open(seen.report.screenshot).convert("L"), dtype=float)
     assert picture.shape == (SIZE[1], SIZE[0])
-    assert picture[SCENE].std() > 10.0  # drawn lines and points, not an empty background
+    # drawn lines and points, not an empty background: the grid's lines are lighter than
+    # INK; with the grid, the scale bar and its label alone ~300 px are darker; the sparsest
+    # scene (hinged panels: a bus, two panel lines, two tips) had 843 with thin panel lines
+    assert np.sum(picture[SCENE] < INK) > DRAWN_PX

@@ -177,7 +177,7 @@ def _log_chords(
     c, s = np.cos(b[:, 2])[:, None], np.sin(b[:, 2])[:, None]
     world = np.stack([b[:, :1] + c * root[:, 0] - s * root[:, 1], b[:, 1:2] + s * root[:, 0] + c * root[:, 1]], -1)
     strips = np.stack([world, tips[frames]], axis=2)  # (F, T, 2, 2)
-    rec.log("world/panels", rr.LineStrips3D.from_fields(radii=SPRING_RADIUS_M, colors=[rgb("mass")]), static=True)
+    rec.log("world/panels", rr.LineStrips3D.from_fields(radii=BAR_RADIUS_M, colors=[rgb("mass")]), static=True)
     rec.send_columns(
         "world/panels",
         indexes=times,
