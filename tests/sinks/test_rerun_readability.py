@@ -153,7 +153,7 @@ def test_plots_open_on_the_manoeuvre_and_the_tail_is_decimated(
     # little past it so that its last time label ("+40s") is not cut at the edge
     ends = sorted(r["end"] * 1e-9 for r in ranges)
     assert ends[:-6] == pytest.approx([tick_end(window)] * (len(ranges) - 6), abs=1e-9)
-    assert ends[-6:] == pytest.approx([tick_end(t[-1])] * 6) and t[-1] < tick_end(t[-1]) < 1.05 * t[-1]
+    assert ends[-6:] == pytest.approx([tick_end(t[-1])] * 6) and t[-1] < tick_end(t[-1]) < 1.1 * t[-1]
     panel = _blueprint(whole)["/time_panel"][0]
     assert panel["TimePanelBlueprint:time_selection"][0][0] == {"min": 0, "max": round(window * 1e9)}
 

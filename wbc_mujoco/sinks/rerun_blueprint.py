@@ -40,6 +40,7 @@ FOV_Y_RAD: Final = math.radians(55.0)  # the 0.46 viewer's vertical field of vie
 SCENE_ASPECT: Final = 0.8  # width / height of the scene view at the default 2 : 3 split
 FRAME_MARGIN: Final = 1.3
 WHOLE_RUN: Final = "whole run"
+LABEL_ROOM: Final = 0.25  # of a decade past its last label: 0.15 still half-cut "+50s" (0..51.5 s, 435 px)
 TICKS_PER_DECADE: Final = 6  # labelled 1-s ticks fit a ~400 px plot up to 0..6 s (10 s, 100 s: alike)
 MAX_PLOTS_PER_TAB: Final = 6  # more, and each plot is too small for its title and legend
 WHEEL_PLOTS: Final = (("wheel speed (rad/s)", "plots/wheel/speed"), ("wheel momentum (N m s)", "plots/wheel/momentum"))
@@ -83,13 +84,13 @@ def tick_end(end_s: float) -> float:
     only where they are at least ~60 px apart: a ~400 px plot of 0..8 s showed nothing but
     "+0s" (seen in the browser on fig09_thrusters). A span of more than six of its decade
     is widened to just past the next decade (0..8 s -> 0..10.4 s: "+0s" and "+10s"); one
-    ending near a label is widened by 0.15 of the decade, so the last label is not cut
-    ("+40s" read "+4" at the right edge)."""
+    ending near a label is widened by LABEL_ROOM of the decade, so the last label is not
+    cut ("+40s" read "+4" at the right edge)."""
     decade = 10.0 ** math.floor(math.log10(end_s))
     multiple = end_s / decade
     if multiple > TICKS_PER_DECADE:
         return 10.4 * decade
-    return max(end_s, (math.floor(multiple + 1e-9) + 0.15) * decade)
+    return max(end_s, (math.floor(multiple + 1e-9) + LABEL_ROOM) * decade)
 
 
 def _axis(end_s: float | None) -> rrb.archetypes.TimeAxis | None:
