@@ -90,6 +90,8 @@ def spring_tensions(params: SpacecraftParams, traj: Trajectory, rows: np.ndarray
     """(F, S, 2, 2) spring end points and (F, S) elastic tensions k (L - L0) at samples rows (N)."""
     nodes = _node_paths(params, traj, rows)
     springs = spacecraft_springs(params)
+    if not springs:  # panels on hinges (plants/appendages/hinged.py): no lattice springs to draw
+        return np.zeros((len(rows), 0, 2, 2)), np.zeros((len(rows), 0))
     strips = np.stack([np.stack([nodes[sp.node_a], nodes[sp.node_b]], axis=1) for sp in springs], axis=1)
     length = np.linalg.norm(strips[:, :, 1] - strips[:, :, 0], axis=-1)
     rest = np.array([math.dist(node_position(params, *sp.node_a), node_position(params, *sp.node_b)) for sp in springs])
@@ -158,6 +160,33 @@ class SceneFrame:
     in_window: np.ndarray  # (F,) bool: frame inside the manoeuvre window
 
 
+def _log_chords(
+    rec: rr.RecordingStream, traj: Trajectory, params: SpacecraftParams, frames: np.ndarray, times: list
+) -> None:
+    """world/panels: for a spacecraft whose panels have no lattice (a beam, hinged panels),
+    each panel drawn as a line from its root on the bus edge (on the tip's side, at the
+    tip's starting height in the bus frame) to its tip, carried by the bus pose: without
+    it the scene showed a bus and two dots."""
+    bus = traj.truth["bus_qpos"]
+    tips = np.stack([traj.truth["mass_xy"][:, idx].mean(axis=1) for idx in traj.meta["tips"].values()], axis=1)
+    c0, s0 = np.cos(bus[0, 2]), np.sin(bus[0, 2])
+    rel = tips[0] - bus[0, :2]
+    start = np.column_stack([c0 * rel[:, 0] + s0 * rel[:, 1], -s0 * rel[:, 0] + c0 * rel[:, 1]])  # bus frame
+    root = np.column_stack([np.sign(start[:, 0]) * params.bus.half_extent_m[0], start[:, 1]])
+    b = bus[frames]
+    c, s = np.cos(b[:, 2])[:, None], np.sin(b[:, 2])[:, None]
+    world = np.stack([b[:, :1] + c * root[:, 0] - s * root[:, 1], b[:, 1:2] + s * root[:, 0] + c * root[:, 1]], -1)
+    strips = np.stack([world, tips[frames]], axis=2)  # (F, T, 2, 2)
+    rec.log("world/panels", rr.LineStrips3D.from_fields(radii=BAR_RADIUS_M, colors=[rgb("mass")]), static=True)
+    rec.send_columns(
+        "world/panels",
+        indexes=times,
+        columns=rr.LineStrips3D.columns(strips=_flat(strips).reshape(-1, 2, 3)).partition(
+            [strips.shape[1]] * len(frames)
+        ),
+    )
+
+
 def log_scene(rec: rr.RecordingStream, traj: Trajectory, params: SpacecraftParams, scene: SceneFrame) -> dict:
     """Send the scene; returns the drawing constants for the recording's properties."""
     frames = scene.frames
@@ -194,17 +223,20 @@ def log_scene(rec: rr.RecordingStream, traj: Trajectory, params: SpacecraftParam
     scale = tension_scale(tension, scene.in_window)
     n_springs = tension.shape[1]
     per_frame = [n_springs] * n_frames
-    rec.log("world/springs", rr.LineStrips3D.from_fields(radii=SPRING_RADIUS_M), static=True)
-    rec.send_columns(
-        "world/springs",
-        indexes=times,
-        columns=[
-            *rr.LineStrips3D.columns(
-                strips=_flat(strips).reshape(-1, 2, 3), colors=tension_colours(tension, scale).reshape(-1, 3)
-            ).partition(per_frame),
-            *rr.AnyValues.columns(tension_n=tension.reshape(-1)).partition(per_frame),
-        ],
-    )
+    if not n_springs:  # a beam or hinged panels: only the tips are recorded; each panel its chord
+        _log_chords(rec, traj, params, frames, times)
+    else:
+        rec.log("world/springs", rr.LineStrips3D.from_fields(radii=SPRING_RADIUS_M), static=True)
+        rec.send_columns(
+            "world/springs",
+            indexes=times,
+            columns=[
+                *rr.LineStrips3D.columns(
+                    strips=_flat(strips).reshape(-1, 2, 3), colors=tension_colours(tension, scale).reshape(-1, 3)
+                ).partition(per_frame),
+                *rr.AnyValues.columns(tension_n=tension.reshape(-1)).partition(per_frame),
+            ],
+        )
     masses = traj.truth["mass_xy"][frames]
     radii, colours = _mass_style(params, traj)
     rec.log("world/masses", rr.Points3D.from_fields(radii=radii, colors=colours), static=True)

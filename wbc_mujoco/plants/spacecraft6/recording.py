@@ -22,7 +22,7 @@ Layout (all on the ``sim_time`` timeline; S = scene frames, P = every logged per
     plots/waves/{x,y,z,rx,ry,rz}/{a,b,half_reference}               P  m, rad (Eqs. 2, 11-14)
     plots/energy                                                    P  J
 
-The blueprint (``blueprint3d``) is the planar kind's: the scene beside tabs of plots on the
+The blueprint (``blueprint3d.py``) is the planar kind's: the scene beside tabs of plots on the
 manoeuvre window (``sinks/window.py``) and a "whole run" tab, at most six plots a tab, each
 title short and starting with its quantity and unit.
 
@@ -35,12 +35,12 @@ grey through red for tension and blue for compression, scaled by the largest |T|
 from __future__ import annotations
 
 import math
+from functools import partial
 from pathlib import Path
 from typing import Any, Final
 
 import numpy as np
 import rerun as rr
-import rerun.blueprint as rrb
 
 from wbc_mujoco.config.checks import POINT_MASS_RADIUS_M
 from wbc_mujoco.controllers.so3 import attitude_error_world, quat_exp, quat_rotate
@@ -49,10 +49,11 @@ from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.io import atomic_write
 from wbc_mujoco.plants.mjcf import BUS_HALF_DEPTH_M, BUS_HALF_WIDTH_M
 from wbc_mujoco.plants.spacecraft6 import naming as nm
+from wbc_mujoco.plants.spacecraft6.blueprint3d import LOOPS, ROUND_OFF_M, blueprint3d
 from wbc_mujoco.plants.spacecraft6.lattice import site_position, spacecraft_springs
 from wbc_mujoco.plants.spacecraft6.params import Spacecraft6Params
 from wbc_mujoco.sim.trajectory import Trajectory
-from wbc_mujoco.sinks import rerun_blueprint as bp
+from wbc_mujoco.sinks.hardware_drawing import has_hardware, send_hardware
 from wbc_mujoco.sinks.palette import (
     REFERENCE_ALPHA,
     TENSION_COMPRESSED,
@@ -62,10 +63,10 @@ from wbc_mujoco.sinks.palette import (
     rgba,
 )
 from wbc_mujoco.sinks.provenance import flatten, no_nulls, scenario_parameters, versions
-from wbc_mujoco.sinks.recording import APP_ID, DEFAULT_EVERY, TIMELINE
-from wbc_mujoco.sinks.window import manoeuvre_window
+from wbc_mujoco.sinks.recording import APP_ID, DEFAULT_EVERY, DEFAULT_TAIL_BIN, DEFAULT_TAIL_FPS, TIMELINE
+from wbc_mujoco.sinks.window import envelope_rows, manoeuvre_window
 
-__all__ = ["blueprint3d", "site_paths", "tip_deflection", "write_recording3d"]
+__all__ = ["blueprint3d", "round_off_plots", "site_paths", "tip_deflection", "write_recording3d"]
 
 DEFAULT_FPS: Final = 50.0
 SPRING_RADIUS_M: Final = 0.006
@@ -81,7 +82,6 @@ SCENE: Final = {"bus": "bus", "node": "mass", "target": "target", "force": "forc
 WIDTHS: Final = {"bus": 3.0, "tip_left": 2.0, "tip_right": 1.2, "a": 2.5, "b": 1.5}  # the planar plots' widths
 LINE_WIDTH: Final = 1.5
 REFERENCE_WIDTH: Final = 5.0
-LOOPS: Final = ("x", "y", "z", "rx", "ry", "rz")
 TITLE_MAX: Final = 24  # characters of a plot title: a quarter of a 1920 px screen holds them untruncated
 
 
@@ -118,56 +118,22 @@ def tip_deflection(traj: Trajectory, tip: str) -> np.ndarray:
     return np.einsum("ni,ni->n", traj.truth[tip] - rigid, quat_rotate(q, np.array([0.0, 0.0, 1.0])))
 
 
-def _plots_tab(name: str, *plots: rrb.TimeSeriesView) -> rrb.Grid:
-    return rrb.Grid(*plots, grid_columns=2, name=name)
-
-
-def blueprint3d(window_end_s: float | None = None) -> rrb.Blueprint:
-    """The 3-D scene beside tabs of plots, like the planar kind's (``sinks/rerun_blueprint.py``):
-    displacements and attitude, loads, waves and energy on the manoeuvre window (0..window_end_s;
-    None: the whole run), and a "whole run" tab; at most ``MAX_PLOTS_PER_TAB`` plots a tab, so
-    that each is large enough for its title (at most ``TITLE_MAX`` characters, the quantity
-    and its unit first) and its legend."""
-    w = window_end_s
-    displacements = _plots_tab(
-        "displacements",
-        *(bp.time_plot(f"{a} (m): bus, tips, ref", f"plots/displacement/{a}", w) for a in "xyz"),
-        bp.time_plot("attitude (rad): r, error", "plots/attitude", w),
-        bp.time_plot("deflection (m): tips", "plots/deflection", w),
-    )
-    loads = _plots_tab(
-        "loads",
-        bp.time_plot("f_c (N): input force", "plots/force", w),
-        bp.time_plot("M_c (N m): input torque", "plots/torque", w),
-        bp.time_plot("f_0 (N): interface", "plots/interface", w),
-        bp.time_plot("M_0 (N m): interface", "plots/interface_moment", w),
-    )
-    waves = _plots_tab(
-        "waves and energy",
-        *(
-            bp.time_plot(title, "plots/waves", w, contents=[f"plots/waves/{loop}/**" for loop in loops])
-            for title, loops in (("waves x, y, z (m)", LOOPS[:3]), ("waves rx, ry, rz (rad)", LOOPS[3:]))
-        ),
-        bp.time_plot("energy (J)", "plots/energy", w),
-    )
-    whole = _plots_tab(
-        bp.WHOLE_RUN,
-        *(bp.time_plot(f"{a} (m): bus, tips, ref", f"plots/displacement/{a}", None) for a in "xyz"),
-        bp.time_plot("attitude (rad): r, error", "plots/attitude", None),
-        bp.time_plot("f_c (N): input force", "plots/force", None),
-        bp.time_plot("energy (J)", "plots/energy", None),
-    )
-    eye = rrb.EyeControls3D(position=(1.5, -2.4, 1.3), look_target=(0.0, 0.0, 0.0), eye_up=(0.0, 0.0, 1.0))
-    tabs = [displacements, loads, waves] + ([whole] if w is not None else [])
-    return rrb.Blueprint(
-        rrb.Horizontal(
-            rrb.Spatial3DView(name="spacecraft", origin="world", eye_controls=eye),
-            rrb.Tabs(*tabs, active_tab=0, name="plots"),
-            column_shares=[1, 1],
-        ),
-        bp.time_panel(w, state="expanded") if w is not None else rrb.TimePanel(timeline=TIMELINE, state="expanded"),
-        collapse_panels=True,  # the 3-D scene needs the room; the side panels open on a click
-    )
+def round_off_plots(traj: Trajectory) -> set[str]:
+    """The displacement and deflection plots whose every series moves less than
+    ROUND_OFF_M over the whole run (z of an in-plane manoeuvre, ~1e-15 m): the blueprint
+    floors their axes to +-FLOOR_M, so round-off reads as zero instead of full-height noise."""
+    bus = traj.truth["bus_qpos"]
+    tips = list(traj.meta["tips"])
+    spans = {}
+    for i, a in enumerate("xyz"):
+        moved = [
+            bus[:, i] - bus[0, i],
+            traj.reference[:, i],
+            *(traj.truth[tip][:, i] - traj.truth[tip][0, i] for tip in tips),
+        ]
+        spans[f"plots/displacement/{a}"] = max(float(np.ptp(v)) for v in moved)
+    spans["plots/deflection"] = max((float(np.ptp(tip_deflection(traj, tip))) for tip in tips), default=0.0)
+    return {origin for origin, span in spans.items() if span < ROUND_OFF_M}
 
 
 def _rows(n: int, stride: int) -> np.ndarray:
@@ -175,7 +141,20 @@ def _rows(n: int, stride: int) -> np.ndarray:
     return rows if rows[-1] == n - 1 else np.append(rows, n - 1)
 
 
-def _scalars(rec: rr.RecordingStream, path: str, times: np.ndarray, values: np.ndarray, colour: str, name: str) -> None:
+def _scalars_of(
+    rec: rr.RecordingStream,
+    path: str,
+    times: np.ndarray,
+    values: np.ndarray,
+    colour: str,
+    name: str,
+    tail: tuple[float, int] = (math.inf, 1),
+) -> None:
+    """One series; tail (t, bin): after t, each bin of that many logged samples keeps only
+    its smallest and its largest (``sinks/window.envelope_rows``, as the planar kind)."""
+    start = int(np.searchsorted(times, tail[0], side="right"))
+    rows = envelope_rows(values, start, tail[1], np.arange(start))
+    times, values = times[rows], values[rows]
     reference = colour in ("reference", "half_reference")
     style = rr.SeriesLines(
         colors=[rgba(colour, REFERENCE_ALPHA if reference else 255)],
@@ -269,7 +248,8 @@ def _scene(
     return scales
 
 
-def _plots(rec: rr.RecordingStream, traj: Trajectory, series: np.ndarray) -> None:
+def _plots(rec: rr.RecordingStream, traj: Trajectory, series: np.ndarray, tail: tuple[float, int]) -> None:
+    _scalars = partial(_scalars_of, tail=tail)
     t = traj.time_s
     ts, commands = t[series], series[series < len(traj.command)]
     tc = t[commands]
@@ -317,7 +297,9 @@ def write_recording3d(
         params: the spacecraft it ran (connectivity, rest lengths, thickness).
         path: destination ``.rrd`` file.
         fps: frames per second of simulated time in the 3-D scene.
-        every: log every every-th control period (1: all of them), scene and series alike.
+        every: log every every-th control period (1: all of them), scene and series alike;
+            after the manoeuvre window the scene has DEFAULT_TAIL_FPS frames a second and each
+            series keeps the extremes of each bin of DEFAULT_TAIL_BIN periods.
         scenario: the ``Scenario`` it came from, for the recording's properties (optional).
     """
     check_supported("rerun-sdk")
@@ -329,17 +311,32 @@ def write_recording3d(
         raise ParameterError("traj", "no node_xyz", "needs every node recorded (a single run's truth channels)")
     n = len(traj.time_s)
     series = _rows(n, int(every))
-    stride = int(every) * max(1, round(1.0 / (fps * traj.period_s * int(every))))
-    frames = _rows(n, stride)
     window_end_s = manoeuvre_window(traj).end_s
+    # the planar kind's thinning of the quiet tail after the window: the scene at DEFAULT_TAIL_FPS,
+    # each bin of DEFAULT_TAIL_BIN periods of a series its extremes (40 s of fig09_3d: 50 MB before)
+    t = traj.time_s
+    stride = int(every) * max(1, round(1.0 / (fps * traj.period_s * int(every))))
+    tail_stride = int(every) * max(stride, round(1.0 / (DEFAULT_TAIL_FPS * traj.period_s * int(every))))
+    head, quiet = _rows(n, stride), _rows(n, tail_stride)
+    frames = np.unique(np.concatenate([head[t[head] <= window_end_s], quiet[t[quiet] > window_end_s]]))
+    tail = (window_end_s, max(1, math.ceil(DEFAULT_TAIL_BIN / int(every))))
 
     def write(tmp: Path) -> None:
         rec = rr.RecordingStream(APP_ID)
         try:
-            rec.save(tmp, default_blueprint=blueprint3d(window_end_s))
+            nodes = traj.truth["node_xyz"].reshape(-1, 3)
+            bounds = (nodes.min(axis=0), nodes.max(axis=0))
+            rec.save(
+                tmp,
+                default_blueprint=blueprint3d(
+                    window_end_s, bounds, round_off_plots(traj), has_hardware(traj), float(traj.time_s[-1])
+                ),
+            )
             rec.send_recording_name(str(traj.meta.get("scenario", "run")))
             scales = _scene(rec, traj, params, frames)
-            _plots(rec, traj, series)
+            _plots(rec, traj, series, tail)
+            if any(has_hardware(traj)):
+                send_hardware(rec, traj, frames, series, TIMELINE)
             rec.send_property("versions", rr.AnyValues(**versions()))
             run = {k: v for k, v in traj.meta.items() if k not in ("node_names", "tips")}
             run.update(diverged_at_s=traj.diverged_at_s, divergence_reason=traj.divergence_reason)
