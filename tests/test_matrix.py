@@ -70,13 +70,12 @@ def test_each_kind_flies_with_its_own_hardware_and_every_controller(rows: tuple[
             assert ("spacecraft6", actuators, sensors, "force_wbc") in flown
 
 
-def test_a_kind_without_a_recording_refuses_it_in_one_line(rows: tuple[mx.Row, ...]) -> None:
-    """The chain has no Rerun recording: its sink cell is the hook's NotSupported, one line."""
-    chain = next(r for r in rows if r.key == ("chain", "motors", "perfect", "force_wbc"))
-    assert chain.sinks is not None
-    assert chain.sinks["recording"] == "refused: a chain plant has no Rerun recording: " + (
-        "recordings are made for planar and six-DOF spacecraft"
-    )
+def test_every_kind_records_its_runs(rows: tuple[mx.Row, ...]) -> None:
+    """The chain too (plants/chain/recording.py): each kind's first flying row writes a
+    recording that reads back."""
+    for kind in KINDS:
+        first = next(r for r in rows if r.kind == kind and not r.refused)
+        assert first.sinks is not None and first.sinks["recording"] == "ok", first
 
 
 @pytest.mark.slow

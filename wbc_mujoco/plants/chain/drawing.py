@@ -9,7 +9,7 @@ import numpy as np
 
 from wbc_mujoco.sim.trajectory import Trajectory
 
-__all__ = ["COMPARE_PANELS", "compare_trace", "figure", "tip_positions"]
+__all__ = ["COMPARE_PANELS", "compare_trace", "figure", "recorder", "tip_positions"]
 
 COMPARE_PANELS: Final = ((2, 1), [("point0", "displacement (m)"), ("command0", "actuator force (N)")])
 
@@ -29,3 +29,10 @@ def figure(traj: Trajectory, title: str = "") -> Any:
     from wbc_mujoco.sinks.figures import chain_figure  # matplotlib only when asked
 
     return chain_figure(traj, title)
+
+
+def recorder() -> Any:
+    """The chain's Rerun recording writer (``recording.write_chain_recording``; rerun only when asked)."""
+    from wbc_mujoco.plants.chain.recording import write_chain_recording
+
+    return write_chain_recording

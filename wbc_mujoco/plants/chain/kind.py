@@ -8,6 +8,7 @@ actuator only (its position, the force applied, a load cell on the first spring)
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 from typing import Any, Final
 
 import mujoco
@@ -173,6 +174,9 @@ class Chain(PlantKind):
 
     def figure(self, traj: Trajectory, title: str = "") -> Any:
         return drawing.figure(traj, title)
+
+    def recorder(self) -> Callable[..., Any]:
+        return drawing.recorder()
 
     def family_value(self, params: ChainParams, controller: Any, param: str) -> float | None:
         """m0 of the chain, or k0 of a force-WBC controller (Figs. 3, 5, 6)."""
