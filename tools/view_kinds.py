@@ -4,7 +4,7 @@
 
 Writes ``DIR/KIND.rrd`` of one scenario of each recording kind (planar, thrusters, reaction
 wheel, saturated motors, noisy sensors, six-DOF, six-DOF on thrusters and on wheels, and
-the hinged, beam and modal appendages), on a short horizon (the manoeuvre and a quiet tail;
+the hinged, beam and modal appendages, the chain), on a short horizon (the manoeuvre and a quiet tail;
 ``--full``: the scenario's own horizon), opens each in headless Chromium, saves
 ``DIR/KIND.png`` and ``DIR/KIND.json`` (the viewer's report), prints one line a kind (file
 size, seconds to load, views, problems) and exits 1 if any kind had a viewer warning or
@@ -68,6 +68,7 @@ KINDS: tuple[Kind, ...] = (
     Kind("hinged_panels", "hinged_panels_slew", 8.0),
     Kind("beam_appendages", "beam_appendages_translate", 6.0),
     Kind("modal_array", "modal_array_slew", 8.0),
+    Kind("chain", "fig05_force_wbc_k0_100", 20.0),
 )
 
 
