@@ -30,11 +30,11 @@ demo: run  ## the same as run (open the recording with: .venv/bin/rerun out/fig0
 PYTEST_WORKERS ?= auto
 test: $(STAMP)  ## set up, then lint and run the whole test suite on every core
 	$(BIN)/ruff check wbc_mujoco tests benchmarks tools
-	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist loadgroup
+	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist loadgroup -m "not browser"
 
 test-fast: $(STAMP)  ## the inner loop: everything but the long physics runs (marked slow), on every core
 	$(BIN)/ruff check wbc_mujoco tests benchmarks tools
-	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist loadgroup -m "not slow" -q
+	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist loadgroup -m "not slow and not browser" -q
 
 DOCS_STAMP := $(VENV)/.installed-docs
 $(DOCS_STAMP): $(STAMP)
@@ -57,8 +57,8 @@ browser: $(STAMP)  ## Python Playwright for tools/view_rrd.py (the browser itsel
 	@test -x $(CHROMIUM) || { echo "no Chromium at $(CHROMIUM): apt-get install chromium (or make CHROMIUM=/path ...)"; exit 2; }
 	$(BIN)/python -m pip install --quiet -c constraints.txt -e ".[browser]"
 
-browser-check: browser  ## one recording of every kind in the real web viewer: sizes, load times, faults -> out/viewer/ (exit 1 on any)
-	OPENBLAS_NUM_THREADS=1 CHROMIUM=$(CHROMIUM) $(BIN)/python tools/view_kinds.py out/viewer $(if $(FULL),--full)
+browser-check: browser  ## one recording of every kind in the real web viewer, asserted (tests/sinks/test_viewer_browser.py; FULL=1: sizes and load times of the full runs -> out/viewer/)
+	$(if $(FULL),OPENBLAS_NUM_THREADS=1 CHROMIUM=$(CHROMIUM) $(BIN)/python tools/view_kinds.py out/viewer --full,OPENBLAS_NUM_THREADS=1 CHROMIUM=$(CHROMIUM) MUJOCO_GL=disable $(BIN)/python -m pytest -n 0 -m browser -q tests/sinks/test_viewer_browser.py)
 
 viewer-picture: browser  ## the README's and docs' pictures of the recordings, from the real web viewer -> docs/rerun_fig09.png, docs/rerun_fig11.png
 	mkdir -p out

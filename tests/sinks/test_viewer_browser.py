@@ -4,7 +4,9 @@ The kinds and their scenarios are ``tools/view_kinds.py``'s (planar, thrusters, 
 wheel, saturated motors, noisy sensors, six-DOF bare and on thrusters and wheels, hinged,
 beam and modal appendages), each on a short horizon: its manoeuvre and a quiet tail.
 Skipped where there is no Chromium, no Python Playwright (``pip install -e ".[browser]"``)
-or no rerun CLI. Each recording is opened once (one browser at a time: the module is one
+or no rerun CLI. Marked ``browser``: ``make browser-check`` runs it (about half a minute to a
+minute a kind on 2 cores, the software-rendered viewer), ``make test`` leaves it out and
+``.ci/run`` runs it after ``make test`` where Chromium is. Each recording is opened once (one browser at a time: the module is one
 xdist group). It asserts what only the viewer can say: the file loads with no warning or
 error about the recording in the console and no view reporting one (a 2-D part under the
 3-D scene: "2D visualizers require a pinhole ancestor"), every view of the blueprint read
@@ -30,7 +32,7 @@ sys.path.insert(0, str(ROOT / "tools"))
 import view_kinds  # noqa: E402
 import view_rrd  # noqa: E402
 
-pytestmark = [pytest.mark.xdist_group("browser")]
+pytestmark = [pytest.mark.browser, pytest.mark.slow, pytest.mark.xdist_group("browser")]
 KINDS = {k.name: k for k in view_kinds.KINDS}
 SIZE = (1600, 900)
 LOAD_TIMEOUT_S = 300.0  # ~60 s on 2 cores shared with three browsers; 120 s was once too few there
