@@ -68,6 +68,7 @@ KINDS: tuple[Kind, ...] = (
     Kind("hinged_panels", "hinged_panels_slew", 8.0),
     Kind("beam_appendages", "beam_appendages_translate", 6.0),
     Kind("modal_array", "modal_array_slew", 8.0),
+    Kind("six_dof_hinged", "hinged_panels_slew_3d", 8.0),
     Kind("chain", "fig05_force_wbc_k0_100", 20.0),
 )
 

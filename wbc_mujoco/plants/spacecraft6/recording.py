@@ -184,39 +184,12 @@ def _scene(
     rec.log("world/bus/box", rr.Boxes3D(half_sizes=[half], colors=[rgb(SCENE["bus"])]), static=True)
     sites = site_paths(params, traj, frames)
     springs = spacecraft_springs(params)
-    strips = np.stack([np.stack([sites[s.end_a], sites[s.end_b]], axis=1) for s in springs], axis=1)  # (F, S, 2, 3)
-    length = np.linalg.norm(strips[:, :, 1] - strips[:, :, 0], axis=-1)
-    tension = np.array([s.stiffness_n_per_m for s in springs]) * (length - np.array([s.rest_length_m for s in springs]))
-    scale = float(np.abs(tension).max()) or 1.0
-    rec.log("world/springs", rr.LineStrips3D.from_fields(radii=SPRING_RADIUS_M), static=True)
-    per = [len(springs)] * n_frames
-    rec.send_columns(
-        "world/springs",
-        indexes=times,
-        columns=[
-            *rr.LineStrips3D.columns(
-                strips=strips.reshape(-1, 2, 3), colors=_colours(tension, scale).reshape(-1, 3)
-            ).partition(per),
-            *rr.AnyValues.columns(tension_n=tension.reshape(-1)).partition(per),
-        ],
-    )
+    scale = _springs(rec, sites, springs, times, n_frames) if springs else 1.0
     node_keys = [k for k in sites if k[1] > 0 and k[3] == "upper"]
-    links = np.stack([np.stack([sites[k], sites[(*k[:3], "lower")]], axis=1) for k in node_keys], axis=1)
-    rec.log(
-        "world/dumbbells", rr.LineStrips3D.from_fields(radii=LINK_RADIUS_M, colors=[rgb(SCENE["node"])]), static=True
-    )
-    rec.send_columns(
-        "world/dumbbells",
-        indexes=times,
-        columns=rr.LineStrips3D.columns(strips=links.reshape(-1, 2, 3)).partition([len(node_keys)] * n_frames),
-    )
-    points = links.reshape(n_frames, -1, 3)
-    rec.log("world/nodes", rr.Points3D.from_fields(radii=POINT_MASS_RADIUS_M, colors=[rgb(SCENE["node"])]), static=True)
-    rec.send_columns(
-        "world/nodes",
-        indexes=times,
-        columns=rr.Points3D.columns(positions=points.reshape(-1, 3)).partition([points.shape[1]] * n_frames),
-    )
+    if node_keys:
+        _nodes(rec, sites, node_keys, times, n_frames)
+    if params.structures:  # hinged plates, beams, modal data: their tips only are recorded
+        _chords(rec, traj, params, frames, times)
     rec.log(
         "world/target", rr.Points3D.from_fields(radii=POINT_MASS_RADIUS_M, colors=[rgb(SCENE["target"])]), static=True
     )
@@ -246,6 +219,68 @@ def _scene(
             static=True,
         )
     return scales
+
+
+def _springs(rec: rr.RecordingStream, sites: dict, springs: list, times: list, n_frames: int) -> float:
+    """world/springs, coloured by tension; returns the colour scale (N)."""
+    strips = np.stack([np.stack([sites[s.end_a], sites[s.end_b]], axis=1) for s in springs], axis=1)  # (F, S, 2, 3)
+    length = np.linalg.norm(strips[:, :, 1] - strips[:, :, 0], axis=-1)
+    tension = np.array([s.stiffness_n_per_m for s in springs]) * (length - np.array([s.rest_length_m for s in springs]))
+    scale = float(np.abs(tension).max()) or 1.0
+    rec.log("world/springs", rr.LineStrips3D.from_fields(radii=SPRING_RADIUS_M), static=True)
+    per = [len(springs)] * n_frames
+    rec.send_columns(
+        "world/springs",
+        indexes=times,
+        columns=[
+            *rr.LineStrips3D.columns(
+                strips=strips.reshape(-1, 2, 3), colors=_colours(tension, scale).reshape(-1, 3)
+            ).partition(per),
+            *rr.AnyValues.columns(tension_n=tension.reshape(-1)).partition(per),
+        ],
+    )
+    return scale
+
+
+def _nodes(rec: rr.RecordingStream, sites: dict, node_keys: list, times: list, n_frames: int) -> None:
+    """world/dumbbells and world/nodes: each lattice node's two sites and its rigid link."""
+    links = np.stack([np.stack([sites[k], sites[(*k[:3], "lower")]], axis=1) for k in node_keys], axis=1)
+    rec.log(
+        "world/dumbbells", rr.LineStrips3D.from_fields(radii=LINK_RADIUS_M, colors=[rgb(SCENE["node"])]), static=True
+    )
+    rec.send_columns(
+        "world/dumbbells",
+        indexes=times,
+        columns=rr.LineStrips3D.columns(strips=links.reshape(-1, 2, 3)).partition([len(node_keys)] * n_frames),
+    )
+    points = links.reshape(n_frames, -1, 3)
+    rec.log("world/nodes", rr.Points3D.from_fields(radii=POINT_MASS_RADIUS_M, colors=[rgb(SCENE["node"])]), static=True)
+    rec.send_columns(
+        "world/nodes",
+        indexes=times,
+        columns=rr.Points3D.columns(positions=points.reshape(-1, 3)).partition([points.shape[1]] * n_frames),
+    )
+
+
+def _chords(
+    rec: rr.RecordingStream, traj: Trajectory, params: Spacecraft6Params, frames: np.ndarray, times: list
+) -> None:
+    """world/panels: each mounted appendage (no lattice: only its tip is recorded) drawn as a
+    line from its mount on the bus (x = +-attach_offset_x_m in the bus frame) to its tip,
+    carried by the bus pose, as the planar kind draws its beams and hinged panels."""
+    bus = traj.truth["bus_qpos"][frames]
+    strips = []
+    for s in params.structures:
+        mount = np.array([(1.0 if s.side == "right" else -1.0) * params.bus.attach_offset_x_m, 0.0, 0.0])
+        root = bus[:, :3] + quat_rotate(bus[:, 3:7], mount)
+        strips.append(np.stack([root, traj.truth[f"tip_{s.side}"][frames]], axis=1))  # (F, 2, 3)
+    chords = np.stack(strips, axis=1)  # (F, A, 2, 3)
+    rec.log("world/panels", rr.LineStrips3D.from_fields(radii=LINK_RADIUS_M, colors=[rgb(SCENE["node"])]), static=True)
+    rec.send_columns(
+        "world/panels",
+        indexes=times,
+        columns=rr.LineStrips3D.columns(strips=chords.reshape(-1, 2, 3)).partition([len(strips)] * len(frames)),
+    )
 
 
 def _plots(rec: rr.RecordingStream, traj: Trajectory, series: np.ndarray, tail: tuple[float, int]) -> None:
