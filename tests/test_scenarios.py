@@ -80,10 +80,17 @@ def _tip_chords(traj, dtheta: float) -> dict[str, float]:  # type: ignore[no-unt
 def _compiled_actuators(scenario) -> bool:  # type: ignore[no-untyped-def]
     """The paper's actuators (the ideal motors, or the chain's kinematic actuator), saturated
     motors, or the (saturated) force motors beside a reaction wheel (a set in six DOF); a
-    computation delay on the motors alone, the request reported only undelayed and wheel-less."""
+    computation delay on the motors alone, the request reported only undelayed and wheel-less;
+    body-fixed thrusters (planar or six-DOF, beside a planar wheel, any delay, disturbed or
+    not) but for a set the allocator solves by HiGHS."""
     a = getattr(scenario.plant, "actuators", None)
     if a is None or a.ideal:
         return True
+    if a.forces == "thrusters":
+        drive = scenario.plant_kind.actuator(scenario.plant)
+        drive = getattr(drive, "forces", drive)
+        wheel_ok = a.torque != "wheel" or scenario.kind == "spacecraft"
+        return wheel_ok and drive.allocator.enumerated
     if a.forces != "motors":
         return False
     delayed = bool(scenario.simulation.computation_delay_steps)
@@ -142,7 +149,7 @@ def _marks(path: Path) -> list[pytest.MarkDecorator]:
 
 # the controller specs with a compiled form (sim/compiled/controllers.py): the force WBC of
 # every kind, the classic WBC (ideal on the chain, PID on the chain and the plane) and the
-# rigid PD of the chain and the plane with its filters and shaped references, the ORACLE LQR
+# rigid PD of every kind with its filters and shaped references, the ORACLE LQR
 COMPILED_CONTROLLERS = (
     "ChainForceWbcSpec",
     "PlanarForceWbcSpec",
@@ -152,20 +159,32 @@ COMPILED_CONTROLLERS = (
     "PlanarPidWbcSpec",
     "ChainRigidPdSpec",
     "PlanarRigidPdSpec",
+    "RigidPd6Spec",
     "ChainLqrOracleSpec",
     "PlanarLqrOracleSpec",
 )
 
 
 def _compiled_form(scenario) -> bool:  # type: ignore[no-untyped-def]
-    """The pieces the compiled loop implements (sim/compiled): the controllers above (not the
-    six-DOF PD) on the chain, the planar or the six-DOF spacecraft with
-    the paper's ideal actuators (any control period, any computation delay), saturated
-    motors or a reaction wheel (a set) beside the force motors, ideal or
+    """The pieces the compiled loop implements (sim/compiled): the controllers above on the
+    chain, the planar or the six-DOF spacecraft with the paper's ideal actuators (any
+    control period, any computation delay), saturated motors or a reaction wheel (a set)
+    beside the force motors, the thrusters (beside a planar wheel), ideal or
     noisy/sampled/delayed sensors, lattice panels or mounted appendages (hinged, modal,
     beams), disturbed or not. Anything else is refused by name and runs in Python."""
     known = type(scenario.controller).__name__ in COMPILED_CONTROLLERS
     return known and _compiled_actuators(scenario)
+
+
+@pytest.mark.slow
+def test_every_shipped_scenario_has_a_compiled_form() -> None:
+    """No shipped scenario is refused by the compiled loop (the thrusters and the six-DOF
+    rigid PD were the last): each runs compiled by default, and the test below flies it
+    both ways; a refusal is still tested, on pieces made for it (tests/sim/test_compiled.py,
+    tests/cli/test_engine_default.py)."""
+    pytest.importorskip("numba", reason="the compiled loop needs numba (the [compiled] extra)")
+    refused = {path.stem: scenario_refusal(load_scenario(path)) for path in FILES}
+    assert not {k: v for k, v in refused.items() if v is not None}
 
 
 @pytest.mark.parametrize("path", [pytest.param(p, id=p.stem, marks=_marks(p)) for p in FILES])

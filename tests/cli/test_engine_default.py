@@ -12,10 +12,17 @@ import pytest
 from conftest import ROOT
 
 from wbc_mujoco import cli
+from wbc_mujoco.actuators.thruster_drive import ThrusterDrive
+from wbc_mujoco.plants.planar import kind as planar_kind
 from wbc_mujoco.sim import compiled
 
 FIG01 = ROOT / "scenarios" / "fig01_ideal_actuator.toml"
-THRUSTERS = ROOT / "scenarios" / "fig09_thrusters.toml"  # on/off jets: no compiled form yet
+THRUSTERS = ROOT / "scenarios" / "fig09_thrusters.toml"  # on/off jets, PWM
+
+
+class UserThrusters(ThrusterDrive):
+    """A user's own thruster model (a subclass may compute otherwise): no compiled form."""
+
 
 needs_numba = pytest.mark.skipif(compiled.unavailable() is not None, reason="the compiled engine needs numba")
 
@@ -28,11 +35,13 @@ def _run(tmp_path: Path, scenario: Path, *extra: str, horizon_s: float = 3.0) ->
 
 
 @needs_numba
+@pytest.mark.parametrize("scenario", [FIG01, THRUSTERS], ids=["fig01", "fig09_thrusters"])
 def test_the_default_is_the_compiled_loop_and_moves_no_metric(
-    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], scenario: Path
 ) -> None:
-    default = _run(tmp_path, FIG01)
-    reference = _run(tmp_path, FIG01, "--engine", "python")
+    horizon = 6.5 if scenario == THRUSTERS else 3.0  # past each reference's end
+    default = _run(tmp_path, scenario, horizon_s=horizon)
+    reference = _run(tmp_path, scenario, "--engine", "python", horizon_s=horizon)
     assert default["run"]["engine"] == "compiled" and default["run"]["engine_note"] is None
     assert reference["run"]["engine"] == "python"
     assert default["metrics"] == reference["metrics"]
@@ -42,13 +51,16 @@ def test_the_default_is_the_compiled_loop_and_moves_no_metric(
 
 @pytest.mark.slow
 def test_where_the_compiled_loop_cannot_run_the_python_loop_says_why_once(
-    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
+    """fig09_thrusters flown on a user's own thruster model, which no compiled form knows."""
+    monkeypatch.setattr(planar_kind, "ThrusterDrive", UserThrusters)
     summary = _run(tmp_path, THRUSTERS, horizon_s=6.5)  # its reference ends at 6 s
     notes = [line for line in capsys.readouterr().err.splitlines() if line.startswith("note:")]
     assert summary["run"]["engine"] == "python"
     assert len(notes) == 1 and notes[0].startswith("note: fig09_thrusters: ran the Python loop: ")
     assert summary["run"]["engine_note"] == notes[0].split("ran the Python loop: ", 1)[1]
+    assert "UserThrusters has no compiled form" in summary["run"]["engine_note"]
 
 
 def test_the_sweep_default_keeps_the_engine_a_started_sweep_has(tmp_path: Path) -> None:

@@ -28,6 +28,7 @@ from wbc_mujoco.controllers.filters import FilterBank, Filtered, low_pass, notch
 from wbc_mujoco.controllers.force_wbc import ForceWbc, ForceWbcGains
 from wbc_mujoco.controllers.force_wbc6 import ForceWbc6, ForceWbc6Gains
 from wbc_mujoco.controllers.rigid_pd import RigidPd, RigidPdGains
+from wbc_mujoco.controllers.rigid_pd6 import RigidPd6
 from wbc_mujoco.controllers.shaping import shape_reference, zvd
 from wbc_mujoco.errors import UsageError
 from wbc_mujoco.references import Constant, PiecewiseLinear, Ramp, Reference, path_through_waypoints
@@ -138,6 +139,8 @@ PLANAR_GAINS = ForceWbcGains(k0=(1000.0, 1000.0, 500.0), zc=(111.8, 111.8, 5.7),
 # six DOF: a translation and a slew about a skew axis through pi/2 and on (the chart's far side)
 SLEW = (Ramp(0.9, 0.0, 0.15), Ramp(1.4, 0.0, 0.15), Ramp(-0.6, 0.0, 0.15))
 SIX_REF = Reference((*PLANAR_REF.axes[:2], Ramp(-0.3, 0.0, 1.0), *SLEW))
+# M0 and the thrust moment about a design mass centre carried by the sensed bus pose (fig09_flight_like)
+DESIGN_THRUST = {"moment_axis": "design_com", "design_com_m": (0.12, -0.05), "thrust_moment_in_torque_integral": True}
 SIX_GAINS = ForceWbc6Gains(
     k0=(1000.0, 1000.0, 900.0, 500.0, 450.0, 520.0),
     zc=(111.8, 111.8, 100.0, 5.7, 5.1, 6.2),
@@ -152,13 +155,33 @@ SIX_GAINS = ForceWbc6Gains(
         (ForceWbc(dataclasses.replace(PLANAR_GAINS, moment_axis="bus_centre"), PLANAR_REF), 3),
         (ForceWbc(dataclasses.replace(PLANAR_GAINS, thrust_moment_in_torque_integral=True), PLANAR_REF), 3),
         (ForceWbc(dataclasses.replace(PLANAR_GAINS, use_interface=False), PLANAR_REF), 3),
+        (
+            ForceWbc(
+                dataclasses.replace(PLANAR_GAINS, **{**DESIGN_THRUST, "thrust_moment_in_torque_integral": False}),
+                PLANAR_REF,
+            ),
+            3,
+        ),
+        (ForceWbc(dataclasses.replace(PLANAR_GAINS, **DESIGN_THRUST), PLANAR_REF), 3),
         (ForceWbc(ForceWbcGains(k0=(50.0,), zc=(25.0,), z0=(3.16,)), CHAIN_REF), 1),
         (IdealWbc(3.1623, CHAIN_REF), 1),
         (PidWbc(3.1623, PidGains.triple_pole(1.0, 10.0), CHAIN_REF), 1),
         (ForceWbc6(SIX_GAINS, SIX_REF), 6),
         (ForceWbc6(dataclasses.replace(SIX_GAINS, moment_axis="bus_centre"), SIX_REF), 6),
     ],
-    ids=["force_wbc", "bus_axis", "thrust_moment", "no_f0", "chain_force_wbc", "ideal_wbc", "pid_wbc", "six", "bus6"],
+    ids=[
+        "force_wbc",
+        "bus_axis",
+        "thrust_moment",
+        "no_f0",
+        "design_com",
+        "design_com_thrust_moment",
+        "chain_force_wbc",
+        "ideal_wbc",
+        "pid_wbc",
+        "six",
+        "bus6",
+    ],
 )
 def test_compiled_controllers_command_what_the_controllers_command(controller: object, n: int) -> None:
     """200 periods of random observations: every command (and wave) bitwise equal (six DOF:
@@ -237,6 +260,10 @@ PD_GAINS = RigidPdGains(kp=(200.0, 150.0, 12.0), kd=(160.0, 120.0, 9.0))
 PD_LIMITED = RigidPdGains(
     kp=(200.0, 150.0, 12.0), kd=(160.0, 120.0, 9.0), derivative_filter_s=0.01, max_command=(40.0, 30.0, 2.0)
 )
+PD6_GAINS = RigidPdGains(kp=(200.0, 150.0, 180.0, 12.0, 9.0, 15.0), kd=(160.0, 120.0, 140.0, 9.0, 7.0, 11.0))
+PD6_LIMITED = RigidPdGains(
+    kp=PD6_GAINS.kp, kd=PD6_GAINS.kd, derivative_filter_s=0.01, max_command=(40.0, 30.0, 35.0, 2.0, 1.5, 2.5)
+)
 
 
 @pytest.mark.parametrize(
@@ -249,6 +276,8 @@ PD_LIMITED = RigidPdGains(
         (lambda: Filtered(RigidPd(PD_GAINS, PLANAR_REF), measurement=_filter_bank(1e-3)), 3, False),
         (lambda: PidWbc((3.0, 3.2, 0.4), PidGains.triple_pole(50.0, 10.0), PLANAR_REF), 3, True),
         (lambda: RigidPd(PD_GAINS, shape_reference(PLANAR_REF, zvd(4.0, 0.02))), 3, True),
+        (lambda: RigidPd6(PD6_GAINS, SIX_REF), 6, True),
+        (lambda: RigidPd6(PD6_LIMITED, SIX_REF), 6, True),
     ],
     ids=[
         "chain_pd",
@@ -258,6 +287,8 @@ PD_LIMITED = RigidPdGains(
         "pd_measurement_filter",
         "pid_wbc3",
         "pd_shaped",
+        "pd6",
+        "pd6_limited",
     ],
 )
 def test_compiled_baselines_command_what_the_baselines_command(make, n: int, exact: bool) -> None:  # type: ignore[no-untyped-def]
@@ -267,10 +298,13 @@ def test_compiled_baselines_command_what_the_baselines_command(make, n: int, exa
     reference: the commands are the Python controller's — bitwise where the arithmetic is
     the same scalars; within 1e-12 of the command's size where numpy takes its cosines
     vectorised or its filter banks' matrix products through BLAS (in its own order), a
-    few eps per term of a stable recursion."""
+    few eps per term of a stable recursion. The six-DOF PD (random attitudes: its SO(3)
+    error through both hemispheres of the log map, the reference's exp map through its
+    series) is the same scalar arithmetic as the Python one: bitwise."""
     controller = make()
     period = 1e-3
-    layout = ObsLayout(n, 2 if n == 3 else 1, n == 3)
+    six = n == 6
+    layout = ObsLayout(6, 3, True, nmoment=3, nattitude=4) if six else ObsLayout(n, 2 if n == 3 else 1, n == 3)
     part, state, reference, _ = controller_part(controller, layout)
     refs = reference_table(reference, 300, period)
     controller.reset()
@@ -619,3 +653,20 @@ def test_the_compiled_oracle_commands_what_the_lqr_oracle_commands() -> None:
         np.testing.assert_allclose(u, expected, rtol=0.0, atol=1e-12 * (1.0 + np.abs(expected).max()))
         turned += table[k, -1] != 0.0
     assert turned > 50  # the turning branch was taken
+
+
+@pytest.mark.parametrize("name", ["slew_3axis_3d.toml", "slew_3axis_3d_thrusters.toml"])
+def test_the_six_dof_rigid_pd_of_compare_flies_compiled_as_in_python(name: str) -> None:
+    """compare's six-DOF rigid PD (``scenarios/compare``: on the ideal motors and on the
+    twelve PWM jets) runs in the compiled loop and gives the Python loop's run over the
+    first second of its manoeuvre (1e-9 of each array's range; bitwise here)."""
+    from wbc_mujoco.config.compare import load_compare
+
+    compare = load_compare(Path("scenarios/compare") / name)
+    scenario = dataclasses.replace(compare.scenario("rigid_pd"), horizon_s=1.0)
+    controller = scenario.make_controller()
+    assert type(controller) is RigidPd6
+    fast = run_scenario(scenario, allow_divergence=True, engine="compiled", controller=controller)
+    assert fast.meta["engine"] == "compiled", fast.meta.get("engine_note")
+    python = run_scenario(scenario, allow_divergence=True, controller=controller)
+    assert not run_differences(python, fast)

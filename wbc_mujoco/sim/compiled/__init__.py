@@ -6,8 +6,10 @@ stays the reference. It needs numba (``pip install "wbc-mujoco[compiled]"``); wi
 or where a piece of the loop has no compiled form, the Python loop runs and the record
 says why.
 
-Rooms: ``capi.py`` (MuJoCo's functions for numba), ``kernel.py`` (the loop, the actuator
-forms), ``readers.py``, ``controllers.py`` and ``baselines.py`` (the compiled forms, by code),
+Rooms: ``capi.py`` (MuJoCo's functions for numba), ``kernel.py`` (the loop, the motors'
+and kinematic forms), ``wheels.py`` and ``thrusters.py`` (the wheels' and the thrusters'
+forms; ``blas.py``: numpy's own BLAS, for the products that must round as numpy's),
+``readers.py``, ``controllers.py`` and ``baselines.py`` (the compiled forms, by code),
 ``sensors.py`` (the sensor model), ``so3.py`` (quaternion maths), ``truth.py`` (the
 ground-truth channels as weighted sums of MjData elements), ``loop.py`` (the driver: plan,
 segments, the Python health checks between them, the record), ``threads.py`` (many

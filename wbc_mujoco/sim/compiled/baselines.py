@@ -1,5 +1,5 @@
-"""Compiled forms of the baselines (issue 14's controllers, ``controllers/``): the rigid PD,
-the filter banks around a controller (``Filtered``) and the ORACLE LQR.
+"""Compiled forms of the baselines (issue 14's controllers, ``controllers/``): the rigid PD
+(planar, chain and six-DOF), the filter banks around a controller (``Filtered``) and the ORACLE LQR.
 
 As in ``controllers.py`` (whose dispatcher runs them), each is its Python controller's
 ``__call__`` operation for operation; the sums of a filter bank's and of the LQR's matrix
@@ -13,6 +13,7 @@ import numpy as np
 from numba import njit
 
 from wbc_mujoco.controllers.lqr import LqrOracle
+from wbc_mujoco.sim.compiled.so3 import quat_exp, quat_log, quat_mul_conj
 
 __all__ = ["lqr_table"]
 
@@ -30,22 +31,11 @@ def lqr_table(controller: LqrOracle, n_periods: int, period_s: float) -> np.ndar
 
 
 @njit(nogil=True, cache=True)
-def _rigid_pd(t, obs, n, f, i, s, r, u):  # type: ignore[no-untyped-def]
-    """``RigidPd.__call__``: f = kp (n), kd (n), tau, the mass centre's offset (2), the limits
-    (n); i = offset on, limit on; s = e previous (n), rate (n), t previous, called."""
+def _pd_law(t, e, n, f, i, s, u):  # type: ignore[no-untyped-def]
+    """``RigidPd.__call__`` from the error e on: the filtered rate, u = Kp e + Kd e', the
+    bus torque of a force off the mass centre (planar, ``i[0]``; needs obs, so the caller
+    adds it) left out, the limits (``i[1]``); f and s as ``_rigid_pd``'s."""
     tau = f[2 * n]
-    cx, cy = f[2 * n + 1], f[2 * n + 2]
-    e = np.empty(n)
-    if i[0]:  # about the mass centre: z = (p + R(theta) c, theta), the reference's likewise
-        zr0 = r[0] + (np.cos(r[2]) * cx - np.sin(r[2]) * cy)
-        zr1 = r[1] + (np.sin(r[2]) * cx + np.cos(r[2]) * cy)
-        cos, sin = np.cos(obs[2]), np.sin(obs[2])
-        zq0 = obs[0] + (cos * cx - sin * cy)
-        zq1 = obs[1] + (sin * cx + cos * cy)
-        e[0], e[1], e[2] = zr0 - zq0, zr1 - zq1, r[2] - obs[2]
-    else:
-        for q in range(n):
-            e[q] = r[q] - obs[q]
     called = s[2 * n + 1] != 0.0
     dt = t - s[2 * n]
     for q in range(n):
@@ -58,15 +48,56 @@ def _rigid_pd(t, obs, n, f, i, s, r, u):  # type: ignore[no-untyped-def]
     s[2 * n + 1] = 1.0
     for q in range(n):
         u[q] = f[q] * e[q] + f[n + q] * s[n + q]
-    if i[0]:  # tau_bus = tau_c + a x F
-        cos, sin = np.cos(obs[2]), np.sin(obs[2])
-        a0, a1 = cos * cx - sin * cy, sin * cx + cos * cy
-        u[2] += a0 * u[1] - a1 * u[0]
+
+
+@njit(nogil=True, cache=True)
+def _pd_limits(n, f, i, u):  # type: ignore[no-untyped-def]
     if i[1]:
         for q in range(n):
             lim = f[2 * n + 3 + q]
             v = -lim if u[q] < -lim else u[q]  # np.clip: maximum, then minimum
             u[q] = lim if v > lim else v
+
+
+@njit(nogil=True, cache=True)
+def _rigid_pd(t, obs, n, f, i, s, r, u):  # type: ignore[no-untyped-def]
+    """``RigidPd.__call__``: f = kp (n), kd (n), tau, the mass centre's offset (2), the limits
+    (n); i = offset on, limit on; s = e previous (n), rate (n), t previous, called."""
+    cx, cy = f[2 * n + 1], f[2 * n + 2]
+    e = np.empty(n)
+    if i[0]:  # about the mass centre: z = (p + R(theta) c, theta), the reference's likewise
+        zr0 = r[0] + (np.cos(r[2]) * cx - np.sin(r[2]) * cy)
+        zr1 = r[1] + (np.sin(r[2]) * cx + np.cos(r[2]) * cy)
+        cos, sin = np.cos(obs[2]), np.sin(obs[2])
+        zq0 = obs[0] + (cos * cx - sin * cy)
+        zq1 = obs[1] + (sin * cx + cos * cy)
+        e[0], e[1], e[2] = zr0 - zq0, zr1 - zq1, r[2] - obs[2]
+    else:
+        for q in range(n):
+            e[q] = r[q] - obs[q]
+    _pd_law(t, e, n, f, i, s, u)
+    if i[0]:  # tau_bus = tau_c + a x F
+        cos, sin = np.cos(obs[2]), np.sin(obs[2])
+        a0, a1 = cos * cx - sin * cy, sin * cx + cos * cy
+        u[2] += a0 * u[1] - a1 * u[0]
+    _pd_limits(n, f, i, u)
+
+
+@njit(nogil=True, cache=True)
+def _rigid_pd6(t, obs, f, i, s, r, u):  # type: ignore[no-untyped-def]
+    """``RigidPd6.__call__``: e = (r_p - p, -log(q q_ref*)) (``attitude_error_world`` in the
+    reference's chart, negated), then the planar law on six axes (f, i, s as ``_rigid_pd``'s
+    with n = 6; obs is the six-DOF layout, the attitude quaternion at 24:28)."""
+    n = 6
+    rw, rx, ry, rz = quat_exp(r[3], r[4], r[5])
+    ew, ex, ey, ez = quat_mul_conj(obs[24], obs[25], obs[26], obs[27], rw, rx, ry, rz)
+    e0, e1, e2 = quat_log(ew, ex, ey, ez)
+    e = np.empty(n)
+    for q in range(3):
+        e[q] = r[q] - obs[q]
+    e[3], e[4], e[5] = -e0, -e1, -e2
+    _pd_law(t, e, n, f, i, s, u)
+    _pd_limits(n, f, i, u)
 
 
 @njit(nogil=True, cache=True)

@@ -24,8 +24,9 @@ from wbc_mujoco.controllers.force_wbc6 import N_LOOPS as N6
 from wbc_mujoco.controllers.force_wbc6 import ForceWbc6
 from wbc_mujoco.controllers.lqr import LqrOracle
 from wbc_mujoco.controllers.rigid_pd import RigidPd
+from wbc_mujoco.controllers.rigid_pd6 import RigidPd6
 from wbc_mujoco.references import Constant, PiecewiseLinear, Ramp, Reference
-from wbc_mujoco.sim.compiled.baselines import _lqr_oracle, _rigid_pd, _run_bank, lqr_table
+from wbc_mujoco.sim.compiled.baselines import _lqr_oracle, _rigid_pd, _rigid_pd6, _run_bank, lqr_table
 from wbc_mujoco.sim.compiled.parts import ObsLayout, Part, Refusal
 from wbc_mujoco.sim.compiled.so3 import quat_exp, quat_log, quat_mul_conj
 
@@ -37,6 +38,7 @@ __all__ = [
     "LQR_ORACLE",
     "PID_WBC",
     "RIGID_PD",
+    "RIGID_PD6",
     "control",
     "controller_part",
     "lqr_table",
@@ -50,6 +52,7 @@ FORCE_WBC6: Final = 3
 RIGID_PD: Final = 4
 FILTERED: Final = 5  # filter banks on the positions and/or the command around an inner form
 LQR_ORACLE: Final = 6  # full-state feedback on the ground truth the ORACLE reader appends
+RIGID_PD6: Final = 7  # the rigid PD of a six-DOF bus, its attitude error on SO(3)
 
 
 def _ramp(signal: Ramp, t: np.ndarray) -> np.ndarray:
@@ -119,10 +122,12 @@ def controller_part(controller: object, layout: ObsLayout) -> tuple[Part, np.nda
         inv_zc = 1.0 / np.array(g.zc)
         inv_z0 = 1.0 / np.array(g.z0) if g.use_interface else np.zeros(n)
         switches = [int(g.moment_axis == "bus_centre" and layout.moment_bus), int(g.thrust_moment_in_torque_integral)]
-        if switches[1] and n != 3:
-            raise Refusal("the thrust-moment variant of ForceWbc needs the planar axes (x, y, theta)")
+        switches.append(int(g.moment_axis == "design_com" and layout.moment_bus))
+        if (switches[1] or switches[2]) and n != 3:
+            raise Refusal("the thrust-moment and design-mass-centre variants of ForceWbc need the planar axes")
         state = np.zeros(3 * n + 2)  # int f_c, int f_0, f_0 previous, t previous, called
-        return Part.of(FORCE_WBC, np.concatenate([k0, inv_zc, inv_z0]), switches), state, controller.reference, True
+        f = np.concatenate([k0, inv_zc, inv_z0, controller._com_b])
+        return Part.of(FORCE_WBC, f, switches), state, controller.reference, True
     if type(controller) is ForceWbc6:
         if n != N6 or layout.attitude is None or layout.nmoment != 3:
             raise Refusal(f"ForceWbc6 needs a six-DOF observation with an attitude, not {n} axes")
@@ -151,6 +156,13 @@ def controller_part(controller: object, layout: ObsLayout) -> tuple[Part, np.nda
         f += [*(offset if offset is not None else (0.0, 0.0)), *(limit if limit is not None else np.zeros(n))]
         i = [int(offset is not None), int(limit is not None)]
         return Part.of(RIGID_PD, f, i), np.zeros(2 * n + 2), controller.reference, False
+    if type(controller) is RigidPd6:
+        if n != 6 or layout.attitude is None or layout.attitude.start != 24:
+            raise Refusal(f"RigidPd6 needs a six-DOF observation with an attitude, not {n} axes")
+        limit = controller._limit
+        f = [*controller._kp, *controller._kd, controller._tau, 0.0, 0.0]
+        f += [*(limit if limit is not None else np.zeros(n))]
+        return Part.of(RIGID_PD6, f, [0, int(limit is not None)]), np.zeros(2 * n + 2), controller.reference, False
     if type(controller) is Filtered:
         return _filtered(controller, layout)
     if type(controller) is LqrOracle:
@@ -200,16 +212,25 @@ def _wave_command(n, q0, r, f, s, u, waves):  # type: ignore[no-untyped-def]
 
 @njit(nogil=True, cache=True)
 def _force_wbc(t, obs, n, f, i, s, r, u, waves):  # type: ignore[no-untyped-def]
-    """``ForceWbc.__call__`` on the planar or chain layout."""
-    bus_axis, thrust_moment = i[0], i[1]
+    """``ForceWbc.__call__`` on the planar or chain layout; f = k0, 1/Zc, 1/Z0, then the
+    design mass centre (bus frame); i = M0 about the bus centre, the thrust moment in the
+    torque integral, M0 about the design mass centre carried by the sensed pose."""
+    bus_axis, thrust_moment, design = i[0], i[1], i[2]
     load, f0 = np.empty(n), np.empty(n)
     for q in range(n):
         f0[q] = obs[3 * n] if bus_axis and q == n - 1 else obs[2 * n + q]  # M0 about the bus centre
         load[q] = obs[n + q]
-        if thrust_moment and q == 2:
-            arm0 = obs[0] - obs[3 * n + 1]
-            arm1 = obs[1] - obs[3 * n + 2]
-            load[q] = load[q] + (arm0 * obs[n + 1] - arm1 * obs[n])
+    if thrust_moment or design:  # ForceWbc.mass_centre: the sensor's, or the design point's
+        c0, c1 = obs[3 * n + 1], obs[3 * n + 2]
+        if design:
+            cos, sin = np.cos(obs[2]), np.sin(obs[2])
+            x, y = f[3 * n], f[3 * n + 1]
+            c0, c1 = obs[0] + (cos * x - sin * y), obs[1] + (sin * x + cos * y)
+        arm0, arm1 = obs[0] - c0, obs[1] - c1
+        if design and not bus_axis:  # interface_load: M0 moved from the bus centre to it
+            f0[2] = obs[3 * n] + arm0 * f0[1] - arm1 * f0[0]
+        if thrust_moment:
+            load[2] = load[2] + (arm0 * obs[n + 1] - arm1 * obs[n])
     _integrate_loads(t, s, n, load, f0)
     _wave_command(n, obs[:n], r, f, s, u, waves)
 
@@ -291,6 +312,8 @@ def _inner(code, t, obs, n, f, i, s, r, u, waves):  # type: ignore[no-untyped-de
         _pid_wbc(t, obs, n, f, s, r, u)
     elif code == LQR_ORACLE:
         _lqr_oracle(obs, n, f, i, r, u)
+    elif code == RIGID_PD6:
+        _rigid_pd6(t, obs, f, i, s, r, u)
     else:
         _rigid_pd(t, obs, n, f, i, s, r, u)
 

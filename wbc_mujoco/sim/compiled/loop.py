@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Final
 
@@ -33,6 +34,7 @@ from wbc_mujoco.actuators.composite import ForcesAndTorque
 from wbc_mujoco.actuators.kinematic import KinematicActuator
 from wbc_mujoco.actuators.motors import IdealMotors
 from wbc_mujoco.actuators.saturation import SaturatedMotors
+from wbc_mujoco.actuators.thruster_drive import ThrusterDrive
 from wbc_mujoco.actuators.wheel import WheelActuator
 from wbc_mujoco.actuators.wheel_set import WheelSetActuator
 from wbc_mujoco.controllers.base import Controller
@@ -42,6 +44,8 @@ from wbc_mujoco.sim.compiled.controllers import LQR_ORACLE, controller_part, lqr
 from wbc_mujoco.sim.compiled.parts import ObsLayout, Part, Refusal
 from wbc_mujoco.sim.compiled.readers import reader_part
 from wbc_mujoco.sim.compiled.sensors import SensorPart, sensor_part
+from wbc_mujoco.sim.compiled.thruster_plan import thruster_part
+from wbc_mujoco.sim.compiled.thrusters import THRUSTERS
 from wbc_mujoco.sim.compiled.truth import TruthGather, probe_truth
 from wbc_mujoco.sim.disturbances import DisturbedPlant
 from wbc_mujoco.sim.health import WARNING_CHECK_PERIODS
@@ -73,13 +77,15 @@ class Plan:
 
 @dataclass(frozen=True)
 class ActuatorForm:
-    """A compiled actuator: its part, its own state vector and the truth channels it
-    records there itself (name -> elements)."""
+    """A compiled actuator: its part, its own state vector, the truth channels it records
+    there itself (name -> elements) and what it copies from the model after the session's
+    reset (the thrusters' thrust errors)."""
 
     part: Part
     state: np.ndarray
     provided: dict[str, tuple[int, ...]]
     saturation: tuple[np.ndarray, np.ndarray] = (np.zeros(5), np.zeros(2, np.int64))  # off
+    after_reset: Callable[[], None] | None = None
 
 
 def _saturation(motors: SaturatedMotors) -> tuple[np.ndarray, np.ndarray]:
@@ -101,6 +107,33 @@ def _motors(model: object, what: str) -> tuple[np.ndarray, np.ndarray] | None:
     raise Refusal(f"the {what} {type(model).__name__} has no compiled form")
 
 
+def _wheel_numbers(session: Session, torque: object, n: int, force_cols: list[int]) -> tuple[list, list, dict]:
+    """``wheels._drive_wheels``'s ai and af for a planar wheel or a six-DOF wheel set beside
+    force motors on ``force_cols``, and the rotors' spin axes (joint id -> axis)."""
+    model = session.plant.model
+    if type(torque) is WheelActuator:
+        if n != 3:
+            raise Refusal("the planar wheel takes a 3-axis command")
+        turn = int(model.joint(torque.bus_joint).dofadr[0])
+        rotor = int(model.jnt_bodyid[model.joint(torque.joint).id])
+        ints = [len(force_cols), *force_cols, 1, 0, torque.column, turn, torque._col, torque._spin]
+        axes = {int(model.joint(torque.joint).id): np.array([0.0, 0.0, 1.0])}
+        floats = [torque.params.max_torque_nm, torque.params.max_speed_rad_per_s, model.body_inertia[rotor, 2]]
+        return ints, floats, axes
+    if type(torque) is WheelSetActuator:
+        if n != 6:
+            raise Refusal("the wheel set takes a 6-axis command")
+        nw = len(torque.axes)
+        omega = int(torque._bus_omega[0])
+        rotors = [int(model.jnt_bodyid[model.joint(j).id]) for j in torque.joints]
+        ints = [len(force_cols), *force_cols, nw, 1, 0, omega, *torque._cols, *torque._spin]
+        floats = [torque.params.max_torque_nm, torque.params.max_speed_rad_per_s, *model.body_inertia[rotors, 2]]
+        floats += [*torque.axes.reshape(-1), *torque.pinv.reshape(-1)]
+        axes = {int(model.joint(j).id): a for j, a in zip(torque.joints, torque.axes, strict=True)}
+        return ints, floats, axes
+    raise Refusal(f"the torque model {type(torque).__name__} has no compiled form")
+
+
 def _wheels(session: Session, n: int) -> ActuatorForm:
     """Forces on ideal motor columns beside a planar wheel or a six-DOF wheel set; it
     records ``wheel_limited`` and the kind's ``energy_j`` (the structure's: MuJoCo's less the
@@ -113,34 +146,27 @@ def _wheels(session: Session, n: int) -> ActuatorForm:
         raise Refusal("force motors on every column beside a wheel have no compiled form")
     if saturation is not None and saturation[0][4]:
         raise Refusal("saturated force motors reporting the request beside a wheel have no compiled form")
-    force_cols = [int(c) for c in forces.columns]
-    model = session.plant.model
-    if type(torque) is WheelActuator:
-        if n != 3:
-            raise Refusal("the planar wheel takes a 3-axis command")
-        turn = int(model.joint(torque.bus_joint).dofadr[0])
-        rotor = int(model.jnt_bodyid[model.joint(torque.joint).id])
-        ints = [len(force_cols), *force_cols, 1, 0, torque.column, turn, torque._col, torque._spin]
-        axes = {int(model.joint(torque.joint).id): np.array([0.0, 0.0, 1.0])}
-        floats = [torque.params.max_torque_nm, torque.params.max_speed_rad_per_s, model.body_inertia[rotor, 2]]
-    elif type(torque) is WheelSetActuator:
-        if n != 6:
-            raise Refusal("the wheel set takes a 6-axis command")
-        nw = len(torque.axes)
-        omega = int(torque._bus_omega[0])
-        rotors = [int(model.jnt_bodyid[model.joint(j).id]) for j in torque.joints]
-        ints = [len(force_cols), *force_cols, nw, 1, 0, omega, *torque._cols, *torque._spin]
-        floats = [torque.params.max_torque_nm, torque.params.max_speed_rad_per_s, *model.body_inertia[rotors, 2]]
-        floats += [*torque.axes.reshape(-1), *torque.pinv.reshape(-1)]
-        axes = {int(model.joint(j).id): a for j, a in zip(torque.joints, torque.axes, strict=True)}
-    else:
-        raise Refusal(f"the torque model {type(torque).__name__} has no compiled form")
+    ints, floats, axes = _wheel_numbers(session, torque, n, [int(c) for c in forces.columns])
     provided = {"wheel_limited": (0,), "energy_j": (1,)}
     form = ActuatorForm(Part.of(kn.WHEELS, floats, ints), np.zeros(2), provided)
     if saturation is not None:
         form = dataclasses.replace(form, saturation=saturation)
     _check_wheel_energy(session, form, axes)
     return form
+
+
+def _thrusters(session: Session, n: int, layout: ObsLayout | None) -> ActuatorForm:
+    """The thrusters alone, or beside a planar wheel (its energy checked as ``_wheels``'s)."""
+    if layout is None:
+        raise Refusal("the thrusters' compiled form needs the observation's layout")
+    at = 2 if layout.attitude is None else layout.attitude.start  # the sensed angle, or quaternion
+    wheel = None
+    if type(session.actuator) is ForcesAndTorque:
+        ints, floats, axes = _wheel_numbers(session, session.actuator.torque, n, [])
+        _check_wheel_energy(session, ActuatorForm(Part.of(kn.WHEELS, floats, ints), np.zeros(2), {}), axes)
+        wheel = (ints, floats)
+    form = thruster_part(session, n, at, wheel)
+    return ActuatorForm(form.part, np.zeros(form.size), form.provided, after_reset=form.after_reset)
 
 
 def _check_wheel_energy(session: Session, form: ActuatorForm, spin_axes: dict[int, np.ndarray]) -> None:
@@ -172,8 +198,12 @@ def _check_wheel_energy(session: Session, form: ActuatorForm, spin_axes: dict[in
         raise Refusal(f"the kind's energy_j ({want!r}) is not the wheels' structure energy ({got!r})")
 
 
-def _actuator(session: Session, n: int) -> ActuatorForm:
+def _actuator(session: Session, n: int, layout: ObsLayout | None = None) -> ActuatorForm:
     actuator = session.actuator
+    if type(actuator) is ThrusterDrive or (
+        type(actuator) is ForcesAndTorque and type(actuator.forces) is ThrusterDrive
+    ):  # any computation delay: the actuation stream's (thrusters.thruster_period)
+        return _thrusters(session, n, layout)
     motors = type(actuator) in (IdealMotors, SaturatedMotors)
     if session.delay_steps and not motors:
         raise Refusal(f"a computation delay with the actuator model {type(actuator).__name__} has no compiled form")
@@ -231,8 +261,8 @@ def plan(session: Session, controller: Controller) -> Plan:
         refs = reference_table(reference, session.n_periods, session.period_s)
     if control.code != LQR_ORACLE and refs.shape[1] != layout.n:
         raise Refusal(f"the reference has {refs.shape[1]} axes, the controller {layout.n}")
-    actuator = _actuator(session, layout.n)
-    if disturbed and actuator.part.code not in (kn.IDEAL_MOTORS, kn.WHEELS):
+    actuator = _actuator(session, layout.n, layout)
+    if disturbed and actuator.part.code not in (kn.IDEAL_MOTORS, kn.WHEELS, THRUSTERS):
         raise Refusal(f"disturbances with the actuator model {type(session.actuator).__name__} have no compiled form")
     table_bytes = session.n_periods * session.period_steps * 48 * (len(session.plant.bodies) if disturbed else 0)  # type: ignore[union-attr]
     if table_bytes > MAX_TABLE_BYTES:
@@ -306,6 +336,8 @@ def run_compiled(session: Session, controller: Controller, progress: Progress | 
     held_rec = health.held[:, 0, :] if balance else np.zeros((1, 1))  # type: ignore[index]
     astate = p.actuator.state
     astate[:] = 0.0  # as the actuator's reset
+    if p.actuator.after_reset is not None:
+        p.actuator.after_reset()
     # views of the live values, then the compiled actuator's own state (truth.ACTUATOR_STATE)
     fields = (*(getattr(d, name).reshape(-1) for name in kn.TRUTH_FIELDS), astate)
     live = (d.sensordata, d.ctrl, d.mocap_pos.reshape(-1), d.actuator_length, fields)
@@ -327,6 +359,11 @@ def run_compiled(session: Session, controller: Controller, progress: Progress | 
             break
         k_end = min(n_periods, (k // WARNING_CHECK_PERIODS + 1) * WARNING_CHECK_PERIODS)
         stop = kn.run_segment(*segment, k, k_end, p.cfg, limit, session.period_s, *live, *parts, *records)
+        if stop < 0:  # thrusters.thruster_period: no vertex for the request
+            raise Refusal(
+                f"the thruster allocation of period {-stop - 1} found no feasible vertex (a request on a facet "
+                "lost to rounding), which HiGHS solves: the run is the Python loop's"
+            )
         obs = _observation(obs_rec[stop], lay)
         session.advanced_to(stop, obs)
         health.check(stop, obs)

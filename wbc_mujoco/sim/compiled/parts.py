@@ -40,7 +40,10 @@ __all__ = [
 _HERE = Path(__file__).resolve().parent
 _STAMP = "wbc-compiled-sources.sha256"
 # the files that hold compiled functions (the kernel inlines them all)
-COMPILED_SOURCES = ("baselines.py", "capi.py", "controllers.py", "kernel.py", "readers.py", "sensors.py", "so3.py")
+COMPILED_SOURCES = (
+    "baselines.py", "blas.py", "capi.py", "controllers.py", "kernel.py", "readers.py", "sensors.py", "so3.py",
+    "thrusters.py", "wheels.py",
+)  # fmt: skip
 # the codes of the compiled readers (``readers.read``), given by each kind's reader (``compiled()``)
 PLANAR_READER = 0
 CHAIN_READER = 1
