@@ -227,8 +227,8 @@ def test_chain_run_and_stability_commands(tmp_path: Path) -> None:
     assert summary["metrics"] is None and summary["run"]["divergence_quantity"] == "bus x"
     result = cli("stability", str(chain))
     assert result.returncode == 0 and "UNSTABLE" in result.stdout
-    result = cli("run", str(chain), "--rrd", str(tmp_path / "x.rrd"))
-    assert result.returncode == 2 and "--rrd" in result.stderr and "Traceback" not in result.stderr
+    result = cli("run", str(chain), "--rrd", str(tmp_path / "x.rrd"))  # a chain records too, diverged or not
+    assert result.returncode == 3 and "Traceback" not in result.stderr and (tmp_path / "x.rrd").stat().st_size > 0
 
 
 @pytest.mark.slow
