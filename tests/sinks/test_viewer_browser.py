@@ -3,16 +3,17 @@ tools/view_rrd.py).
 
 The kinds and their scenarios are ``tools/view_kinds.py``'s (planar, thrusters, reaction
 wheel, saturated motors, noisy sensors, six-DOF bare and on thrusters and wheels, hinged,
-beam and modal appendages, six-DOF hinged plates, the chain), each on a short horizon: its manoeuvre and a quiet tail. Skipped
-where there is no Chromium, no Python Playwright (``pip install -e ".[browser]"``) or no
-rerun CLI. Marked ``browser``: ``make browser-check`` runs it (about half a minute to a
-minute a kind on 2 cores, the software-rendered viewer), ``make test`` leaves it out and
-``.ci/run`` runs it after ``make test`` where Chromium is. Each recording is opened once
-(one browser at a time: the module is one xdist group). It asserts what only the viewer can
-say: the file loads with no warning or error about the recording in the console and no view
-reporting one (a 2-D part under the 3-D scene: "2D visualizers require a pinhole ancestor"),
-every view of the blueprint read back from the file is there and visible, playback starts
-inside the manoeuvre window, and the scene's part of the picture is not blank.
+beam and modal appendages, six-DOF hinged plates, the chain), each on a short horizon: its
+manoeuvre and a quiet tail. Skipped where there is no Chromium, no Python Playwright (``pip
+install -e ".[browser]"``) or no rerun CLI. Marked ``browser``: ``make browser-check`` runs
+it (about half a minute to a minute a kind on 2 cores, the software-rendered viewer), ``make
+test`` leaves it out and ``.ci/run`` runs it after ``make test`` where Chromium is. Each
+recording is opened once (one browser at a time: the module is one xdist group). It asserts
+what only the viewer can say: the file loads with no warning or error about the recording in
+the console and no view reporting one (a 2-D part under the 3-D scene: "2D visualizers
+require a pinhole ancestor"), every view of the blueprint read back from the file is there
+and visible, playback starts inside the manoeuvre window, and the scene's part of the
+picture is not blank.
 """
 
 from __future__ import annotations
