@@ -25,7 +25,8 @@ from wbc_mujoco.actuators.modulation import PulseWidthModulator, SchmittTrigger
 from wbc_mujoco.actuators.thruster_drive import ThrusterDrive, bus_to_world
 from wbc_mujoco.actuators.wheel import WheelActuator
 from wbc_mujoco.sensing.observation import Observation
-from wbc_mujoco.sim.compiled import thrusters as th
+from wbc_mujoco.sim.compiled import thrust_allocation as ta
+from wbc_mujoco.sim.compiled import thrust_layout as th
 from wbc_mujoco.sim.compiled.blas import gemv_args, numpy_blas
 from wbc_mujoco.sim.compiled.parts import Part, Refusal
 
@@ -222,14 +223,14 @@ def _check_allocation(drive: ThrusterDrive, part: Part, at: int) -> None:
         command = request[None, :]
         to_world = bus_to_world(obs, drive.thrusters.spatial)
         expected = drive.allocate(command, obs, to_world)
-        th._to_world(obs_vector, part.i, rot)
+        ta._to_world(obs_vector, part.i, rot)
         wrench = np.array(command[0])
         if not drive.moment:
             wrench[drive.moment_rows] = 0.0
-        if not th._allocate(wrench, rot, part.i, part.f, thrust, undelivered):
+        if not ta._allocate(wrench, rot, part.i, part.f, thrust, undelivered):
             continue  # the rounding case HiGHS solves, in Python
         average = rng.uniform(0.0, 1.0, size=nthr) * drive.thrusters.max_thrust_n
-        th._known(average, rot, part.i, part.f, known)
+        ta._known(average, rot, part.i, part.f, known)
         same = (
             np.array_equal(rot.reshape(d, d), to_world[0])
             and np.array_equal(thrust, expected.thrust_n[0])
