@@ -57,8 +57,8 @@ browser: $(STAMP)  ## Python Playwright for tools/view_rrd.py (the browser itsel
 	@test -x $(CHROMIUM) || { echo "no Chromium at $(CHROMIUM): apt-get install chromium (or make CHROMIUM=/path ...)"; exit 2; }
 	$(BIN)/python -m pip install --quiet -c constraints.txt -e ".[browser]"
 
-browser-check: browser  ## one recording of every kind in the real web viewer, asserted (tests/sinks/test_viewer_browser.py; FULL=1: sizes and load times of the full runs -> out/viewer/)
-	$(if $(FULL),OPENBLAS_NUM_THREADS=1 CHROMIUM=$(CHROMIUM) $(BIN)/python tools/view_kinds.py out/viewer --full,OPENBLAS_NUM_THREADS=1 CHROMIUM=$(CHROMIUM) MUJOCO_GL=disable $(BIN)/python -m pytest -n 0 -m browser -q tests/sinks/test_viewer_browser.py)
+browser-check: browser  ## one recording of every kind in the real web viewer, asserted (tests/sinks/test_viewer_browser.py; KINDS=a,b: those only; FULL=1: sizes and load times of the full runs -> out/viewer/)
+	$(if $(FULL),OPENBLAS_NUM_THREADS=1 CHROMIUM=$(CHROMIUM) $(BIN)/python tools/view_kinds.py out/viewer --full,OPENBLAS_NUM_THREADS=1 CHROMIUM=$(CHROMIUM) MUJOCO_GL=disable BROWSER_KINDS=$(KINDS) $(BIN)/python -m pytest -n 0 -m browser -q tests/sinks/test_viewer_browser.py)
 
 viewer-picture: browser  ## the README's and docs' pictures of the recordings, from the real web viewer -> docs/rerun_fig09.png, docs/rerun_fig11.png
 	mkdir -p out

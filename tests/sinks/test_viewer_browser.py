@@ -18,6 +18,7 @@ picture is not blank.
 
 from __future__ import annotations
 
+import os
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -35,7 +36,10 @@ import view_kinds  # noqa: E402
 import view_rrd  # noqa: E402
 
 pytestmark = [pytest.mark.browser, pytest.mark.slow, pytest.mark.xdist_group("browser")]
-KINDS = {k.name: k for k in view_kinds.KINDS}
+# every kind, or those named in BROWSER_KINDS (comma-separated: .ci/run checks one per plant
+# kind and hardware there, since each look costs 30-100 s of a software-rendered viewer)
+_ONLY = [n for n in os.environ.get("BROWSER_KINDS", "").split(",") if n]
+KINDS = {k.name: k for k in view_kinds.KINDS if not _ONLY or k.name in _ONLY}
 SIZE = (1600, 900)
 LOAD_TIMEOUT_S = 300.0  # ~60 s on 2 cores shared with three browsers; 120 s was once too few there
 SCENE = (slice(60, 780), slice(0, 560))  # inside the scene view: the left third of the layout, below the top bar
