@@ -93,3 +93,13 @@ def test_an_ideal_actuator_chain_records_without_waves(tmp_path: Path) -> None:
     assert traj.waves is None
     names = {v.name for v in read_tree(rrd).time_series()}
     assert not any(n.startswith("waves") for n in names) and any(n.startswith("x (m)") for n in names)
+
+
+@pytest.mark.parametrize(("field", "value"), [("fps", 0.0), ("every", 0), ("tail_bin", 1.5)])
+def test_bad_writer_arguments_are_one_line_naming_the_field(fig05, tmp_path: Path, field: str, value: object) -> None:  # type: ignore[no-untyped-def]
+    from wbc_mujoco.errors import ParameterError
+
+    traj, _, params = fig05
+    with pytest.raises(ParameterError, match=field) as err:
+        write_recording(traj, params, tmp_path / "bad.rrd", **{field: value})
+    assert "\n" not in str(err.value) and not (tmp_path / "bad.rrd").exists()

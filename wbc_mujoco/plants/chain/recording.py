@@ -33,13 +33,12 @@ import rerun as rr
 import rerun.blueprint as rrb
 
 from wbc_mujoco.dependencies import check_supported
-from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.io import atomic_write
 from wbc_mujoco.plants.chain.params import ChainParams
 from wbc_mujoco.sim.trajectory import Trajectory
 from wbc_mujoco.sinks.palette import REFERENCE_ALPHA, TENSION_COMPRESSED, TENSION_NEUTRAL, TENSION_STRETCHED, rgb, rgba
 from wbc_mujoco.sinks.provenance import flatten, no_nulls, scenario_parameters, versions
-from wbc_mujoco.sinks.recording import APP_ID, DEFAULT_EVERY, DEFAULT_TAIL_BIN, TIMELINE
+from wbc_mujoco.sinks.recording import APP_ID, DEFAULT_EVERY, DEFAULT_TAIL_BIN, TIMELINE, check_count, check_rate
 from wbc_mujoco.sinks.rerun_blueprint import WHOLE_RUN, eye_distance, grid_spacing, time_panel, time_plot
 from wbc_mujoco.sinks.window import envelope_rows, manoeuvre_window
 
@@ -210,11 +209,7 @@ def write_chain_recording(
         scenario: the ``Scenario`` it came from, for the recording's properties (optional).
     """
     check_supported("rerun-sdk")
-    if not (isinstance(fps, (int, float)) and math.isfinite(fps) and fps > 0):
-        raise ParameterError("fps", fps, "must be a finite number > 0")
-    for name, value in (("every", every), ("tail_bin", tail_bin)):
-        if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
-            raise ParameterError(name, value, "must be a whole number of control periods >= 1")
+    fps, every, tail_bin = check_rate("fps", fps), check_count("every", every), check_count("tail_bin", tail_bin)
     n = len(traj.time_s)
     window = manoeuvre_window(traj)
     tail = int(np.searchsorted(traj.time_s, window.end_s, side="right"))

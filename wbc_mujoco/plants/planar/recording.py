@@ -31,7 +31,6 @@ scenario, its parameters, the package versions and the drawing constants.
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 from typing import Any, Final
 
@@ -39,7 +38,6 @@ import numpy as np
 import rerun as rr
 
 from wbc_mujoco.dependencies import check_supported
-from wbc_mujoco.errors import ParameterError
 from wbc_mujoco.io import atomic_write
 from wbc_mujoco.plants.planar.params import SpacecraftParams
 from wbc_mujoco.plants.planar.rerun_scene import SceneFrame, log_scene, scene_bounds, spring_tensions, tension_colours
@@ -63,6 +61,8 @@ from wbc_mujoco.sinks.recording import (
     DEFAULT_TAIL_BIN,
     DEFAULT_TAIL_FPS,
     TIMELINE,
+    check_count,
+    check_rate,
 )
 from wbc_mujoco.sinks.window import Window, envelope_rows, manoeuvre_window, unit_for
 
@@ -106,18 +106,6 @@ def _style(rec: rr.RecordingStream, path: str, colour: str, name: str | None = N
         ),
         static=True,
     )
-
-
-def _check_count(name: str, value: object) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
-        raise ParameterError(name, value, "must be a whole number of control periods >= 1")
-    return int(value)
-
-
-def _check_rate(name: str, value: object) -> float:
-    if isinstance(value, bool) or not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-        raise ParameterError(name, value, "must be a finite number > 0")
-    return float(value)
 
 
 def _rows(n: int, stride: int, start: int = 0) -> np.ndarray:
@@ -185,8 +173,8 @@ def write_recording(
         scenario: the ``Scenario`` it came from, for the recording's properties (optional).
     """
     check_supported("rerun-sdk")  # the API and the .rrd format change between minor releases
-    fps, tail_fps = _check_rate("fps", fps), _check_rate("tail_fps", tail_fps)
-    every, tail_bin = _check_count("every", every), _check_count("tail_bin", tail_bin)
+    fps, tail_fps = check_rate("fps", fps), check_rate("tail_fps", tail_fps)
+    every, tail_bin = check_count("every", every), check_count("tail_bin", tail_bin)
     t = traj.time_s
     n = len(t)
     window = manoeuvre_window(traj)

@@ -63,7 +63,15 @@ from wbc_mujoco.sinks.palette import (
     rgba,
 )
 from wbc_mujoco.sinks.provenance import flatten, no_nulls, scenario_parameters, versions
-from wbc_mujoco.sinks.recording import APP_ID, DEFAULT_EVERY, DEFAULT_TAIL_BIN, DEFAULT_TAIL_FPS, TIMELINE
+from wbc_mujoco.sinks.recording import (
+    APP_ID,
+    DEFAULT_EVERY,
+    DEFAULT_TAIL_BIN,
+    DEFAULT_TAIL_FPS,
+    TIMELINE,
+    check_count,
+    check_rate,
+)
 from wbc_mujoco.sinks.window import envelope_rows, manoeuvre_window
 
 __all__ = ["blueprint3d", "round_off_plots", "site_paths", "tip_deflection", "write_recording3d"]
@@ -338,10 +346,7 @@ def write_recording3d(
         scenario: the ``Scenario`` it came from, for the recording's properties (optional).
     """
     check_supported("rerun-sdk")
-    if not (isinstance(fps, (int, float)) and math.isfinite(fps) and fps > 0):
-        raise ParameterError("fps", fps, "must be a finite number > 0")
-    if isinstance(every, bool) or not isinstance(every, (int, np.integer)) or every < 1:
-        raise ParameterError("every", every, "must be a whole number of control periods >= 1")
+    fps, every = check_rate("fps", fps), check_count("every", every)
     if "node_xyz" not in traj.truth:
         raise ParameterError("traj", "no node_xyz", "needs every node recorded (a single run's truth channels)")
     n = len(traj.time_s)
